@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.24)
+project(ismc VERSION 0.1.0 DESCRIPTION "Integral sliding surface design framework" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ISMC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISMC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(ISMC_WITH_NLOPT "Build the nlopt designer family (libnlopt-cxx-dev)" ON)
+option(ISMC_WITH_IPOPT "Build the ipopt designer family (coinor-libipopt-dev)" ON)
+option(ISMC_WITH_CERES "Build the ceres designer family (libceres-dev)" ON)
+option(ISMC_WITH_PAGMO "Build the pagmo designer family (libpagmo-dev)" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+include(cmake/IsmcHelpers.cmake)
+
+add_subdirectory(core)
+add_subdirectory(designers)
+add_subdirectory(experiments)
+if(ISMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ISMC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,32 @@
+# Project-wide target defaults without global flags.
+function(ismc_target_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+endfunction()
+
+# ismc_add_designer_family(NAME SOURCES ... [LIBS ...])
+# Builds one designer family as a static library that registers itself by name. All families are
+# linked whole-archive into `ismc_designers`, so their self-registration survives the linker.
+function(ismc_add_designer_family name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  set(target ismc_designer_${name})
+  add_library(${target} STATIC ${ARG_SOURCES})
+  ismc_target_defaults(${target})
+  target_link_libraries(${target} PUBLIC ismc_core ${ARG_LIBS})
+  set_property(GLOBAL APPEND PROPERTY ISMC_DESIGNER_FAMILIES ${target})
+endfunction()
+
+# ismc_unavailable_designer_family(NAME PACKAGE OPTION): a family whose library was not found.
+function(ismc_unavailable_designer_family name package option)
+  set_property(GLOBAL APPEND PROPERTY ISMC_UNAVAILABLE_FAMILIES "${name}|${package}|${option}")
+endfunction()
+
+# ismc_add_test(NAME SOURCES ...): one GoogleTest binary per component, registered with CTest.
+function(ismc_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  ismc_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE ismc_all GTest::gtest_main ${ARG_LIBS})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "ISMC_BIN=$<TARGET_FILE:ismc>")
+endfunction()

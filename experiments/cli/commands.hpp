@@ -1,0 +1,12 @@
+#pragma once
+// Each subcommand of the `ismc` program registers itself on the app and returns its runner.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace ismc::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_dynamics(CLI::App& app);
+
+}  // namespace ismc::cli
