@@ -8,6 +8,16 @@ add_library(ismc_core STATIC
   model/stewart_model.cpp
   model/trajectory.cpp
   model/plant.cpp
+  control/measurement.cpp
+  control/controller_registry.cpp
+  control/pid.cpp
+  control/ctc.cpp
+  control/smc.cpp
+  control/task_ismc.cpp
+  control/hybrid_ismc.cpp
+  sim/metrics.cpp
+  sim/simulation.cpp
+  sim/outputs.cpp
 )
 ismc_target_defaults(ismc_core)
 target_include_directories(ismc_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

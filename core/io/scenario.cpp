@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/control/controller_registry.hpp"
 #include "core/io/scenario_checks.hpp"
 
 namespace ismc {
@@ -12,6 +13,7 @@ template <class V>
 void visit_scenario(V& v, Scenario& s) {
   v.field("name", s.name, {});
   v.section("model", s.model);
+  v.field("perturbed_plant", s.perturbed_plant);
   v.section("perturbation", s.perturbation);
   v.section("trajectory", s.trajectory);
   v.section("simulation", s.simulation);
@@ -42,6 +44,7 @@ Scenario parse_scenario(YAML::Node root, const std::string& file) {
                        "'; allowed: a mapping of keys");
   }
   check_scenario(s);
+  validate_controllers(s);
   return s;
 }
 
@@ -70,7 +73,9 @@ YAML::Node resolved_yaml(const Scenario& s) {
   Scenario copy = s;
   SchemaWriter w;
   visit_scenario(w, copy);
-  return w.node();
+  YAML::Node out = w.node();
+  out["controllers"] = validate_controllers(s);  // every controller's resolved parameters
+  return out;
 }
 
 }  // namespace ismc

@@ -19,6 +19,7 @@ struct SimulationParams {
   double leg_length_max = 2.2;  // m
   double max_jacobian_condition = 1e3;
   int log_every = 10;           // keep every n-th control sample in the time series
+  Vec6 initial_offset = Vec6::Zero();  // plant starts at X_d(0) + offset (0: on the trajectory)
 };
 
 struct MeasurementParams {
@@ -51,7 +52,10 @@ struct Scenario {
   YAML::Node fitness{YAML::NodeType::Map};      // validated by the fitness evaluator
   YAML::Node design{YAML::NodeType::Map};       // validated by the design problem / designers
 
-  ModelParams plant_params() const { return perturbed(model, perturbation); }
+  bool perturbed_plant = true;        // false: the plant is the nominal model
+  ModelParams plant_params() const {
+    return perturbed_plant ? perturbed(model, perturbation) : model;
+  }
 };
 
 // Load and validate; `overrides` are "key.path=value" strings applied before validation.
@@ -121,6 +125,7 @@ void visit(V& v, SimulationParams& p) {
   v.field("leg_length_max", p.leg_length_max, positive());
   v.field("max_jacobian_condition", p.max_jacobian_condition, Range{1.0, INFINITY, true, false});
   v.field("log_every", p.log_every, closed(1, 1e9));
+  v.field("initial_offset", p.initial_offset, closed(-0.5, 0.5));
 }
 template <class V>
 void visit(V& v, MeasurementParams& p) {

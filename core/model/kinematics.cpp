@@ -64,8 +64,13 @@ Vec6 leg_lengths(const JointGeometry& g, const Vec6& X) {
 
 FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
                             int max_iterations, double tolerance) {
-  FkReport rep;
   PoseKinematics k;
+  return forward_kinematics(g, q_target, X, max_iterations, tolerance, k);
+}
+
+FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
+                            int max_iterations, double tolerance, PoseKinematics& k) {
+  FkReport rep;
   compute_kinematics(g, X, k);
   rep.residual = (k.q - q_target).cwiseAbs().maxCoeff();
   while (rep.residual > tolerance && rep.iterations < max_iterations) {

@@ -44,5 +44,8 @@ struct FkReport {
 };
 FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
                             int max_iterations, double tolerance);
+// Same, with the caller's workspace: on return `k` holds the kinematics at the returned X.
+FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
+                            int max_iterations, double tolerance, PoseKinematics& k);
 
 }  // namespace ismc

@@ -8,5 +8,6 @@ namespace ismc::cli {
 using Runner = std::function<int()>;
 
 Runner add_dynamics(CLI::App& app);
+Runner add_simulate(CLI::App& app);
 
 }  // namespace ismc::cli

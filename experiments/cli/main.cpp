@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     runners[app.get_subcommands({}).at(before)] = r;
   };
   add(ismc::cli::add_dynamics);
+  add(ismc::cli::add_simulate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,0 +1,81 @@
+#pragma once
+// Controllers by name. Each entry validates its own parameter section and builds the controller
+// against the nominal model. Unknown names are refused with the list of known ones.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/control/controller.hpp"
+#include "core/io/scenario.hpp"
+
+namespace ismc {
+
+struct ControllerEntry {
+  std::string name;
+  std::string description;
+  // parse + validate `params` (messages name file and path); returns the resolved parameters
+  std::function<YAML::Node(const YAML::Node& params, const std::string& file,
+                           const std::string& path)>
+      resolve;
+  std::function<std::unique_ptr<Controller>(const YAML::Node& params, const std::string& file,
+                                            const StewartModel& nominal, const Scenario& s)>
+      make;
+};
+
+class ControllerRegistry {
+ public:
+  static ControllerRegistry& instance();
+  void add(ControllerEntry e);
+  const ControllerEntry& get(const std::string& name) const;  // InputError if unknown
+  std::vector<std::string> names() const;
+  std::string names_list() const;
+
+ private:
+  ControllerRegistry();
+  std::map<std::string, ControllerEntry> entries_;
+};
+
+// Build a controller entry from a parameter struct P (with visit()) and a controller class C
+// constructible as C(const P&, const StewartModel& nominal, const Scenario&).
+template <class P, class C>
+ControllerEntry controller_entry(std::string name, std::string description) {
+  ControllerEntry e;
+  e.name = std::move(name);
+  e.description = std::move(description);
+  auto parse = [](const YAML::Node& params, const std::string& file, const std::string& path) {
+    P p;
+    SchemaReader r(params.IsDefined() ? params : YAML::Node(YAML::NodeType::Map), file, path);
+    visit(r, p);
+    r.finish();
+    return p;
+  };
+  e.resolve = [parse](const YAML::Node& params, const std::string& file, const std::string& path) {
+    P p = parse(params, file, path);
+    SchemaWriter w;
+    visit(w, p);
+    return w.node();
+  };
+  e.make = [parse, n = e.name](const YAML::Node& params, const std::string& file,
+                               const StewartModel& nominal, const Scenario& s) {
+    return std::unique_ptr<Controller>(
+        std::make_unique<C>(parse(params, file, "controllers." + n + "."), nominal, s));
+  };
+  return e;
+}
+
+// The controller named by the scenario (or `name`), with its parameters from the scenario.
+std::unique_ptr<Controller> make_controller(const Scenario& s, const StewartModel& nominal,
+                                            const std::string& name = "");
+// Validate `controller` and every `controllers.<name>` section; returns resolved sections.
+YAML::Node validate_controllers(const Scenario& s);
+
+// Built-in controllers (each defined in its own file).
+void register_pid(ControllerRegistry& r);
+void register_ctc(ControllerRegistry& r);
+void register_smc(ControllerRegistry& r);
+void register_task_ismc(ControllerRegistry& r);
+void register_hybrid_ismc(ControllerRegistry& r);
+
+}  // namespace ismc

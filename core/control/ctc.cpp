@@ -1,0 +1,34 @@
+// `ctc`: task-space computed torque, the nominal part of the task-space ISMC alone (paper eq. 17).
+#include "core/control/controller_registry.hpp"
+#include "core/control/gains.hpp"
+#include "core/control/task_space.hpp"
+
+namespace ismc {
+namespace {
+
+class ComputedTorque : public Controller {
+ public:
+  ComputedTorque(const PdGains& g, const StewartModel& nominal, const Scenario&)
+      : g_(g), model_(nominal) {}
+  void reset(const Measurement&, const TrajectoryPoint&) override {}
+  Vec6 control(double, const Measurement& m, const TrajectoryPoint& ref) override {
+    sig_.e = ref.X - m.X_hat;
+    sig_.ed = ref.Xd - m.Xd_hat;
+    const Vec6 a = ref.Xdd + g_.Kp.cwiseProduct(sig_.e) + g_.Kd.cwiseProduct(sig_.ed);
+    sig_.u0 = leg_forces_for(m.k_hat, computed_torque_wrench(model_, m.k_hat, m.Xd_hat, a));
+    return sig_.u0;
+  }
+
+ private:
+  PdGains g_;
+  const StewartModel& model_;
+};
+
+}  // namespace
+
+void register_ctc(ControllerRegistry& r) {
+  r.add(controller_entry<PdGains, ComputedTorque>(
+      "ctc", "task-space computed torque (the nominal part of task-ismc alone)"));
+}
+
+}  // namespace ismc

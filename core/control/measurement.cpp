@@ -1,0 +1,44 @@
+#include "core/control/measurement.hpp"
+
+#include <cmath>
+
+namespace ismc {
+
+MeasurementChain::MeasurementChain(const JointGeometry& geometry, const MeasurementParams& p)
+    : geometry_(geometry), p_(p), rng_(p.seed) {}
+
+void MeasurementChain::reset(const Vec6& X0) {
+  rng_.seed(p_.seed);
+  normal_.reset();
+  warm_ = X0;
+}
+
+const Measurement& MeasurementChain::sample(double t, const PlantState& truth,
+                                            const PoseKinematics& k_true) {
+  m_.t = t;
+  m_.q = k_true.q;
+  m_.qd = k_true.JX * truth.Xd;
+  if (p_.exact) {
+    m_.X_hat = truth.X;
+    m_.Xd_hat = truth.Xd;
+    m_.k_hat = k_true;
+    m_.fk = {true, 0, 0.0};
+    return m_;
+  }
+  // sensors: noise, then quantisation of the length reading
+  for (int i = 0; i < kLegs; ++i) {
+    if (p_.length_noise > 0) m_.q[i] += p_.length_noise * normal_(rng_);
+    if (p_.rate_noise > 0) m_.qd[i] += p_.rate_noise * normal_(rng_);
+    if (p_.length_quantization > 0)
+      m_.q[i] = p_.length_quantization * std::round(m_.q[i] / p_.length_quantization);
+  }
+  // estimator: a few warm-started Newton steps per sample
+  m_.X_hat = warm_;
+  m_.fk = forward_kinematics(geometry_, m_.q, m_.X_hat, p_.fk_iterations, p_.fk_tolerance,
+                             m_.k_hat);
+  warm_ = m_.X_hat;
+  m_.Xd_hat = m_.k_hat.JX.partialPivLu().solve(m_.qd);
+  return m_;
+}
+
+}  // namespace ismc

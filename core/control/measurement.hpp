@@ -1,0 +1,38 @@
+#pragma once
+// The measurement chain (SPEC §4): leg-length sensors (quantisation, optional seeded Gaussian
+// noise), leg-rate sensors, and the task-space estimate by warm-started Newton forward kinematics:
+//   X_hat from q_meas (at most fk_iterations per sample), X_hat_dot = J_X(X_hat)^-1 q_dot_meas.
+// This is where unmatched uncertainty enters task space (paper §V).
+#include "core/io/scenario.hpp"
+#include "core/model/plant.hpp"
+#include "core/rng.hpp"
+
+namespace ismc {
+
+struct Measurement {
+  double t = 0.0;
+  Vec6 q, qd;            // measured leg lengths (m) and rates (m/s)
+  Vec6 X_hat, Xd_hat;    // task-space estimate
+  PoseKinematics k_hat;  // kinematics at X_hat (J_X etc.), reused by task-space controllers
+  FkReport fk;           // this sample's forward-kinematics report
+};
+
+class MeasurementChain {
+ public:
+  MeasurementChain(const JointGeometry& geometry, const MeasurementParams& p);
+  // Start: the estimator is warm-started at X0 (the known initial pose).
+  void reset(const Vec6& X0);
+  // Sample the true state (k_true: kinematics of the true pose).
+  const Measurement& sample(double t, const PlantState& truth, const PoseKinematics& k_true);
+  const Measurement& last() const { return m_; }
+
+ private:
+  JointGeometry geometry_;
+  MeasurementParams p_;
+  Rng rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  Vec6 warm_;
+  Measurement m_;
+};
+
+}  // namespace ismc

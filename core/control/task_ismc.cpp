@@ -1,0 +1,55 @@
+// `task-ismc`: task-space integral sliding mode control (paper eq. 17, 20, 43; SPEC §5).
+//   tau = J_X^-T [ M_N (X_ddot_d + Kp e + Kd e_dot) + V_N X_dot_hat + G_N + K s/(|s| + phi) ]
+// with every model term at the estimate X_hat and e = X_d - X_hat.
+#include "core/control/controller_registry.hpp"
+#include "core/control/gains.hpp"
+#include "core/control/sliding_surface.hpp"
+#include "core/control/task_space.hpp"
+
+namespace ismc {
+namespace {
+
+class TaskIsmc : public Controller {
+ public:
+  TaskIsmc(const IsmcGains& g, const StewartModel& nominal, const Scenario& s)
+      : g_(g), model_(nominal), dt_(s.simulation.step * s.simulation.control_every) {
+    surface_.configure(g.C1, g.C2, g.pd.Kp, g.pd.Kd);
+    sig_.has_surface = true;
+    sig_.C1 = g.C1;
+    sig_.C2 = g.C2;
+  }
+  void reset(const Measurement& m, const TrajectoryPoint& ref) override {
+    surface_.reset(ref.X - m.X_hat, ref.Xd - m.Xd_hat);
+    first_ = true;
+  }
+  Vec6 control(double, const Measurement& m, const TrajectoryPoint& ref) override {
+    sig_.e = ref.X - m.X_hat;
+    sig_.ed = ref.Xd - m.Xd_hat;
+    sig_.s = surface_.update(sig_.e, sig_.ed, first_ ? 0.0 : dt_);
+    first_ = false;
+    const Vec6 a = ref.Xdd + g_.pd.Kp.cwiseProduct(sig_.e) + g_.pd.Kd.cwiseProduct(sig_.ed);
+    const Vec6 w0 = computed_torque_wrench(model_, m.k_hat, m.Xd_hat, a);
+    const Vec6 w1 = g_.K.cwiseProduct(switching(sig_.s, g_.phi));
+    // one factorisation of J_X^T for both parts
+    const Eigen::PartialPivLU<Mat6> lu(m.k_hat.JX.transpose());
+    sig_.u0 = lu.solve(w0);
+    sig_.u1 = lu.solve(w1);
+    return sig_.u0 + sig_.u1;
+  }
+
+ private:
+  IsmcGains g_;
+  const StewartModel& model_;
+  double dt_;
+  IntegralSlidingSurface surface_;
+  bool first_ = true;
+};
+
+}  // namespace
+
+void register_task_ismc(ControllerRegistry& r) {
+  r.add(controller_entry<IsmcGains, TaskIsmc>(
+      "task-ismc", "task-space integral sliding mode control (paper eq. 17, 20, 43)"));
+}
+
+}  // namespace ismc

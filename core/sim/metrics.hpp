@@ -1,0 +1,52 @@
+#pragma once
+// Per-run metrics (SPEC §6) and the fitness terms accumulated over control samples (SPEC §7).
+#include <nlohmann/json.hpp>
+
+#include "core/model/types.hpp"
+
+namespace ismc {
+
+struct Metrics {
+  // tracking of the true pose, per axis (m or rad)
+  Vec6 mse = Vec6::Zero(), rmse = Vec6::Zero(), max_abs_error = Vec6::Zero();
+  Vec6 iae = Vec6::Zero(), itae = Vec6::Zero();
+  // leg forces
+  double force_rms = 0, force_peak = 0;
+  double control_energy = 0;   // int |tau|^2 dt, N^2 s
+  double mechanical_work = 0;  // int sum |tau_i q_dot_i| dt, J
+  double tv_tau = 0, tv_u1 = 0;  // total variation (chattering), N
+  // fitness terms
+  double c_s = 0;        // sum |s_k| dt
+  double unmatched = 0;  // sum |P_C d_hat_k| dt
+  double effort = 0;     // sum |u1_k|^2 dt
+  double deviation = 0;  // sum |X_k - X_d,k| dt
+  double s0_norm = 0;    // |s(0)|
+  long samples = 0;
+};
+
+// Accumulates Metrics sample by sample; finish() turns sums into means.
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(double dt) : dt_(dt) {}
+  struct Sample {
+    double t;
+    Vec6 error;  // X_d - X (true)
+    Vec6 tau, u1, qd_true, s;
+    bool has_surface;
+    Vec6 e, ed, C1, C2;  // controller's error state and surface gains
+  };
+  void add(const Sample& x);
+  Metrics finish() const;
+
+ private:
+  double dt_;
+  Metrics m_;
+  Vec6 sq_sum_ = Vec6::Zero();
+  double force_sq_sum_ = 0;
+  bool have_prev_ = false;
+  Vec6 prev_tau_, prev_u1_, prev_e_, prev_ed_;
+};
+
+nlohmann::json to_json(const Metrics& m);
+
+}  // namespace ismc

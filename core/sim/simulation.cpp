@@ -1,0 +1,114 @@
+#include "core/sim/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace ismc {
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// Per-step safety checks on the true plant state; empty string if fine.
+std::string check_state(const PlantState& x, const PoseKinematics& k, const SimulationParams& p) {
+  if (!x.X.allFinite() || !x.Xd.allFinite()) return "non-finite plant state";
+  for (int i = 0; i < kLegs; ++i) {
+    if (!(k.q[i] >= p.leg_length_min && k.q[i] <= p.leg_length_max))
+      return "leg " + std::to_string(i + 1) + " length " + fmt(k.q[i]) + " m outside [" +
+             fmt(p.leg_length_min) + ", " + fmt(p.leg_length_max) + "] m";
+  }
+  // 1-norm condition estimate of J_X (cheap, from its LU factorisation)
+  const double rc = Eigen::PartialPivLU<Mat6>(k.JX).rcond();
+  if (!(rc > 1.0 / p.max_jacobian_condition))
+    return "Jacobian condition number " + fmt(1.0 / rc) + " above " +
+           fmt(p.max_jacobian_condition);
+  return {};
+}
+
+}  // namespace
+
+void TimeSeries::reserve(std::size_t n) {
+  t.reserve(n);
+  for (auto* v : {&Xd, &X, &X_hat, &q, &tau, &s, &u1}) v->reserve(n);
+}
+
+ClosedLoop::ClosedLoop(const Scenario& s)
+    : s_(s), nominal_(s.model), plant_(s.plant_params()), trajectory_(s.trajectory) {}
+
+SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) const {
+  const SimulationParams& sp = s_.simulation;
+  const double h = sp.step;
+  const double duration = opt.duration > 0 ? opt.duration : s_.trajectory.duration;
+  const long steps = std::lround(duration / h);
+  const double dt_control = h * sp.control_every;
+
+  SimulationResult out;
+  MetricsAccumulator acc(dt_control);
+  if (opt.log) out.series.reserve(static_cast<std::size_t>(steps / sp.control_every / sp.log_every + 2));
+
+  // the plant starts on the trajectory (plus an optional offset)
+  TrajectoryPoint ref = trajectory_.at(0.0);
+  PlantState x{ref.X + sp.initial_offset, ref.Xd};
+  PoseKinematics k;
+  plant_.kinematics(x.X, k);
+  MeasurementChain sensors(plant_.geometry(), s_.measurement);
+  sensors.reset(ref.X);  // the estimator is warm-started at the known initial pose
+  bool reset_done = false;
+  Vec6 tau = Vec6::Zero();
+  long sample = 0;
+
+  for (long n = 0; n < steps; ++n) {
+    const double t = n * h;
+    if (n % sp.control_every == 0) {
+      ref = trajectory_.at(t);
+      const Measurement& m = sensors.sample(t, x, k);
+      if (m.fk.residual > s_.measurement.fk_failure_residual || !m.X_hat.allFinite()) {
+        out.ok = false;
+        out.reason = "forward kinematics failed at t = " + fmt(t) + " s (residual " +
+                     fmt(m.fk.residual) + " m)";
+        break;
+      }
+      if (!reset_done) {
+        controller.reset(m, ref);
+        reset_done = true;
+      }
+      tau = controller.control(t, m, ref);
+      if (!tau.allFinite()) {
+        out.ok = false;
+        out.reason = "controller produced a non-finite leg force at t = " + fmt(t) + " s";
+        break;
+      }
+      const ControlSignals& sig = controller.signals();
+      const Vec6 err = ref.X - x.X;
+      acc.add({t, err, tau, sig.u1, k.JX * x.Xd, sig.has_surface ? sig.s : Vec6::Zero(),
+               sig.has_surface, sig.e, sig.ed, sig.C1, sig.C2});
+      if (opt.log && sample % sp.log_every == 0) {
+        out.series.t.push_back(t);
+        out.series.Xd.push_back(ref.X);
+        out.series.X.push_back(x.X);
+        out.series.X_hat.push_back(m.X_hat);
+        out.series.q.push_back(k.q);
+        out.series.tau.push_back(tau);
+        out.series.s.push_back(sig.s);
+        out.series.u1.push_back(sig.u1);
+      }
+      ++sample;
+    }
+    x = rk4_step(plant_, x, tau, t, h, k, opt.disturbance);
+    out.t_end = t + h;
+    const std::string why = check_state(x, k, sp);
+    if (!why.empty()) {
+      out.ok = false;
+      out.reason = why + " at t = " + fmt(out.t_end) + " s";
+      break;
+    }
+  }
+  out.metrics = acc.finish();
+  return out;
+}
+
+}  // namespace ismc

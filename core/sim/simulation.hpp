@@ -1,0 +1,52 @@
+#pragma once
+// The closed loop (SPEC §6): perturbed plant by RK4, control sampled and held every
+// `control_every` steps, measurement chain, per-step checks that stop a failing run with a
+// recorded reason, optional logging, metrics.
+#include <string>
+#include <vector>
+
+#include "core/control/controller.hpp"
+#include "core/io/scenario.hpp"
+#include "core/model/plant.hpp"
+#include "core/sim/metrics.hpp"
+
+namespace ismc {
+
+// Logged time series, one row per kept control sample.
+struct TimeSeries {
+  std::vector<double> t;
+  std::vector<Vec6> Xd, X, X_hat, q, tau, s, u1;
+  void reserve(std::size_t n);
+};
+
+struct SimulationResult {
+  bool ok = true;
+  std::string reason;  // why a failed run stopped
+  double t_end = 0.0;  // simulated time reached, s
+  Metrics metrics;
+  TimeSeries series;
+};
+
+struct RunOptions {
+  double duration = -1.0;  // s; < 0: the scenario's trajectory duration
+  bool log = false;
+  const Disturbance* disturbance = nullptr;  // extra generalised force on the plant
+};
+
+class ClosedLoop {
+ public:
+  explicit ClosedLoop(const Scenario& s);
+  const Scenario& scenario() const { return s_; }
+  const StewartModel& nominal() const { return nominal_; }
+  const StewartModel& plant() const { return plant_; }
+  // Thread-safe: all per-run state lives in the controller and in locals.
+  SimulationResult run(Controller& controller, const RunOptions& opt = {}) const;
+
+ private:
+  Scenario s_;
+  StewartModel nominal_;
+  StewartModel plant_;
+  PaperTrajectory trajectory_;
+};
+
+}  // namespace ismc
