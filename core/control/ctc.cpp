@@ -8,20 +8,25 @@ namespace {
 
 class ComputedTorque : public Controller {
  public:
-  ComputedTorque(const PdGains& g, const StewartModel& nominal, const Scenario&)
-      : g_(g), model_(nominal) {}
+  ComputedTorque(const PdGains& g, const StewartModel& nominal, const Scenario& s)
+      : g_(g), model_(nominal), dt_(s.simulation.control_period()),
+        hold_(s.simulation.hold_compensation ? dt_ : 0.0) {}
   void reset(const Measurement&, const TrajectoryPoint&) override {}
   Vec6 control(double, const Measurement& m, const TrajectoryPoint& ref) override {
     sig_.e = ref.X - m.X_hat;
     sig_.ed = ref.Xd - m.Xd_hat;
     const Vec6 a = ref.Xdd + g_.Kp.cwiseProduct(sig_.e) + g_.Kd.cwiseProduct(sig_.ed);
-    sig_.u0 = leg_forces_for(m.k_hat, computed_torque_wrench(model_, m.k_hat, m.Xd_hat, a));
+    held_computed_torque(model_, m.k_hat, m.X_hat, m.Xd_hat, a, hold_, held_);
+    sig_.u0 = leg_forces_for(held_.k, held_.wrench);
     return sig_.u0;
   }
 
  private:
   PdGains g_;
   const StewartModel& model_;
+  double dt_;
+  double hold_;  // hold interval for the model terms (0: evaluate at the sample)
+  HeldModelTerms held_;
 };
 
 }  // namespace

@@ -26,8 +26,8 @@ class IntegralSlidingSurface {
   Vec6 update(const Vec6& e, const Vec6& ed, double dt) {
     const Vec6 f1 = ed;
     const Vec6 f2 = Kp_.cwiseProduct(e) + Kd_.cwiseProduct(ed);
-    I1_ += 0.5 * dt * (prev_f1_ + f1);
-    I2_ += 0.5 * dt * (prev_f2_ + f2);
+    I1_ += dt * prev_f1_;
+    I2_ += dt * prev_f2_;
     prev_f1_ = f1;
     prev_f2_ = f2;
     return C1_.cwiseProduct(e - e0_ - I1_) + C2_.cwiseProduct(ed - ed0_ + I2_);

@@ -11,8 +11,9 @@ namespace {
 
 class SimpleSmc : public Controller {
  public:
-  SimpleSmc(const SmcGains& g, const StewartModel& nominal, const Scenario&)
-      : g_(g), model_(nominal) {
+  SimpleSmc(const SmcGains& g, const StewartModel& nominal, const Scenario& s)
+      : g_(g), model_(nominal),
+        hold_(s.simulation.hold_compensation ? s.simulation.control_period() : 0.0) {
     sig_.has_surface = true;
     sig_.C1 = g.Lambda;
   }
@@ -22,10 +23,10 @@ class SimpleSmc : public Controller {
     sig_.ed = ref.Xd - m.Xd_hat;
     sig_.s = sig_.ed + g_.Lambda.cwiseProduct(sig_.e);
     const Vec6 a = ref.Xdd + g_.Lambda.cwiseProduct(sig_.ed);
-    const Vec6 w0 = computed_torque_wrench(model_, m.k_hat, m.Xd_hat, a);
+    held_computed_torque(model_, m.k_hat, m.X_hat, m.Xd_hat, a, hold_, held_);
     const Vec6 w1 = g_.K.cwiseProduct(switching(sig_.s, g_.phi));
-    const Eigen::PartialPivLU<Mat6> lu(m.k_hat.JX.transpose());
-    sig_.u0 = lu.solve(w0);
+    const Eigen::PartialPivLU<Mat6> lu(held_.k.JX.transpose());
+    sig_.u0 = lu.solve(held_.wrench);
     sig_.u1 = lu.solve(w1);
     return sig_.u0 + sig_.u1;
   }
@@ -33,6 +34,8 @@ class SimpleSmc : public Controller {
  private:
   SmcGains g_;
   const StewartModel& model_;
+  double hold_;
+  HeldModelTerms held_;
 };
 
 }  // namespace

@@ -12,7 +12,8 @@ namespace {
 class TaskIsmc : public Controller {
  public:
   TaskIsmc(const IsmcGains& g, const StewartModel& nominal, const Scenario& s)
-      : g_(g), model_(nominal), dt_(s.simulation.step * s.simulation.control_every) {
+      : g_(g), model_(nominal), dt_(s.simulation.control_period()),
+        hold_(s.simulation.hold_compensation ? dt_ : 0.0) {
     surface_.configure(g.C1, g.C2, g.pd.Kp, g.pd.Kd);
     sig_.has_surface = true;
     sig_.C1 = g.C1;
@@ -28,11 +29,11 @@ class TaskIsmc : public Controller {
     sig_.s = surface_.update(sig_.e, sig_.ed, first_ ? 0.0 : dt_);
     first_ = false;
     const Vec6 a = ref.Xdd + g_.pd.Kp.cwiseProduct(sig_.e) + g_.pd.Kd.cwiseProduct(sig_.ed);
-    const Vec6 w0 = computed_torque_wrench(model_, m.k_hat, m.Xd_hat, a);
+    held_computed_torque(model_, m.k_hat, m.X_hat, m.Xd_hat, a, hold_, held_);
     const Vec6 w1 = g_.K.cwiseProduct(switching(sig_.s, g_.phi));
     // one factorisation of J_X^T for both parts
-    const Eigen::PartialPivLU<Mat6> lu(m.k_hat.JX.transpose());
-    sig_.u0 = lu.solve(w0);
+    const Eigen::PartialPivLU<Mat6> lu(held_.k.JX.transpose());
+    sig_.u0 = lu.solve(held_.wrench);
     sig_.u1 = lu.solve(w1);
     return sig_.u0 + sig_.u1;
   }
@@ -41,7 +42,9 @@ class TaskIsmc : public Controller {
   IsmcGains g_;
   const StewartModel& model_;
   double dt_;
+  double hold_;  // hold interval for the model terms (0: evaluate at the sample)
   IntegralSlidingSurface surface_;
+  HeldModelTerms held_;
   bool first_ = true;
 };
 

@@ -10,6 +10,27 @@ inline Vec6 computed_torque_wrench(const StewartModel& nominal, const PoseKinema
   return nominal.mass_matrix(k_hat) * accel_cmd + nominal.bias(k_hat, Xd_hat);
 }
 
+// Model terms for a command held over [t_k, t_k + dt] (zero-order hold): evaluated at the
+// predicted mid-interval state, so the mean acceleration over the hold equals the command to
+// O(dt^2) instead of O(dt). dt = 0 evaluates at the sample itself (the textbook law).
+struct HeldModelTerms {
+  PoseKinematics k;  // kinematics where the model is evaluated
+  Vec6 wrench;       // M_N a_cmd + V_N X_dot + G_N there
+};
+inline void held_computed_torque(const StewartModel& nominal, const PoseKinematics& k_hat,
+                                 const Vec6& X_hat, const Vec6& Xd_hat, const Vec6& a_cmd,
+                                 double dt, HeldModelTerms& out) {
+  if (dt <= 0) {
+    out.k = k_hat;
+    out.wrench = computed_torque_wrench(nominal, k_hat, Xd_hat, a_cmd);
+    return;
+  }
+  const Vec6 X_mid = X_hat + 0.5 * dt * Xd_hat + 0.125 * dt * dt * a_cmd;
+  const Vec6 Xd_mid = Xd_hat + 0.5 * dt * a_cmd;
+  nominal.kinematics(X_mid, out.k);
+  out.wrench = computed_torque_wrench(nominal, out.k, Xd_mid, a_cmd);
+}
+
 // Leg forces that exert the generalised force w: solve J_X^T tau = w.
 // (The SPEC's and paper's "J^T" in the control laws is this task-to-leg map.)
 inline Vec6 leg_forces_for(const PoseKinematics& k, const Vec6& w) {

@@ -20,6 +20,11 @@ struct SimulationParams {
   double max_jacobian_condition = 1e3;
   int log_every = 10;           // keep every n-th control sample in the time series
   Vec6 initial_offset = Vec6::Zero();  // plant starts at X_d(0) + offset (0: on the trajectory)
+  // Sampled-data treatment of the zero-order hold: the feed-forward acceleration is the mean of
+  // X_ddot_d over the hold and task-space model terms are evaluated at the predicted mid-hold
+  // state. Off: the textbook law evaluated at the sample (an O(dt) hold error enters s).
+  bool hold_compensation = true;
+  double control_period() const { return step * control_every; }
 };
 
 struct MeasurementParams {
@@ -126,6 +131,7 @@ void visit(V& v, SimulationParams& p) {
   v.field("max_jacobian_condition", p.max_jacobian_condition, Range{1.0, INFINITY, true, false});
   v.field("log_every", p.log_every, closed(1, 1e9));
   v.field("initial_offset", p.initial_offset, closed(-0.5, 0.5));
+  v.field("hold_compensation", p.hold_compensation);
 }
 template <class V>
 void visit(V& v, MeasurementParams& p) {

@@ -65,6 +65,8 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
     const double t = n * h;
     if (n % sp.control_every == 0) {
       ref = trajectory_.at(t);
+      // the command is held over [t, t + dt]: feed forward the mean desired acceleration
+      if (sp.hold_compensation) ref.Xdd = (trajectory_.at(t + dt_control).Xd - ref.Xd) / dt_control;
       const Measurement& m = sensors.sample(t, x, k);
       if (m.fk.residual > s_.measurement.fk_failure_residual || !m.X_hat.allFinite()) {
         out.ok = false;

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# ismc set-up: installs the Debian packages that are missing, builds, and runs a job.
+#   ./setup.sh run    build (Release) and run the main job
+#   ./setup.sh test   build (Release and ASan/UBSan) and run every test
+#   ./setup.sh build  build only
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+job="${1:-run}"
+
+packages=(cmake make g++ pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev coinor-libipopt-dev
+          libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+          libpagmo-dev python3 python3-matplotlib python3-numpy)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build() {
+  cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1"
+}
+
+case "$job" in
+  build)
+    build release ;;
+  run)
+    build release
+    bin=build/release/experiments/ismc
+    if "$bin" --help | grep -q reproduce; then
+      "$bin" reproduce --out results/paper
+    else
+      # until the reproduction exists: the model at the home pose and a short closed-loop run
+      "$bin" dynamics --pose 0 0 1.5 0 0 0
+      "$bin" simulate --scenario experiments/scenarios/paper.yaml --controller task-ismc \
+        --duration 2 --out out/simulate-task-ismc
+      cat out/simulate-task-ismc/metrics.json
+    fi ;;
+  test)
+    build release
+    ctest --preset release
+    if [ "${ISMC_SKIP_SANITIZERS:-0}" != "1" ]; then
+      build asan
+      ctest --preset asan
+    fi ;;
+  *)
+    echo "usage: ./setup.sh [run|test|build]" >&2
+    exit 2 ;;
+esac
