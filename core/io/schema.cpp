@@ -6,7 +6,7 @@ namespace ismc {
 
 std::string Range::describe() const {
   std::ostringstream os;
-  os.precision(17);
+  os.precision(15);
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
     os << "a number in " << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
@@ -149,7 +149,8 @@ void SchemaReader::finish() const {
     if (touched_.count(k)) continue;
     std::string list;
     for (const auto& t : touched_) list += (list.empty() ? "" : ", ") + t;
-    throw InputError(file_ + ": unknown key '" + path_ + k + "'; allowed keys" +
+    throw InputError(file_ + ": unknown key '" + path_ + k + "' (value '" + to_yaml(kv.second) +
+                     "'); allowed keys" +
                      (path_.empty() ? "" : " in '" + path_.substr(0, path_.size() - 1) + "'") +
                      ": " + list);
   }
