@@ -77,7 +77,10 @@ void BM_Rk4PlantStepWithLegs(benchmark::State& st) {
   long n = 0;
   for (auto _ : st) {
     x = rk4_step(model(), x, tau, 0.0, 1e-4, k);
-    if (++n % 1000 == 0) x = x0;  // stay near the trajectory
+    if (++n % 1000 == 0) {  // stay near the trajectory
+      x = x0;
+      model().kinematics(x.X, k);
+    }
     benchmark::DoNotOptimize(x);
   }
 }

@@ -1,7 +1,12 @@
 # Project-wide target defaults without global flags.
+# Every project target gets the same flags (Eigen's alignment depends on the instruction set, so
+# all translation units must agree).
 function(ismc_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  if(ISMC_NATIVE_ARCH)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
 endfunction()
 
 # ismc_add_designer_family(NAME SOURCES ... [LIBS ...])

@@ -40,8 +40,16 @@ void compute_kinematics(const JointGeometry& g, const Vec6& X, PoseKinematics& k
   const Vec3 euler = X.tail<3>();
   k.p = X.head<3>();
   k.euler = euler;
-  k.R = rotation(euler);
-  k.T = euler_rate_map(euler);
+  // R and T share their sines and cosines
+  const double ca = std::cos(euler[0]), sa = std::sin(euler[0]);
+  const double cb = std::cos(euler[1]), sb = std::sin(euler[1]);
+  const double cg = std::cos(euler[2]), sg = std::sin(euler[2]);
+  k.R << cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa,
+         sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa,
+         -sb, cb * sa, cb * ca;
+  k.T << cb * cg, -sg, 0.0,
+         cb * sg, cg, 0.0,
+         -sb, 0.0, 1.0;
   for (int i = 0; i < kLegs; ++i) {
     k.r[i] = k.R * g.platform[i];
     const Vec3 l = k.p + k.r[i] - g.base[i];

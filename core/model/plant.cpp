@@ -8,8 +8,8 @@ struct Deriv {
 };
 
 Deriv derivative(const StewartModel& model, const PlantState& s, const Vec6& tau, double t,
-                 PoseKinematics& k, const Disturbance* dist) {
-  model.kinematics(s.X, k);
+                 PoseKinematics& k, const Disturbance* dist, bool kinematics_ready = false) {
+  if (!kinematics_ready) model.kinematics(s.X, k);
   const Vec6 w = dist ? (*dist)(t, s) : Vec6::Zero();
   return {s.Xd, model.forward_dynamics(k, s.Xd, tau, w)};
 }
@@ -22,7 +22,7 @@ PlantState advance(const PlantState& s, const Deriv& d, double h) {
 
 PlantState rk4_step(const StewartModel& model, const PlantState& s, const Vec6& tau, double t,
                     double h, PoseKinematics& k, const Disturbance* dist) {
-  const Deriv k1 = derivative(model, s, tau, t, k, dist);
+  const Deriv k1 = derivative(model, s, tau, t, k, dist, true);
   const Deriv k2 = derivative(model, advance(s, k1, 0.5 * h), tau, t + 0.5 * h, k, dist);
   const Deriv k3 = derivative(model, advance(s, k2, 0.5 * h), tau, t + 0.5 * h, k, dist);
   const Deriv k4 = derivative(model, advance(s, k3, h), tau, t + h, k, dist);

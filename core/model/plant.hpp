@@ -16,7 +16,8 @@ struct PlantState {
 using Disturbance = std::function<Vec6(double t, const PlantState&)>;
 
 // One RK4 step of length h from time t with leg forces tau held.
-// `k` is the caller's workspace (one per thread); on return it holds the kinematics of the new state.
+// `k` is the caller's workspace (one per thread): on entry it must hold the kinematics of s.X
+// (the first stage reuses them), on return it holds those of the new state.
 PlantState rk4_step(const StewartModel& model, const PlantState& s, const Vec6& tau, double t,
                     double h, PoseKinematics& k, const Disturbance* disturbance = nullptr);
 

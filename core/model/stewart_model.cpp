@@ -11,6 +11,37 @@ Mat3 skew(const Vec3& v) {
   return S;
 }
 
+// Solve M x = b for a symmetric positive definite 6x6 M by an unrolled Cholesky factorisation
+// (M = L L^T); several times faster than the general-size Eigen path for this fixed size.
+Vec6 solve_spd(const Mat6& M, const Vec6& b) {
+  double L[6][6];
+  for (int j = 0; j < 6; ++j) {
+    double d = M(j, j);
+    for (int p = 0; p < j; ++p) d -= L[j][p] * L[j][p];
+    const double ljj = std::sqrt(d);
+    L[j][j] = ljj;
+    const double inv = 1.0 / ljj;
+    for (int i = j + 1; i < 6; ++i) {
+      double v = M(i, j);
+      for (int p = 0; p < j; ++p) v -= L[i][p] * L[j][p];
+      L[i][j] = v * inv;
+    }
+  }
+  double y[6];
+  for (int i = 0; i < 6; ++i) {
+    double v = b[i];
+    for (int p = 0; p < i; ++p) v -= L[i][p] * y[p];
+    y[i] = v / L[i][i];
+  }
+  Vec6 x;
+  for (int i = 5; i >= 0; --i) {
+    double v = y[i];
+    for (int p = i + 1; p < 6; ++p) v -= L[p][i] * x[p];
+    x[i] = v / L[i][i];
+  }
+  return x;
+}
+
 }  // namespace
 
 StewartModel::StewartModel(const ModelParams& params)
@@ -24,39 +55,65 @@ StewartModel::StewartModel(const ModelParams& params)
   }
 }
 
+namespace {
+
+// Leg kinetic energy is 1/2 v_A^T Mleg v_A with v_A the platform-joint velocity and
+//   Mleg = alpha (I - n n^T) + m2 n n^T = alpha I + beta n n^T,  beta = m2 - alpha,
+//   alpha = (m1 c1^2 + I1t + I2t) / q^2 + m2 (1 - c2/q)^2.
+// With v_A = [I, -[r]x] nu and u = r x n, the leg adds to the twist-space inertia
+//   [[alpha I + beta n n^T,          -alpha [r]x + beta n u^T      ],
+//    [alpha [r]x + beta u n^T,        alpha (|r|^2 I - r r^T) + beta u u^T]].
+struct LegInertia {
+  double alpha, beta;
+};
+LegInertia leg_inertia(const ModelParams& P, double q) {
+  const double m1 = P.lower_leg.mass, c1 = P.lower_leg.com_offset;
+  const double m2 = P.upper_leg.mass, c2 = P.upper_leg.com_offset;
+  const double It = P.lower_leg.inertia_transverse + P.upper_leg.inertia_transverse;
+  const double alpha = (m1 * c1 * c1 + It) / (q * q) + m2 * (1.0 - c2 / q) * (1.0 - c2 / q);
+  return {alpha, m2 - alpha};
+}
+
+}  // namespace
+
 Mat6 StewartModel::mass_matrix(const PoseKinematics& k) const {
   const ModelParams& P = params_;
-  // inertia in twist coordinates nu = [p_dot; omega]
-  Mat6 Mn = Mat6::Zero();
-  Mn.topLeftCorner<3, 3>().diagonal().setConstant(P.platform_mass);
-  Mn.bottomRightCorner<3, 3>() = k.R * P.platform_inertia.asDiagonal() * k.R.transpose();
+  // twist-space blocks [[TL, TR], [TR^T, BR]]
+  Mat3 TL = Mat3::Zero();
+  Mat3 TR = Mat3::Zero();
+  Mat3 BR = k.R * P.platform_inertia.asDiagonal() * k.R.transpose();
+  double sum_alpha = 0.0;
   if (!P.massless_legs) {
-    const double m1 = P.lower_leg.mass, c1 = P.lower_leg.com_offset;
-    const double m2 = P.upper_leg.mass, c2 = P.upper_leg.com_offset;
-    const double It = P.lower_leg.inertia_transverse + P.upper_leg.inertia_transverse;
+    Vec3 alpha_r = Vec3::Zero();
     for (int i = 0; i < kLegs; ++i) {
-      // leg kinetic energy = 1/2 v_A^T Mleg v_A, with v_A the platform-joint velocity:
-      // Mleg = alpha (I - n n^T) + m2 n n^T
-      const double q = k.q[i];
-      const double alpha = (m1 * c1 * c1 + It) / (q * q) + m2 * (1.0 - c2 / q) * (1.0 - c2 / q);
+      const LegInertia L = leg_inertia(P, k.q[i]);
       const Vec3& n = k.n[i];
-      const Mat3 Mleg = alpha * Mat3::Identity() + (m2 - alpha) * n * n.transpose();
-      // v_A = H nu with H = [I, -[r]x]
-      const Mat3 S = skew(k.r[i]);
-      const Mat3 MS = Mleg * S;
-      Mn.topLeftCorner<3, 3>() += Mleg;
-      Mn.topRightCorner<3, 3>() -= MS;
-      Mn.bottomLeftCorner<3, 3>() += S * Mleg;
-      Mn.bottomRightCorner<3, 3>() -= S * MS;
+      const Vec3& r = k.r[i];
+      const Vec3 u = r.cross(n);
+      const Vec3 bn = L.beta * n;
+      sum_alpha += L.alpha;
+      alpha_r += L.alpha * r;
+      TL.noalias() += bn * n.transpose();
+      TR.noalias() += bn * u.transpose();
+      BR.noalias() += (L.beta * u) * u.transpose() - (L.alpha * r) * r.transpose();
+      BR.diagonal().array() += L.alpha * r.squaredNorm();
     }
+    TR -= skew(alpha_r);
   }
+  TL.diagonal().array() += P.platform_mass + sum_alpha;
   // Euler-rate coordinates: M = B^T Mn B, B = blkdiag(I, T)
   Mat6 M;
-  M.topLeftCorner<3, 3>() = Mn.topLeftCorner<3, 3>();
-  M.topRightCorner<3, 3>() = Mn.topRightCorner<3, 3>() * k.T;
+  M.topLeftCorner<3, 3>() = TL;
+  M.topRightCorner<3, 3>().noalias() = TR * k.T;
   M.bottomLeftCorner<3, 3>() = M.topRightCorner<3, 3>().transpose();
-  M.bottomRightCorner<3, 3>() = k.T.transpose() * Mn.bottomRightCorner<3, 3>() * k.T;
+  M.bottomRightCorner<3, 3>().noalias() = k.T.transpose() * BR * k.T;
   return M;
+}
+
+void StewartModel::mass_and_bias(const PoseKinematics& k, const Vec6& Xd, Mat6& M,
+                                 Vec6& h) const {
+  M = mass_matrix(k);
+  h = bias(k, Xd);
 }
 
 Vec6 StewartModel::generalized_force(const PoseKinematics& k, const Vec6& Xd,
@@ -115,7 +172,11 @@ Vec6 StewartModel::friction(const Vec6& qd) const {
   const FrictionParams& f = params_.friction;
   Vec6 ff = f.viscous * qd;
   if (f.coulomb != 0.0) {
-    for (int i = 0; i < kLegs; ++i) ff[i] += f.coulomb * std::tanh(qd[i] / f.coulomb_velocity);
+    for (int i = 0; i < kLegs; ++i) {
+      // tanh(x) rounds to +-1 in double precision for |x| > 19.1; skip the call there
+      const double x = qd[i] / f.coulomb_velocity;
+      ff[i] += f.coulomb * (std::abs(x) > 19.1 ? std::copysign(1.0, x) : std::tanh(x));
+    }
   }
   return ff;
 }
@@ -129,11 +190,12 @@ Vec6 StewartModel::inverse_dynamics(const PoseKinematics& k, const Vec6& Xd,
 
 Vec6 StewartModel::forward_dynamics(const PoseKinematics& k, const Vec6& Xd, const Vec6& tau,
                                     const Vec6& w_ext) const {
-  const Mat6 M = mass_matrix(k);
-  const Vec6 h = bias(k, Xd);
+  Mat6 M;
+  Vec6 h;
+  mass_and_bias(k, Xd, M, h);
   const Vec6 qd = k.JX * Xd;
   const Vec6 rhs = k.JX.transpose() * (tau - friction(qd)) + w_ext - h;
-  return M.llt().solve(rhs);
+  return solve_spd(M, rhs);
 }
 
 }  // namespace ismc

@@ -29,6 +29,9 @@ class StewartModel {
     return generalized_force(k, Vec6::Zero(), Vec6::Zero());
   }
 
+  // M and the bias V X_dot + G in one pass (what forward dynamics needs).
+  void mass_and_bias(const PoseKinematics& k, const Vec6& Xd, Mat6& M, Vec6& h) const;
+
   // Actuator friction f_f(q_dot) = c_v q_dot + F_c tanh(q_dot / v_eps), N.
   Vec6 friction(const Vec6& qd) const;
 

@@ -13,14 +13,18 @@ std::string fmt(double v) {
   return os.str();
 }
 
-// Per-step safety checks on the true plant state; empty string if fine.
-std::string check_state(const PlantState& x, const PoseKinematics& k, const SimulationParams& p) {
+// Safety checks on the true plant state; empty string if fine. The condition number (an LU and
+// an estimate) is checked every `kConditionEvery` steps: it changes slowly, the rest every step.
+constexpr long kConditionEvery = 10;
+std::string check_state(const PlantState& x, const PoseKinematics& k, const SimulationParams& p,
+                        bool check_condition) {
   if (!x.X.allFinite() || !x.Xd.allFinite()) return "non-finite plant state";
   for (int i = 0; i < kLegs; ++i) {
     if (!(k.q[i] >= p.leg_length_min && k.q[i] <= p.leg_length_max))
       return "leg " + std::to_string(i + 1) + " length " + fmt(k.q[i]) + " m outside [" +
              fmt(p.leg_length_min) + ", " + fmt(p.leg_length_max) + "] m";
   }
+  if (!check_condition) return {};
   // 1-norm condition estimate of J_X (cheap, from its LU factorisation)
   const double rc = Eigen::PartialPivLU<Mat6>(k.JX).rcond();
   if (!(rc > 1.0 / p.max_jacobian_condition))
@@ -102,7 +106,7 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
     }
     x = rk4_step(plant_, x, tau, t, h, k, opt.disturbance);
     out.t_end = t + h;
-    const std::string why = check_state(x, k, sp);
+    const std::string why = check_state(x, k, sp, n % kConditionEvery == 0);
     if (!why.empty()) {
       out.ok = false;
       out.reason = why + " at t = " + fmt(out.t_end) + " s";
