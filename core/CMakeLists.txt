@@ -18,6 +18,12 @@ add_library(ismc_core STATIC
   sim/metrics.cpp
   sim/simulation.cpp
   sim/outputs.cpp
+  design/design_space.cpp
+  design/fitness.cpp
+  design/batch.cpp
+  design/designer.cpp
+  design/designer_registry.cpp
+  design/design_run.cpp
 )
 ismc_target_defaults(ismc_core)
 target_include_directories(ismc_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

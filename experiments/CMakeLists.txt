@@ -6,6 +6,7 @@ add_executable(ismc
   cli/main.cpp
   cli/cmd_dynamics.cpp
   cli/cmd_simulate.cpp
+  cli/cmd_design.cpp
 )
 ismc_target_defaults(ismc)
 target_link_libraries(ismc PRIVATE ismc_all CLI11::CLI11)

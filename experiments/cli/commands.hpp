@@ -9,5 +9,7 @@ using Runner = std::function<int()>;
 
 Runner add_dynamics(CLI::App& app);
 Runner add_simulate(CLI::App& app);
+Runner add_design(CLI::App& app);
+Runner add_designers(CLI::App& app);
 
 }  // namespace ismc::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   };
   add(ismc::cli::add_dynamics);
   add(ismc::cli::add_simulate);
+  add(ismc::cli::add_design);
+  add(ismc::cli::add_designers);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,0 +1,29 @@
+#include "core/design/batch.hpp"
+
+#include <omp.h>
+
+#include "core/io/errors.hpp"
+
+namespace ismc {
+
+void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int i = 0; i < n; ++i) fn(i);
+}
+
+BatchEvaluator::BatchEvaluator(const FitnessEvaluator& f, int threads)
+    : f_(f), threads_(threads), names_(f.space().names()), lower_(f.space().lower()),
+      upper_(f.space().upper()) {
+  if (threads < 1)
+    throw InputError("--threads has value '" + std::to_string(threads) +
+                     "'; allowed: an integer >= 1");
+}
+
+std::vector<Evaluation> BatchEvaluator::evaluate_batch(const std::vector<Point>& points) const {
+  std::vector<Evaluation> out(points.size());
+  parallel_for(static_cast<int>(points.size()), threads_,
+               [&](int i) { out[i] = f_.evaluate(points[i]); });
+  return out;
+}
+
+}  // namespace ismc

@@ -1,0 +1,89 @@
+#include "core/design/designer.hpp"
+
+#include <cmath>
+
+#include "core/io/errors.hpp"
+
+namespace ismc {
+
+DesignContext::DesignContext(const Objective& objective, Budget budget, std::uint64_t seed,
+                             DesignObserver* observer)
+    : objective_(objective), budget_(budget), seed_(seed), rng_(seed), observer_(observer),
+      start_(std::chrono::steady_clock::now()) {}
+
+double DesignContext::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+std::vector<Evaluation> DesignContext::evaluate(const std::vector<Point>& points, int iteration) {
+  if (remaining() <= 0) throw BudgetExhausted{"budget"};
+  if (budget_.wall_seconds > 0 && elapsed() >= budget_.wall_seconds)
+    throw BudgetExhausted{"wall_time"};
+  const std::size_t n = std::min<std::size_t>(points.size(), static_cast<std::size_t>(remaining()));
+  std::vector<Point> batch(points.begin(), points.begin() + static_cast<long>(n));
+  // the wrapper checks dimensions; bounds and finiteness are the evaluator's (f = 0, a reason)
+  for (const auto& p : batch)
+    if (static_cast<int>(p.size()) != dimension())
+      throw RuntimeFailure("designer asked for a point of dimension " + std::to_string(p.size()) +
+                           ", the problem has " + std::to_string(dimension()));
+  std::vector<Evaluation> out = objective_.evaluate_batch(batch);
+  for (std::size_t i = 0; i < n; ++i) {
+    const EvaluationRecord rec{used_, iteration, batch[i], out[i]};
+    if (!has_best() || out[i].fitness > best_.fitness) {
+      best_x_ = batch[i];
+      best_ = out[i];
+    }
+    ++used_;
+    if (observer_) observer_->on_evaluation(rec);
+  }
+  return out;
+}
+
+Evaluation DesignContext::evaluate_one(const Point& x, int iteration) {
+  return evaluate({x}, iteration).at(0);
+}
+
+void DesignContext::end_iteration(int iteration) {
+  if (observer_)
+    observer_->on_iteration(iteration, used_, budget_.evaluations, has_best() ? best_.fitness : 0.0,
+                            elapsed());
+}
+
+DesignResult Designer::design(const Objective& objective, Budget budget, std::uint64_t seed,
+                              DesignObserver* observer) {
+  if (budget.evaluations <= 0)
+    throw InputError("--budget has value '" + std::to_string(budget.evaluations) +
+                     "'; allowed: an integer >= 1");
+  if (budget.wall_seconds < 0 || !std::isfinite(budget.wall_seconds))
+    throw InputError("wall-time budget has value '" + std::to_string(budget.wall_seconds) +
+                     "'; allowed: a number >= 0 (0: none)");
+  const int d = objective.dimension();
+  if (d <= 0) throw InputError("the design space is empty; allowed: at least one variable");
+  for (int i = 0; i < d; ++i) {
+    const double lo = objective.lower()[i], hi = objective.upper()[i];
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo <= hi))
+      throw InputError("design variable '" + objective.variable_names()[i] + "' has bounds [" +
+                       std::to_string(lo) + ", " + std::to_string(hi) +
+                       "]; allowed: finite bounds with lower <= upper");
+  }
+  DesignContext ctx(objective, budget, seed, observer);
+  try {
+    run(ctx);
+  } catch (const BudgetExhausted& b) {
+    ctx.termination = b.why;
+    if (ctx.message.empty())
+      ctx.message = b.why == "wall_time" ? "wall-time budget spent" : "evaluation budget spent";
+  }
+  DesignResult r;
+  r.best_x = ctx.best_x();
+  r.best = ctx.best();
+  r.termination = ctx.termination;
+  r.message = ctx.message;
+  r.evaluations = ctx.used();
+  r.wall_time = ctx.elapsed();
+  r.seed = seed;
+  r.details = ctx.details;
+  return r;
+}
+
+}  // namespace ismc

@@ -1,0 +1,112 @@
+#pragma once
+// The designer interface (SPEC §9). `Designer::design` is the one public entry: it validates the
+// problem and the budget, seeds the designer's generator, counts every evaluation, enforces the
+// budget (evaluations and optional wall time), keeps the best point seen and logs every
+// evaluation to the observer. A plugin overrides only `run`, asking its DesignContext for
+// evaluations.
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/design/evaluation.hpp"
+#include "core/rng.hpp"
+
+namespace ismc {
+
+struct Budget {
+  long evaluations = 420;   // fitness evaluations, finite differences included
+  double wall_seconds = 0;  // 0: no wall-time limit
+};
+
+struct EvaluationRecord {
+  long index = 0;      // 0-based, in the order evaluations were requested
+  int iteration = 0;   // generation or iteration of the designer
+  Point x;
+  Evaluation eval;
+};
+
+class DesignObserver {
+ public:
+  virtual ~DesignObserver() = default;
+  virtual void on_evaluation(const EvaluationRecord&) {}
+  // After each designer iteration: evaluations used so far and the best fitness.
+  virtual void on_iteration(int iteration, long used, long budget, double best, double elapsed) {}
+};
+
+struct DesignResult {
+  Point best_x;
+  Evaluation best;
+  std::string termination;  // budget | wall_time | converged | max_iterations | stalled | ...
+  std::string message;
+  long evaluations = 0;
+  double wall_time = 0;
+  std::uint64_t seed = 0;
+  nlohmann::json details = nlohmann::json::object();  // designer-specific (e.g. solver report)
+};
+
+// Thrown by DesignContext::evaluate when the budget is spent; Designer::design catches it.
+struct BudgetExhausted {
+  std::string why;
+};
+
+class DesignContext {
+ public:
+  DesignContext(const Objective& objective, Budget budget, std::uint64_t seed,
+                DesignObserver* observer);
+
+  const Objective& objective() const { return objective_; }
+  int dimension() const { return objective_.dimension(); }
+  const std::vector<double>& lower() const { return objective_.lower(); }
+  const std::vector<double>& upper() const { return objective_.upper(); }
+  Rng& rng() { return rng_; }
+  std::uint64_t seed() const { return seed_; }
+
+  // Evaluate a batch (in parallel through the objective). If the budget cannot cover the whole
+  // batch, only the first `remaining()` points are evaluated and returned, and the next call
+  // throws BudgetExhausted. Throws BudgetExhausted at once if nothing is left or time is up.
+  std::vector<Evaluation> evaluate(const std::vector<Point>& points, int iteration);
+  Evaluation evaluate_one(const Point& x, int iteration);
+
+  long used() const { return used_; }
+  long remaining() const { return budget_.evaluations - used_; }
+  const Budget& budget() const { return budget_; }
+  double elapsed() const;
+  void end_iteration(int iteration);
+
+  // best point seen so far (first of equal fitness)
+  const Point& best_x() const { return best_x_; }
+  const Evaluation& best() const { return best_; }
+  bool has_best() const { return !best_x_.empty(); }
+
+  // set by the designer before returning
+  std::string termination = "finished";
+  std::string message;
+  nlohmann::json details = nlohmann::json::object();
+
+ private:
+  const Objective& objective_;
+  Budget budget_;
+  std::uint64_t seed_;
+  Rng rng_;
+  DesignObserver* observer_;
+  long used_ = 0;
+  Point best_x_;
+  Evaluation best_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+class Designer {
+ public:
+  virtual ~Designer() = default;
+  DesignResult design(const Objective& objective, Budget budget, std::uint64_t seed,
+                      DesignObserver* observer = nullptr);
+
+ private:
+  virtual void run(DesignContext& ctx) = 0;
+};
+
+}  // namespace ismc

@@ -1,0 +1,56 @@
+#include "core/design/designer_registry.hpp"
+
+#include "core/io/errors.hpp"
+
+namespace ismc {
+
+DesignerRegistry& DesignerRegistry::instance() {
+  static DesignerRegistry r;
+  return r;
+}
+
+void DesignerRegistry::add(DesignerInfo info) { designers_[info.name] = std::move(info); }
+
+void DesignerRegistry::add_unavailable(const UnavailableFamily& f) { unavailable_.push_back(f); }
+
+std::vector<DesignerInfo> DesignerRegistry::list() const {
+  std::vector<DesignerInfo> out;
+  for (const auto& kv : designers_) out.push_back(kv.second);
+  return out;
+}
+
+std::string DesignerRegistry::names_list() const {
+  std::string list;
+  for (const auto& kv : designers_)
+    list += (list.empty() ? "" : ", ") + kv.first + (kv.second.takes_algorithm ? ":ALG" : "");
+  return list;
+}
+
+std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name,
+                                                 const YAML::Node& options,
+                                                 const std::string& file) const {
+  const auto colon = name.find(':');
+  const std::string family = name.substr(0, colon);
+  const std::string algorithm = colon == std::string::npos ? "" : name.substr(colon + 1);
+  const auto it = designers_.find(family);
+  if (it == designers_.end()) {
+    for (const auto& u : unavailable_)
+      if (family == u.family)
+        throw InputError("designer '" + name + "': the " + family +
+                         " family was not built; install the Debian package " + u.package +
+                         " and configure with -D" + u.option + "=ON");
+    throw InputError("unknown designer '" + name + "'; known designers: " + names_list());
+  }
+  const DesignerInfo& info = it->second;
+  if (!info.takes_algorithm && !algorithm.empty())
+    throw InputError("designer '" + name + "': " + family + " takes no sub-algorithm");
+  if (info.takes_algorithm && algorithm.empty()) {
+    std::string list;
+    for (const auto& a : info.algorithms) list += (list.empty() ? "" : ", ") + a;
+    throw InputError("designer '" + name + "' needs an algorithm, as " + family +
+                     ":ALG with ALG one of " + list);
+  }
+  return info.make(algorithm, options, file, "design." + family + ".");
+}
+
+}  // namespace ismc

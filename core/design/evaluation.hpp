@@ -1,0 +1,42 @@
+#pragma once
+// What one fitness evaluation returns (SPEC §7), and the objective interface every designer
+// optimises: a batch of points in, one Evaluation per point out, in input order.
+#include <string>
+#include <vector>
+
+namespace ismc {
+
+class FitnessEvaluator;
+
+using Point = std::vector<double>;
+
+struct Evaluation {
+  double fitness = 0.0;            // to be maximised, in [0, 1]
+  std::vector<double> residuals;   // term / weight per factor: -ln f = sum residual^2
+  std::vector<double> terms;       // every term, named by Objective::term_names()
+  std::string reason;              // empty if the evaluation succeeded; else why f = 0
+  double t_end = 0.0;              // simulated time reached, s
+  double wall_time = 0.0;          // s
+  bool ok() const { return reason.empty(); }
+  // -ln f, the quantity minimising designers use (infinite for a penalised point)
+  double neg_log_fitness() const;
+};
+
+class Objective {
+ public:
+  virtual ~Objective() = default;
+  virtual int dimension() const = 0;
+  virtual const std::vector<std::string>& variable_names() const = 0;
+  virtual const std::vector<double>& lower() const = 0;
+  virtual const std::vector<double>& upper() const = 0;
+  virtual const std::vector<std::string>& term_names() const = 0;
+  virtual int residual_count() const = 0;
+  // Thread count used by evaluate_batch (results never depend on it).
+  virtual int threads() const { return 1; }
+  virtual std::vector<Evaluation> evaluate_batch(const std::vector<Point>& points) const = 0;
+  // The closed-loop fitness behind this objective, for model-based designers (none for test
+  // functions).
+  virtual const FitnessEvaluator* fitness_evaluator() const { return nullptr; }
+};
+
+}  // namespace ismc

@@ -1,0 +1,223 @@
+#include "core/design/fitness.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/control/controller_registry.hpp"
+
+namespace ismc {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+std::vector<double> terms_of(const Metrics& m) {
+  std::vector<double> t{m.c_s, m.unmatched, m.tv_u1, m.effort, m.deviation, m.s0_norm};
+  for (int a = 0; a < 6; ++a) t.push_back(m.rmse[a]);
+  for (double v : {m.force_rms, m.force_peak, m.control_energy, m.tv_tau}) t.push_back(v);
+  return t;
+}
+
+struct FitnessSchema {
+  FitnessConfig* c;
+  std::vector<double> weights;
+};
+
+}  // namespace
+
+const std::vector<std::string>& fitness_term_names() {
+  static const std::vector<std::string> names{
+      "c_s",        "unmatched",  "chattering", "effort",     "deviation",
+      "s0_norm",    "rmse_x",     "rmse_y",     "rmse_z",     "rmse_alpha",
+      "rmse_beta",  "rmse_gamma", "force_rms",  "force_peak", "control_energy",
+      "tv_tau"};
+  return names;
+}
+
+double Evaluation::neg_log_fitness() const {
+  return fitness > 0 ? -std::log(fitness) : INFINITY;
+}
+
+FitnessConfig fitness_config_from(const Scenario& s) {
+  FitnessConfig c;
+  const std::string& f = s.source;
+  SchemaReader r(s.fitness, f, "fitness.");
+  // factors: a list of term names
+  if (s.fitness["factors"]) {
+    const YAML::Node n = s.fitness["factors"];
+    if (!n.IsSequence() || n.size() == 0)
+      r.fail("factors", to_yaml(n), "a non-empty list of term names");
+    c.factors.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string t = n[i].IsScalar() ? n[i].Scalar() : to_yaml(n[i]);
+      const auto& names = fitness_term_names();
+      if (std::find(names.begin(), names.end(), t) == names.end()) {
+        std::string list;
+        for (const auto& x : names) list += (list.empty() ? "" : ", ") + x;
+        r.fail("factors[" + std::to_string(i) + "]", t, "one of " + list);
+      }
+      c.factors.push_back(t);
+    }
+  }
+  std::string dummy;
+  YAML::Node factors_node;
+  r.raw("factors", factors_node);
+  r.vector_field("weights", c.weights, -1, nonnegative());
+  if (!c.weights.empty() && c.weights.size() != c.factors.size())
+    r.fail("weights", to_yaml(s.fitness["weights"]),
+           "a list of " + std::to_string(c.factors.size()) + " numbers (one per factor)");
+  r.field("aggregate", c.aggregate, {"mean", "worst"});
+  r.field("s0_limit", c.s0_limit, positive());
+  YAML::Node pert;
+  r.raw("perturbations", pert);
+  r.finish();
+  if (pert.IsDefined() && !pert.IsNull()) {
+    if (!pert.IsSequence() || pert.size() == 0)
+      throw InputError(f + ": key 'fitness.perturbations' has value '" + to_yaml(pert) +
+                       "'; allowed: a non-empty list of perturbation mappings");
+    for (std::size_t i = 0; i < pert.size(); ++i) {
+      Perturbation p = s.perturbation;
+      SchemaReader pr(pert[i], f, "fitness.perturbations[" + std::to_string(i) + "].");
+      visit(pr, p);
+      pr.finish();
+      c.perturbations.push_back(p);
+    }
+  }
+  return c;
+}
+
+FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
+    : scenario_(s), space_(std::move(space)), config_(fitness_config_from(s)) {
+  // the controller under design and its base parameters
+  ControllerRegistry::instance().get(space_.controller);
+  const YAML::Node given = s.controllers[space_.controller];
+  base_params_ = given.IsDefined() && !given.IsNull() ? to_yaml(given) : "{}";
+  // one closed loop per perturbation (the plant differs, the nominal model does not)
+  const std::vector<Perturbation> perts =
+      config_.perturbations.empty() ? std::vector<Perturbation>{s.perturbation}
+                                    : config_.perturbations;
+  for (const auto& p : perts) {
+    Scenario sp = s;
+    sp.perturbation = p;
+    loops_.push_back(std::make_unique<ClosedLoop>(sp));
+  }
+  const auto& names = fitness_term_names();
+  for (const auto& f : config_.factors)
+    factor_index_.push_back(
+        static_cast<int>(std::find(names.begin(), names.end(), f) - names.begin()));
+  // weights: given, or the term values at the scenario's own gains
+  weights_.assign(config_.factors.size(), 0.0);
+  bool need_reference = config_.weights.empty();
+  for (double w : config_.weights) need_reference = need_reference || w == 0.0;
+  if (need_reference) {
+    const Evaluation ref = run(YAML::Load(base_params_));
+    if (!ref.reason.empty())
+      throw InputError(s.source + ": the reference run at the scenario's own '" +
+                       space_.controller + "' gains failed (" + ref.reason +
+                       "), so fitness weights cannot be normalised; give fitness.weights");
+    reference_terms_ = ref.terms;
+  }
+  for (std::size_t j = 0; j < weights_.size(); ++j) {
+    const double given = config_.weights.empty() ? 0.0 : config_.weights[j];
+    const double ref = reference_terms_.empty() ? 0.0 : reference_terms_[factor_index_[j]];
+    weights_[j] = given > 0 ? given : (ref > 0 ? ref : 1.0);
+  }
+}
+
+Evaluation FitnessEvaluator::run(const YAML::Node& params) const {
+  Evaluation e;
+  std::vector<std::vector<double>> per_loop;
+  for (const auto& loop : loops_) {
+    std::unique_ptr<Controller> c;
+    try {
+      c = ControllerRegistry::instance().get(space_.controller).make(params, "design candidate",
+                                                                      loop->nominal(),
+                                                                      loop->scenario());
+    } catch (const InputError& err) {
+      e.reason = std::string("invalid controller parameters: ") + err.what();
+      return e;
+    }
+    const SimulationResult r = loop->run(*c);
+    e.t_end = r.t_end;
+    if (!r.ok) {
+      e.reason = "run failed: " + r.reason;
+      e.terms = terms_of(r.metrics);
+      return e;
+    }
+    per_loop.push_back(terms_of(r.metrics));
+  }
+  // aggregate over perturbations
+  e.terms.assign(per_loop.front().size(), 0.0);
+  for (const auto& t : per_loop)
+    for (std::size_t i = 0; i < t.size(); ++i)
+      e.terms[i] = config_.aggregate == "worst" ? std::max(e.terms[i], t[i])
+                                                : e.terms[i] + t[i] / per_loop.size();
+  return e;
+}
+
+void FitnessEvaluator::score(Evaluation& e) const {
+  e.residuals.assign(weights_.size(), 0.0);
+  if (!e.reason.empty()) {
+    e.fitness = 0.0;
+    return;
+  }
+  const double s0 = e.terms[5];
+  if (s0 > config_.s0_limit) {
+    e.reason = "|s(0)| = " + num(s0) + " above fitness.s0_limit " + num(config_.s0_limit);
+    e.fitness = 0.0;
+    return;
+  }
+  double nll = 0;
+  for (std::size_t j = 0; j < weights_.size(); ++j) {
+    e.residuals[j] = e.terms[factor_index_[j]] / weights_[j];
+    nll += e.residuals[j] * e.residuals[j];
+  }
+  e.fitness = std::exp(-nll);
+  if (!std::isfinite(e.fitness)) {
+    e.reason = "non-finite fitness";
+    e.fitness = 0.0;
+  }
+}
+
+Evaluation FitnessEvaluator::evaluate(const Point& x) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  Evaluation e;
+  bool finite = static_cast<int>(x.size()) == space_.dimension();
+  for (double v : x) finite = finite && std::isfinite(v);
+  if (!finite) {
+    e.reason = "non-finite candidate or wrong dimension";
+  } else if (!space_.contains(x)) {
+    for (int i = 0; i < space_.dimension(); ++i) {
+      const auto& v = space_.variables[i];
+      if (!(x[i] >= v.lower && x[i] <= v.upper)) {
+        e.reason = "out of bounds: " + v.name + " = " + num(x[i]) + " outside [" + num(v.lower) +
+                   ", " + num(v.upper) + "]";
+        break;
+      }
+    }
+  } else {
+    YAML::Node params = YAML::Load(base_params_);
+    space_.apply(x, params);
+    e = run(params);
+  }
+  if (e.terms.empty()) e.terms.assign(fitness_term_names().size(), 0.0);
+  score(e);
+  e.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
+}
+
+Evaluation FitnessEvaluator::evaluate_reference() const {
+  const auto t0 = std::chrono::steady_clock::now();
+  Evaluation e = run(YAML::Load(base_params_));
+  if (e.terms.empty()) e.terms.assign(fitness_term_names().size(), 0.0);
+  score(e);
+  e.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
+}
+
+}  // namespace ismc

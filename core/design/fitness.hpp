@@ -1,0 +1,60 @@
+#pragma once
+// The one fitness evaluator shared by every designer (SPEC §7, paper eq. 11-12):
+//   f = prod_j exp(-(term_j / w_j)^2), maximised; default factors c_s and unmatched.
+// One evaluation = one closed-loop run per listed perturbation, terms aggregated by mean or worst
+// case. Weights default to the term values at the scenario's own controller gains (the paper's),
+// so the paper's design scores exp(-#factors). Failures score 0 with a reason; never throw.
+// Immutable after construction and safe to call from many threads.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/design/design_space.hpp"
+#include "core/design/evaluation.hpp"
+#include "core/sim/simulation.hpp"
+
+namespace ismc {
+
+struct FitnessConfig {
+  std::vector<std::string> factors{"c_s", "unmatched"};
+  std::vector<double> weights;      // per factor; empty or 0 entries: normalised at the paper's gains
+  std::string aggregate = "mean";   // over perturbations: mean | worst
+  double s0_limit = 1e-6;           // |s(0)| above this is penalised (f = 0)
+  std::vector<Perturbation> perturbations;  // empty: the scenario's perturbation
+};
+
+// Names of every term an evaluation reports, in order.
+const std::vector<std::string>& fitness_term_names();
+// Parse and validate the scenario's `fitness` section.
+FitnessConfig fitness_config_from(const Scenario& s);
+
+class FitnessEvaluator {
+ public:
+  FitnessEvaluator(const Scenario& s, DesignSpace space);
+
+  Evaluation evaluate(const Point& x) const;
+  // The scenario's own gains (no design variable applied): the weights' reference point.
+  Evaluation evaluate_reference() const;
+
+  const DesignSpace& space() const { return space_; }
+  const FitnessConfig& config() const { return config_; }
+  const std::vector<double>& weights() const { return weights_; }
+  const Scenario& scenario() const { return scenario_; }
+  // Terms of the reference evaluation (what the weights were normalised at).
+  const std::vector<double>& reference_terms() const { return reference_terms_; }
+
+ private:
+  Evaluation run(const YAML::Node& params) const;
+  void score(Evaluation& e) const;
+
+  Scenario scenario_;
+  DesignSpace space_;
+  FitnessConfig config_;
+  std::vector<std::unique_ptr<ClosedLoop>> loops_;  // one per perturbation
+  std::string base_params_;  // the controller's parameters as YAML text (parsed per evaluation)
+  std::vector<int> factor_index_;
+  std::vector<double> weights_;
+  std::vector<double> reference_terms_;
+};
+
+}  // namespace ismc

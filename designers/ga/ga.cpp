@@ -1,0 +1,166 @@
+// `ga`: the paper's genetic algorithm, MATLAB R2010 `ga` with the paper's settings (SPEC §9):
+// population 20, 20 generations, 2 elites, crossover fraction 0.8, rank scaling, stochastic
+// uniform selection, scattered crossover, uniform mutation at rate 0.01, uniform initial
+// population in the bounds; the whole population is evaluated every generation (20 + 20 x 20 =
+// 420 evaluations). Stops at the generation limit or when the best fitness has changed by less
+// than function_tolerance (relative) over stall_generations generations.
+#include <algorithm>
+#include <cmath>
+
+#include "core/design/designer_registry.hpp"
+#include "designers/ga/ga_operators.hpp"
+
+namespace ismc {
+namespace {
+
+struct GaOptions {
+  int population = 20;
+  int generations = 20;
+  int elite = 2;
+  double crossover_fraction = 0.8;
+  std::string scaling = "rank";
+  double top_fraction = 0.4;
+  std::string selection = "stochastic_uniform";
+  int tournament_size = 4;
+  std::string crossover = "scattered";
+  double intermediate_ratio = 1.0;
+  std::string mutation = "uniform";
+  double mutation_rate = 0.01;
+  double gaussian_scale = 1.0;
+  double gaussian_shrink = 1.0;
+  double adaptive_step = 0.1;
+  int stall_generations = 50;
+  double function_tolerance = 1e-6;
+};
+
+template <class V>
+void visit(V& v, GaOptions& o) {
+  v.field("population", o.population, closed(2, 1e6));
+  v.field("generations", o.generations, closed(0, 1e6));
+  v.field("elite", o.elite, closed(0, 1e6));
+  v.field("crossover_fraction", o.crossover_fraction, closed(0, 1));
+  v.field("scaling", o.scaling, {"rank", "proportional", "top"});
+  v.field("top_fraction", o.top_fraction, Range{0.0, 1.0, true, false});
+  v.field("selection", o.selection, {"stochastic_uniform", "roulette", "tournament"});
+  v.field("tournament_size", o.tournament_size, closed(1, 1e6));
+  v.field("crossover", o.crossover,
+          {"scattered", "single_point", "two_point", "intermediate", "arithmetic"});
+  v.field("intermediate_ratio", o.intermediate_ratio, closed(0, 2));
+  v.field("mutation", o.mutation, {"uniform", "gaussian", "adaptive_feasible"});
+  v.field("mutation_rate", o.mutation_rate, closed(0, 1));
+  v.field("gaussian_scale", o.gaussian_scale, nonnegative());
+  v.field("gaussian_shrink", o.gaussian_shrink, closed(0, 1));
+  v.field("adaptive_step", o.adaptive_step, positive());
+  v.field("stall_generations", o.stall_generations, closed(1, 1e6));
+  v.field("function_tolerance", o.function_tolerance, nonnegative());
+}
+
+class GeneticAlgorithm : public Designer {
+ public:
+  explicit GeneticAlgorithm(const GaOptions& o) : o_(o) {}
+
+ private:
+  void run(DesignContext& ctx) override {
+    const auto& lo = ctx.lower();
+    const auto& hi = ctx.upper();
+    const int n = o_.population, d = ctx.dimension();
+    Rng& rng = ctx.rng();
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+
+    // initial population: uniform in the bounds
+    std::vector<Point> pop(n, Point(d));
+    for (auto& x : pop)
+      for (int i = 0; i < d; ++i) x[i] = lo[i] + u01(rng) * (hi[i] - lo[i]);
+    std::vector<double> fit = fitness_of(ctx.evaluate(pop, 0));
+    ctx.end_iteration(0);
+    if (static_cast<int>(fit.size()) < n) return;  // budget ended mid-population
+
+    const ga::GenerationPlan plan = ga::plan_generation(n, o_.elite, o_.crossover_fraction);
+    std::vector<double> best_history{*std::max_element(fit.begin(), fit.end())};
+    double step = o_.adaptive_step;
+    for (int g = 1; g <= o_.generations; ++g) {
+      // scaling, selection, shuffled parents (MATLAB stepGA)
+      const std::vector<double> e = scale(fit, plan.parents());
+      std::vector<int> parents = select(e, plan.parents(), rng);
+      std::shuffle(parents.begin(), parents.end(), rng);
+
+      std::vector<Point> next;
+      for (int i : ga::fittest(fit, plan.elite)) next.push_back(pop[i]);
+      for (int k = 0; k < plan.crossover; ++k)
+        next.push_back(cross(pop[parents[2 * k]], pop[parents[2 * k + 1]], rng));
+      for (int k = 0; k < plan.mutation; ++k)
+        next.push_back(mutate(pop[parents[2 * plan.crossover + k]], g, step, lo, hi, rng));
+
+      const std::vector<double> next_fit = fitness_of(ctx.evaluate(next, g));
+      if (static_cast<int>(next_fit.size()) < n) return;
+      const double prev_best = best_history.back();
+      pop = std::move(next);
+      fit = next_fit;
+      best_history.push_back(*std::max_element(fit.begin(), fit.end()));
+      // adaptive-feasible step: grow after an improvement, shrink otherwise
+      step = best_history.back() > prev_best ? std::min(1.0, 2.0 * step) : 0.5 * step;
+      ctx.end_iteration(g);
+      if (g >= o_.stall_generations) {
+        const double now = best_history.back();
+        const double then = best_history[best_history.size() - 1 - o_.stall_generations];
+        if (std::abs(now - then) / std::max(1.0, std::abs(now)) <= o_.function_tolerance) {
+          ctx.termination = "stalled";
+          ctx.message = "best fitness changed by less than function_tolerance over " +
+                        std::to_string(o_.stall_generations) + " generations";
+          return;
+        }
+      }
+    }
+    ctx.termination = "max_generations";
+    ctx.message = "generation limit " + std::to_string(o_.generations) + " reached";
+  }
+
+  static std::vector<double> fitness_of(const std::vector<Evaluation>& ev) {
+    std::vector<double> f;
+    for (const auto& e : ev) f.push_back(e.fitness);
+    return f;
+  }
+  std::vector<double> scale(const std::vector<double>& fit, int n_parents) const {
+    if (o_.scaling == "proportional") return ga::scale_proportional(fit, n_parents);
+    if (o_.scaling == "top") return ga::scale_top(fit, n_parents, o_.top_fraction);
+    return ga::scale_rank(fit, n_parents);
+  }
+  std::vector<int> select(const std::vector<double>& e, int n, Rng& rng) const {
+    if (o_.selection == "roulette") return ga::select_roulette(e, n, rng);
+    if (o_.selection == "tournament") return ga::select_tournament(e, n, o_.tournament_size, rng);
+    return ga::select_stochastic_uniform(e, n, rng);
+  }
+  Point cross(const Point& a, const Point& b, Rng& rng) const {
+    if (o_.crossover == "single_point") return ga::crossover_single_point(a, b, rng);
+    if (o_.crossover == "two_point") return ga::crossover_two_point(a, b, rng);
+    if (o_.crossover == "intermediate")
+      return ga::crossover_intermediate(a, b, o_.intermediate_ratio, rng);
+    if (o_.crossover == "arithmetic") return ga::crossover_arithmetic(a, b, rng);
+    return ga::crossover_scattered(a, b, rng);
+  }
+  Point mutate(const Point& x, int g, double step, const std::vector<double>& lo,
+               const std::vector<double>& hi, Rng& rng) const {
+    if (o_.mutation == "gaussian")
+      return ga::mutate_gaussian(x, o_.gaussian_scale, o_.gaussian_shrink, g, o_.generations, lo,
+                                 hi, rng);
+    if (o_.mutation == "adaptive_feasible") return ga::mutate_adaptive_feasible(x, step, lo, hi, rng);
+    return ga::mutate_uniform(x, o_.mutation_rate, lo, hi, rng);
+  }
+
+  GaOptions o_;
+};
+
+const DesignerRegistration registration{DesignerInfo{
+    "ga", "genetic algorithm as MATLAB R2010 ga with the paper's settings (20 x 20, 420 evaluations)",
+    false, {},
+    [](const std::string&, const YAML::Node& options, const std::string& file,
+       const std::string& path) -> std::unique_ptr<Designer> {
+      GaOptions o = parse_options<GaOptions>(options, file, path);
+      if (o.elite > o.population)
+        throw InputError(file + ": key '" + path + "elite' has value '" + std::to_string(o.elite) +
+                         "'; allowed: an integer <= population (" + std::to_string(o.population) + ")");
+      return std::make_unique<GeneticAlgorithm>(o);
+    }}};
+
+}  // namespace
+}  // namespace ismc

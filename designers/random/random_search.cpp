@@ -1,0 +1,46 @@
+// `random`: uniform random search in the bounds, the baseline every comparison needs.
+// Points are drawn in batches of `batch` (one iteration each) until the budget is spent.
+#include "core/design/designer_registry.hpp"
+
+namespace ismc {
+namespace {
+
+struct RandomOptions {
+  int batch = 20;
+};
+template <class V>
+void visit(V& v, RandomOptions& o) {
+  v.field("batch", o.batch, closed(1, 1e6));
+}
+
+class RandomSearch : public Designer {
+ public:
+  explicit RandomSearch(const RandomOptions& o) : o_(o) {}
+
+ private:
+  void run(DesignContext& ctx) override {
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    for (int it = 0; ctx.remaining() > 0; ++it) {
+      const long n = std::min<long>(o_.batch, ctx.remaining());
+      std::vector<Point> pts(n, Point(ctx.dimension()));
+      for (auto& x : pts)
+        for (int i = 0; i < ctx.dimension(); ++i)
+          x[i] = ctx.lower()[i] + u01(ctx.rng()) * (ctx.upper()[i] - ctx.lower()[i]);
+      ctx.evaluate(pts, it);
+      ctx.end_iteration(it);
+    }
+    ctx.termination = "budget";
+    ctx.message = "evaluation budget spent";
+  }
+  RandomOptions o_;
+};
+
+const DesignerRegistration registration{DesignerInfo{
+    "random", "uniform random search in the bounds (baseline)", false, {},
+    [](const std::string&, const YAML::Node& options, const std::string& file,
+       const std::string& path) -> std::unique_ptr<Designer> {
+      return std::make_unique<RandomSearch>(parse_options<RandomOptions>(options, file, path));
+    }}};
+
+}  // namespace
+}  // namespace ismc
