@@ -12,10 +12,11 @@ namespace ismc {
 void DesignLog::on_iteration(int iteration, long used, long budget, double best, double elapsed) {
   if (!progress_) return;
   const double eta = used > 0 ? elapsed * (budget - used) / used : 0.0;
-  std::cerr << "design: iteration " << iteration << "  evaluations " << used << "/" << budget
-            << "  best fitness " << std::setprecision(6) << best << "  elapsed " << std::fixed
-            << std::setprecision(1) << elapsed << " s  ETA " << eta << " s" << std::defaultfloat
-            << "\n";
+  std::ostringstream os;
+  os << "design: iteration " << iteration << "  evaluations " << used << "/" << budget
+     << "  best fitness " << std::setprecision(6) << best << "  elapsed " << std::fixed
+     << std::setprecision(1) << elapsed << " s  ETA " << eta << " s\n";
+  std::cerr << os.str();
 }
 
 void validate_design_section(const Scenario& s) {

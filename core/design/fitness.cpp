@@ -95,8 +95,10 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
     : scenario_(s), space_(std::move(space)), config_(fitness_config_from(s)) {
   // the controller under design and its base parameters
   ControllerRegistry::instance().get(space_.controller);
+  // resolved: every parameter present with its value, so a design variable replaces one element
   const YAML::Node given = s.controllers[space_.controller];
-  base_params_ = given.IsDefined() && !given.IsNull() ? to_yaml(given) : "{}";
+  base_params_ = to_yaml(ControllerRegistry::instance().get(space_.controller).resolve(
+      given, s.source, "controllers." + space_.controller + "."));
   // one closed loop per perturbation (the plant differs, the nominal model does not)
   const std::vector<Perturbation> perts =
       config_.perturbations.empty() ? std::vector<Perturbation>{s.perturbation}

@@ -1,0 +1,1 @@
+ismc_add_designer_family(compass SOURCES compass.cpp)

@@ -1,0 +1,186 @@
+// The fitness evaluator, the designer wrapper and `ismc design` (issue 4 acceptance 1, 4, 5, 7).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/design/batch.hpp"
+#include "core/design/design_run.hpp"
+#include "core/design/designer_registry.hpp"
+#include "tests/cli_support.hpp"
+#include "tests/test_functions.hpp"
+
+namespace ismc {
+namespace {
+
+const char* kDesigners[] = {"ga", "random", "analytic", "compass"};
+
+// result.json without the fields that legitimately differ between runs (wall times, threads)
+nlohmann::json comparable_result(const std::string& path) {
+  nlohmann::json j = nlohmann::json::parse(test::slurp(path));
+  j.erase("wall_time_s");
+  j.erase("threads");
+  return j;
+}
+// history.csv without its last column (wall time)
+std::vector<std::string> comparable_history(const std::string& path) {
+  std::vector<std::string> rows;
+  std::istringstream in(test::slurp(path));
+  for (std::string line; std::getline(in, line);) rows.push_back(line.substr(0, line.rfind(',')));
+  return rows;
+}
+
+TEST(Design, SameSeedSameResultsWithOneAndTwoThreads) {
+  for (const char* d : kDesigners) {
+    test::TempDir dir;
+    for (int threads : {1, 2}) {
+      const auto r = test::run_cli(std::string("design --scenario experiments/scenarios/quick.yaml"
+                                               " --designer ") + d +
+                                   " --budget 45 --seed 7 --quiet --threads " +
+                                   std::to_string(threads) + " --out " +
+                                   dir.file("t" + std::to_string(threads)));
+      ASSERT_EQ(r.code, 0) << d << ": " << r.err;
+    }
+    EXPECT_EQ(comparable_result(dir.file("t1/result.json")),
+              comparable_result(dir.file("t2/result.json")))
+        << d;
+    const auto h1 = comparable_history(dir.file("t1/history.csv"));
+    EXPECT_GT(h1.size(), 1u) << d;
+    EXPECT_EQ(h1, comparable_history(dir.file("t2/history.csv"))) << d;
+  }
+}
+
+TEST(Design, NoDesignerExceedsItsBudgetAndEveryEvaluationIsLogged) {
+  const auto f = test::shifted_sphere();
+  for (const char* d : kDesigners) {
+    for (long budget : {1L, 37L, 100L}) {
+      auto designer = DesignerRegistry::instance().make(d, YAML::Node(), "test");
+      DesignLog log(false);
+      const DesignResult r = designer->design(f, Budget{budget, 0}, 3, &log);
+      EXPECT_LE(r.evaluations, budget) << d;
+      EXPECT_EQ(static_cast<long>(log.records.size()), r.evaluations) << d;
+      for (std::size_t i = 0; i < log.records.size(); ++i) {
+        EXPECT_EQ(log.records[i].index, static_cast<long>(i));
+        for (int k = 0; k < f.dimension(); ++k) {
+          EXPECT_GE(log.records[i].x[k], f.lower()[k]) << d;
+          EXPECT_LE(log.records[i].x[k], f.upper()[k]) << d;
+        }
+      }
+    }
+  }
+}
+
+TEST(Design, WallTimeBudgetStopsTheDesign) {
+  const auto f = test::shifted_sphere();
+  auto designer = DesignerRegistry::instance().make("random", YAML::Load("{batch: 1}"), "test");
+  const DesignResult r = designer->design(f, Budget{100000000, 0.05}, 3);
+  EXPECT_EQ(r.termination, "wall_time");
+  EXPECT_LT(r.evaluations, 100000000);
+}
+
+Point paper_point() { return {117, 113, 87, 155, 157, 150, 7983, 7218, 13074, 6563, 8468, 6739}; }
+
+struct QuickFitness : ::testing::Test {
+  Scenario s = load_scenario("experiments/scenarios/quick.yaml");
+};
+
+TEST_F(QuickFitness, PaperGainsScoreExpMinusTwoWithDefaultWeights) {
+  // the extended box: the paper's own C1_3 = 87 lies outside its stated box [100, 400]
+  const FitnessEvaluator f(s, extended_box("task-ismc"));
+  const Evaluation ref = f.evaluate_reference();
+  ASSERT_TRUE(ref.ok()) << ref.reason;
+  EXPECT_NEAR(ref.fitness, std::exp(-2.0), 1e-12);
+  EXPECT_NE(FitnessEvaluator(s, paper_box("task-ismc")).evaluate(paper_point()).reason.find(
+                "out of bounds: C1_3 = 87 outside [100, 400]"),
+            std::string::npos);
+  // the paper's point gives the same evaluation as the scenario's own (paper) gains
+  const Evaluation e = f.evaluate(paper_point());
+  EXPECT_NEAR(e.fitness, std::exp(-2.0), 1e-12) << e.reason;
+}
+
+TEST_F(QuickFitness, BadCandidatesScoreZeroWithReasonAndTheBatchGoesOn) {
+  s.design = YAML::Load("{space: [{name: Kp_1, lower: 1, upper: 1.0e12}, "
+                        "{name: Kd_1, lower: -10, upper: 1000}]}");
+  const FitnessEvaluator f(s, design_space_from(s.design, "task-ismc", s.source));
+  const BatchEvaluator batch(f, 2);
+  const std::vector<Point> pts{{4e4, 400},          // fine
+                               {4e4, 2000},         // out of bounds
+                               {NAN, 400},          // non-finite
+                               {4e4, -5},           // invalid parameter (Kd must be > 0)
+                               {1e12, 400},         // diverges at a 1e-3 s step
+                               {4e4, 400}};
+  const auto ev = batch.evaluate_batch(pts);
+  ASSERT_EQ(ev.size(), pts.size());
+  EXPECT_TRUE(ev[0].ok()) << ev[0].reason;
+  EXPECT_GT(ev[0].fitness, 0);
+  EXPECT_NE(ev[1].reason.find("out of bounds: Kd_1 = 2000"), std::string::npos) << ev[1].reason;
+  EXPECT_NE(ev[2].reason.find("non-finite"), std::string::npos) << ev[2].reason;
+  EXPECT_NE(ev[3].reason.find("invalid controller parameters"), std::string::npos) << ev[3].reason;
+  EXPECT_NE(ev[4].reason.find("run failed"), std::string::npos) << ev[4].reason;
+  EXPECT_LT(ev[4].t_end, 1.0);
+  for (int i = 1; i <= 4; ++i) EXPECT_EQ(ev[i].fitness, 0.0) << i;
+  EXPECT_EQ(ev[5].fitness, ev[0].fitness);  // the batch went on, deterministically
+}
+
+TEST_F(QuickFitness, ReachingSurfaceOffsetIsPenalised) {
+  // smc starts off its surface when the plant starts off the trajectory: |s(0)| > limit
+  s.simulation.initial_offset << 0.001, 0, 0, 0, 0, 0;
+  s.design = YAML::Load("{controller: smc, space: [{name: Lambda_1, lower: 50, upper: 200}]}");
+  const FitnessEvaluator f(s, design_space_from(s.design, "task-ismc", s.source));
+  const Evaluation e = f.evaluate({117});
+  EXPECT_EQ(e.fitness, 0.0);
+  EXPECT_NE(e.reason.find("|s(0)|"), std::string::npos) << e.reason;
+}
+
+TEST_F(QuickFitness, WorstCaseOverPerturbationsIsNoBetterThanMean) {
+  s.fitness = YAML::Load(
+      "{perturbations: [{platform_mass_factor: 1.0}, {platform_mass_factor: 1.5}], "
+      "aggregate: mean, weights: [0.02, 0.6]}");
+  const FitnessEvaluator mean(s, extended_box("task-ismc"));
+  s.fitness["aggregate"] = "worst";
+  const FitnessEvaluator worst(s, extended_box("task-ismc"));
+  const Point x = paper_point();
+  EXPECT_LE(worst.evaluate(x).fitness, mean.evaluate(x).fitness);
+  EXPECT_GT(mean.evaluate(x).fitness, 0.0);
+}
+
+void expect_exit2(const std::string& args, const std::vector<std::string>& needles) {
+  test::TempDir dir;
+  const auto r = test::run_cli(args + " --out " + dir.file("o") + " --quiet");
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/result.json")));
+}
+
+TEST(DesignCli, UnknownDesignerListsKnownOnes) {
+  expect_exit2("design --scenario experiments/scenarios/quick.yaml --designer simplex",
+               {"'simplex'", "ga", "random", "analytic"});
+}
+TEST(DesignCli, NonPositiveBudgetRefused) {
+  expect_exit2("design --scenario experiments/scenarios/quick.yaml --budget 0",
+               {"--budget", "'0'", ">= 1"});
+}
+TEST(DesignCli, NonPositiveThreadsRefused) {
+  expect_exit2("design --scenario experiments/scenarios/quick.yaml --threads 0",
+               {"--threads", "'0'", ">= 1"});
+}
+TEST(DesignCli, EmptyBoxRefused) {
+  expect_exit2("design --scenario experiments/scenarios/quick.yaml --set 'design.space=[]'",
+               {"quick.yaml", "design.space", "non-empty list"});
+}
+TEST(DesignCli, InvertedBoxRefused) {
+  expect_exit2("design --scenario experiments/scenarios/quick.yaml "
+               "--set 'design.space=[{name: K_1, lower: 9000, upper: 5000}]'",
+               {"quick.yaml", "design.space[0].lower", "9000", "<= design.space[0].upper"});
+}
+TEST(DesignCli, UnknownDesignSectionKeyRefused) {
+  expect_exit2("design --scenario experiments/scenarios/quick.yaml --set design.gaa.population=3",
+               {"design.gaa", "ga"});
+}
+TEST(DesignCli, DesignersListsEveryDesignerWithDescription) {
+  const auto r = test::run_cli("designers");
+  ASSERT_EQ(r.code, 0);
+  for (const char* d : kDesigners) EXPECT_NE(r.out.find(std::string(d) + "  "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ismc
