@@ -1,3 +1,13 @@
+# The harnesses behind `ismc bench` (always built: the CLI links them).
+add_library(ismc_bench_harness STATIC harness/scaling.cpp harness/micro.cpp harness/suite.cpp harness/stats.cpp)
+ismc_target_defaults(ismc_bench_harness)
+target_link_libraries(ismc_bench_harness PUBLIC ismc_core)
+target_compile_definitions(ismc_bench_harness PRIVATE
+  ISMC_MICRO_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+if(NOT ISMC_BUILD_BENCHMARKS)
+  return()
+endif()
 find_package(benchmark REQUIRED)
 
 # ismc_add_benchmark(NAME SOURCE): one Google Benchmark binary.
@@ -9,3 +19,4 @@ endfunction()
 
 ismc_add_benchmark(bench_model bench_model.cpp)
 ismc_add_benchmark(bench_control bench_control.cpp)
+ismc_add_benchmark(bench_fitness bench_fitness.cpp)

@@ -7,6 +7,9 @@ add_executable(ismc
   cli/cmd_dynamics.cpp
   cli/cmd_simulate.cpp
   cli/cmd_design.cpp
+  cli/cmd_bench.cpp
+  cli/plots.cpp
 )
 ismc_target_defaults(ismc)
-target_link_libraries(ismc PRIVATE ismc_all CLI11::CLI11)
+target_link_libraries(ismc PRIVATE ismc_all ismc_bench_harness CLI11::CLI11)
+target_compile_definitions(ismc PRIVATE ISMC_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")

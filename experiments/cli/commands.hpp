@@ -11,5 +11,7 @@ Runner add_dynamics(CLI::App& app);
 Runner add_simulate(CLI::App& app);
 Runner add_design(CLI::App& app);
 Runner add_designers(CLI::App& app);
+Runner add_bench(CLI::App& app);
+Runner add_reproduce(CLI::App& app);
 
 }  // namespace ismc::cli

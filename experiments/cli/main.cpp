@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add(ismc::cli::add_simulate);
   add(ismc::cli::add_design);
   add(ismc::cli::add_designers);
+  add(ismc::cli::add_bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

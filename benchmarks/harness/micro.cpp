@@ -1,0 +1,50 @@
+#include "benchmarks/harness/micro.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/io/errors.hpp"
+
+namespace ismc::bench {
+
+nlohmann::json run_micro(int repetitions, const std::string& filter) {
+  nlohmann::json out = nlohmann::json::array();
+  const std::string dir = ISMC_MICRO_BENCH_DIR;
+  for (const char* bin : {"bench_model", "bench_control", "bench_fitness"}) {
+    const std::string exe = dir + "/" + bin;
+    if (!std::filesystem::exists(exe))
+      throw RuntimeFailure(exe + " not found: configure with -DISMC_BUILD_BENCHMARKS=ON and build");
+    const std::string json = (std::filesystem::temp_directory_path() / (std::string(bin) + "-ismc.json")).string();
+    std::string cmd = "'" + exe + "' --benchmark_repetitions=" + std::to_string(repetitions) +
+                      " --benchmark_report_aggregates_only=true --benchmark_out_format=json"
+                      " --benchmark_out='" + json + "' >/dev/null";
+    if (!filter.empty()) cmd += " --benchmark_filter='" + filter + "'";
+    if (std::system(cmd.c_str()) != 0) throw RuntimeFailure("benchmark " + exe + " failed");
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const auto& b : j["benchmarks"])
+      if (b.value("aggregate_name", "") == "median")
+        out.push_back({{"binary", bin},
+                       {"name", b["run_name"]},
+                       {"median_real_time", b["real_time"]},
+                       {"median_cpu_time", b["cpu_time"]},
+                       {"unit", b["time_unit"]},
+                       {"repetitions", repetitions}});
+    std::filesystem::remove(json);
+  }
+  return out;
+}
+
+std::string micro_markdown(const nlohmann::json& j) {
+  std::ostringstream os;
+  os.precision(4);
+  os << "| benchmark | median real time | median CPU time | unit |\n|---|---|---|---|\n";
+  for (const auto& b : j)
+    os << "| " << b["name"].get<std::string>() << " | " << b["median_real_time"].get<double>() << " | "
+       << b["median_cpu_time"].get<double>() << " | " << b["unit"].get<std::string>() << " |\n";
+  return os.str();
+}
+
+}  // namespace ismc::bench

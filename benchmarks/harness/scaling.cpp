@@ -1,0 +1,118 @@
+#include "benchmarks/harness/scaling.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "core/design/batch.hpp"
+#include "core/rng.hpp"
+#include "core/version.hpp"
+
+namespace ismc::bench {
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return 0.5 * (v[(v.size() - 1) / 2] + v[v.size() / 2]);
+}
+
+std::vector<Point> random_points(const DesignSpace& space, int n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Point> pts(n, Point(space.dimension()));
+  for (auto& x : pts)
+    for (int i = 0; i < space.dimension(); ++i)
+      x[i] = space.variables[i].lower + u(rng) * (space.variables[i].upper - space.variables[i].lower);
+  return pts;
+}
+
+double seconds_of(const std::function<void()>& fn) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fn();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
+  nlohmann::json out;
+  out["scenario"] = s.name;
+  out["version"] = kVersion;
+  out["batch"] = o.batch;
+  out["repeats"] = o.repeats;
+  const DesignSpace space = paper_box("task-ismc");
+  const FitnessEvaluator f(s, space);
+  const std::vector<Point> pts = random_points(space, o.batch, 1);
+
+  // evaluations per second for 1..N threads
+  std::vector<Evaluation> reference;
+  double rate1 = 0;
+  bool identical = true;
+  for (int t = 1; t <= o.max_threads; ++t) {
+    const BatchEvaluator batch(f, t);
+    std::vector<double> times;
+    std::vector<Evaluation> ev;
+    for (int r = 0; r < o.repeats; ++r) times.push_back(seconds_of([&] { ev = batch.evaluate_batch(pts); }));
+    if (t == 1) reference = ev;
+    for (std::size_t i = 0; i < ev.size(); ++i)
+      identical = identical && ev[i].fitness == reference[i].fitness && ev[i].terms == reference[i].terms;
+    const double rate = o.batch / median(times);
+    if (t == 1) rate1 = rate;
+    out["threads"].push_back({{"threads", t},
+                              {"median_batch_s", median(times)},
+                              {"evaluations_per_s", rate},
+                              {"speedup", rate / rate1},
+                              {"efficiency", rate / (t * rate1)}});
+    if (o.progress)
+      std::cerr << "scaling: " << t << " thread(s): " << rate << " evaluations/s\n";
+  }
+  out["identical_across_threads"] = identical;
+
+  // one evaluation against trajectory duration (single thread)
+  for (double d : o.durations) {
+    Scenario sd = s;
+    sd.trajectory.duration = d;
+    const FitnessEvaluator fd(sd, space);
+    std::vector<double> times;
+    for (int r = 0; r < o.repeats; ++r) times.push_back(seconds_of([&] { fd.evaluate(pts[0]); }));
+    out["duration"].push_back({{"duration_s", d}, {"median_evaluation_s", median(times)}});
+    if (o.progress) std::cerr << "scaling: duration " << d << " s: " << median(times) << " s\n";
+  }
+
+  // one GA generation (a batch of the population) against population size, all threads
+  const BatchEvaluator batch(f, o.max_threads);
+  for (int n : o.populations) {
+    const std::vector<Point> gen = random_points(space, n, 2);
+    std::vector<double> times;
+    for (int r = 0; r < std::max(1, o.repeats / 2); ++r)
+      times.push_back(seconds_of([&] { batch.evaluate_batch(gen); }));
+    out["population"].push_back({{"population", n},
+                                 {"threads", o.max_threads},
+                                 {"median_generation_s", median(times)}});
+    if (o.progress) std::cerr << "scaling: population " << n << ": " << median(times) << " s\n";
+  }
+  return out;
+}
+
+std::string scaling_markdown(const nlohmann::json& j) {
+  std::ostringstream os;
+  os.precision(4);
+  os << "| threads | median batch (s) | evaluations/s | speed-up | efficiency |\n|---|---|---|---|---|\n";
+  for (const auto& r : j["threads"])
+    os << "| " << r["threads"].get<int>() << " | " << r["median_batch_s"].get<double>() << " | "
+       << r["evaluations_per_s"].get<double>() << " | " << r["speedup"].get<double>() << " | "
+       << 100 * r["efficiency"].get<double>() << " % |\n";
+  os << "\nResults identical at every thread count: "
+     << (j["identical_across_threads"].get<bool>() ? "yes" : "NO") << "\n\n";
+  os << "| trajectory duration (s) | median evaluation (s, 1 thread) |\n|---|---|\n";
+  for (const auto& r : j["duration"])
+    os << "| " << r["duration_s"].get<double>() << " | " << r["median_evaluation_s"].get<double>() << " |\n";
+  os << "\n| population | threads | median generation (s) |\n|---|---|---|\n";
+  for (const auto& r : j["population"])
+    os << "| " << r["population"].get<int>() << " | " << r["threads"].get<int>() << " | "
+       << r["median_generation_s"].get<double>() << " |\n";
+  return os.str();
+}
+
+}  // namespace ismc::bench

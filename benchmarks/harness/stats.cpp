@@ -1,0 +1,49 @@
+#include "benchmarks/harness/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace ismc::bench {
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+RankSum rank_sum_test(const std::vector<double>& a, const std::vector<double>& b) {
+  RankSum r;
+  const std::size_t n1 = a.size(), n2 = b.size(), n = n1 + n2;
+  if (n1 == 0 || n2 == 0) return r;
+  std::vector<std::pair<double, int>> all;
+  for (double x : a) all.push_back({x, 0});
+  for (double x : b) all.push_back({x, 1});
+  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  // average ranks over ties, and the tie correction term
+  std::vector<double> rank(n);
+  double tie_term = 0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && all[j + 1].first == all[i].first) ++j;
+    const double avg = 0.5 * (i + j) + 1.0;
+    for (std::size_t k = i; k <= j; ++k) rank[k] = avg;
+    const double t = static_cast<double>(j - i + 1);
+    tie_term += t * t * t - t;
+    i = j + 1;
+  }
+  double r1 = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (all[k].second == 0) r1 += rank[k];
+  r.u = r1 - n1 * (n1 + 1) / 2.0;
+  const double mu = n1 * n2 / 2.0;
+  const double var = n1 * n2 / 12.0 * ((n + 1) - tie_term / (n * (n - 1.0)));
+  if (var <= 0) return r;
+  r.z = (r.u - mu) / std::sqrt(var);
+  r.p = std::erfc(std::abs(r.z) / std::sqrt(2.0));
+  return r;
+}
+
+}  // namespace ismc::bench

@@ -1,0 +1,261 @@
+#include "benchmarks/harness/suite.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "benchmarks/harness/stats.hpp"
+#include "core/design/design_run.hpp"
+#include "core/design/designer_registry.hpp"
+#include "core/sim/outputs.hpp"
+
+namespace ismc::bench {
+namespace fs = std::filesystem;
+namespace {
+
+std::string dir_name(std::string designer) {
+  for (char& c : designer)
+    if (c == ':') c = '_';
+  return designer;
+}
+
+std::string run_dir(const std::string& out, const SuiteProblem& p, const std::string& d,
+                    std::uint64_t seed) {
+  return out + "/runs/" + p.name + "/" + dir_name(d) + "/seed-" + std::to_string(seed);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// best-so-far fitness after each evaluation, from history.csv
+std::vector<double> best_so_far(const std::string& history) {
+  std::vector<double> out;
+  std::istringstream in(history);
+  std::string line;
+  std::getline(in, line);
+  // the fitness column follows the variables: find it by header name
+  std::vector<std::string> head;
+  {
+    std::istringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) head.push_back(c);
+  }
+  const auto col = std::find(head.begin(), head.end(), "fitness") - head.begin();
+  double best = 0;
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::string c;
+    for (long i = 0; i <= col && std::getline(r, c, ','); ++i) {}
+    best = std::max(best, std::strtod(c.c_str(), nullptr));  // (stod throws on subnormals)
+    out.push_back(best);
+  }
+  return out;
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+SuiteSpec load_suite(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": cannot read suite file: " + e.what());
+  }
+  SuiteSpec s;
+  s.file = path;
+  SchemaReader r(root, path, "");
+  r.field("name", s.name, {});
+  double budget = static_cast<double>(s.budget);
+  r.field("budget", budget, at_least(1));
+  s.budget = static_cast<long>(budget);
+  r.field("threads", s.threads, closed(1, 1024));
+  std::vector<double> seeds;
+  r.vector_field("seeds", seeds, -1, nonnegative());
+  YAML::Node designers, problems;
+  r.raw("designers", designers);
+  r.raw("problems", problems);
+  r.finish();
+  if (seeds.empty()) r.fail("seeds", to_yaml(root["seeds"]), "a non-empty list of seeds");
+  for (double x : seeds) s.seeds.push_back(static_cast<std::uint64_t>(x));
+  if (!designers.IsSequence() || designers.size() == 0)
+    r.fail("designers", designers.IsDefined() ? to_yaml(designers) : "(missing)",
+           "a non-empty list of designer names");
+  for (std::size_t i = 0; i < designers.size(); ++i) {
+    const std::string d = designers[i].as<std::string>();
+    try {
+      DesignerRegistry::instance().make(d, YAML::Node(), path);
+    } catch (const InputError& e) {
+      throw InputError(path + ": key 'designers[" + std::to_string(i) + "]' has value '" + d +
+                       "': " + e.what());
+    }
+    s.designers.push_back(d);
+  }
+  if (!problems.IsSequence() || problems.size() == 0)
+    r.fail("problems", problems.IsDefined() ? to_yaml(problems) : "(missing)",
+           "a non-empty list of {name, scenario, set}");
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    SuiteProblem p;
+    SchemaReader pr(problems[i], path, "problems[" + std::to_string(i) + "].");
+    pr.field("name", p.name, {});
+    pr.field("scenario", p.scenario, {});
+    std::vector<std::string> sets;
+    YAML::Node set_node;
+    pr.raw("set", set_node);
+    pr.finish();
+    if (p.name.empty() || p.scenario.empty())
+      pr.fail("name", p.name, "every problem needs a name and a scenario file");
+    if (set_node.IsSequence())
+      for (const auto& x : set_node) p.sets.push_back(x.as<std::string>());
+    // validate the scenario with its overrides now, before any run
+    const Scenario sc = load_scenario(p.scenario, p.sets);
+    validate_design_section(sc);
+    fitness_config_from(sc);
+    s.problems.push_back(p);
+  }
+  return s;
+}
+
+int run_suite(const SuiteSpec& spec, const std::string& out, bool progress) {
+  ensure_directory(out);
+  int done_now = 0;
+  const std::size_t total = spec.problems.size() * spec.designers.size() * spec.seeds.size();
+  std::size_t k = 0;
+  for (const auto& p : spec.problems) {
+    const Scenario sc = load_scenario(p.scenario, p.sets);
+    for (const auto& d : spec.designers)
+      for (std::uint64_t seed : spec.seeds) {
+        ++k;
+        const std::string dir = run_dir(out, p, d, seed);
+        if (fs::exists(dir + "/result.json")) continue;  // finished earlier
+        ensure_directory(dir);
+        DesignRequest req;
+        req.designer = d;
+        req.budget = {spec.budget, 0};
+        req.seed = seed;
+        req.threads = spec.threads;
+        const DesignOutcome o = run_design(sc, req);
+        write_file_atomic(dir + "/history.csv", o.history_csv);
+        write_file_atomic(dir + "/result.json", o.result_json.dump(2) + "\n");  // marks it done
+        ++done_now;
+        if (progress)
+          std::cerr << "suite: run " << k << "/" << total << " " << p.name << " " << d << " seed "
+                    << seed << ": best fitness " << o.result.best.fitness << " ("
+                    << o.result.wall_time << " s)\n";
+      }
+  }
+  summarise_suite(spec, out);
+  return done_now;
+}
+
+void summarise_suite(const SuiteSpec& spec, const std::string& out) {
+  std::ostringstream md, fixed, ecdf, conv, ranks, timing;
+  md << "# Suite `" << spec.name << "`\n\nBudget " << spec.budget << " evaluations, seeds";
+  for (auto s : spec.seeds) md << " " << s;
+  md << ", " << spec.threads << " thread(s). Fitness is maximised (f in [0, 1]).\n\n";
+  fixed << "problem,designer,runs,median,q1,q3,best\n";
+  ecdf << "problem,designer,evaluations,fraction\n";
+  conv << "problem,designer,evaluations,q1,median,q3\n";
+  ranks << "problem,designer_a,designer_b,u,z,p,a_better\n";
+  timing << "problem,designer,runs,median_wall_s,median_evaluations\n";
+  // ECDF targets relative to the best fitness any run reached (COCO style, on -ln f)
+  const std::vector<double> deltas{2, 1, 0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001};
+  std::vector<long> grid;
+  for (double e = 1; e < spec.budget; e *= 1.25) grid.push_back(static_cast<long>(std::ceil(e)));
+  grid.push_back(spec.budget);
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+
+  for (const auto& p : spec.problems) {
+    std::map<std::string, std::vector<std::vector<double>>> curves;  // designer -> runs
+    std::map<std::string, std::vector<double>> finals, walls, evals;
+    double f_best = 0;
+    for (const auto& d : spec.designers)
+      for (std::uint64_t seed : spec.seeds) {
+        const std::string dir = run_dir(out, p, d, seed);
+        if (!fs::exists(dir + "/result.json")) continue;
+        const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
+        curves[d].push_back(best_so_far(slurp(dir + "/history.csv")));
+        finals[d].push_back(j["fitness"].get<double>());
+        walls[d].push_back(j["wall_time_s"].get<double>());
+        evals[d].push_back(j["evaluations"].get<double>());
+        f_best = std::max(f_best, j["fitness"].get<double>());
+      }
+    md << "## Problem `" << p.name << "`\n\nScenario `" << p.scenario << "`";
+    for (const auto& s : p.sets) md << ", `" << s << "`";
+    md << ". Best fitness reached by any run: " << fmt(f_best) << ".\n\n";
+    md << "| designer | runs | median | Q1 | Q3 | best |\n|---|---|---|---|---|---|\n";
+    for (const auto& d : spec.designers) {
+      if (!finals.count(d)) {
+        md << "| " << d << " | 0 | | | | |\n";
+        continue;
+      }
+      const auto& f = finals[d];
+      const double med = quantile(f, 0.5), q1 = quantile(f, 0.25), q3 = quantile(f, 0.75),
+                   best = *std::max_element(f.begin(), f.end());
+      md << "| " << d << " | " << f.size() << " | " << fmt(med) << " | " << fmt(q1) << " | "
+         << fmt(q3) << " | " << fmt(best) << " |\n";
+      fixed << p.name << "," << d << "," << f.size() << "," << med << "," << q1 << "," << q3
+            << "," << best << "\n";
+      timing << p.name << "," << d << "," << f.size() << "," << quantile(walls[d], 0.5) << ","
+             << quantile(evals[d], 0.5) << "\n";
+      // fixed-target ECDF and convergence quartiles on the evaluation grid
+      for (long e : grid) {
+        long hit = 0, pairs = 0;
+        std::vector<double> at;
+        for (const auto& c : curves[d]) {
+          const double v = c.empty() ? 0.0 : c[std::min<std::size_t>(e, c.size()) - 1];
+          at.push_back(v);
+          for (double delta : deltas) {
+            ++pairs;
+            if (f_best > 0 && v > 0 && -std::log(v) <= -std::log(f_best) + delta) ++hit;
+          }
+        }
+        ecdf << p.name << "," << d << "," << e << "," << static_cast<double>(hit) / pairs << "\n";
+        conv << p.name << "," << d << "," << e << "," << quantile(at, 0.25) << ","
+             << quantile(at, 0.5) << "," << quantile(at, 0.75) << "\n";
+      }
+    }
+    md << "\nPairwise two-sided Mann-Whitney rank-sum tests on the final best fitness "
+          "(p < 0.05 in bold):\n\n| A | B | U | p | better |\n|---|---|---|---|---|\n";
+    for (std::size_t a = 0; a < spec.designers.size(); ++a)
+      for (std::size_t b = a + 1; b < spec.designers.size(); ++b) {
+        const auto &A = spec.designers[a], &B = spec.designers[b];
+        if (!finals.count(A) || !finals.count(B)) continue;
+        const RankSum t = rank_sum_test(finals[A], finals[B]);
+        const std::string better = t.z > 0 ? A : (t.z < 0 ? B : "-");
+        ranks << p.name << "," << A << "," << B << "," << t.u << "," << t.z << "," << t.p << ","
+              << (t.z > 0 ? 1 : 0) << "\n";
+        md << "| " << A << " | " << B << " | " << t.u << " | " << (t.p < 0.05 ? "**" : "")
+           << fmt(t.p) << (t.p < 0.05 ? "**" : "") << " | " << better << " |\n";
+      }
+    md << "\n";
+  }
+  md << "Files: `fixed_budget.csv`, `ecdf.csv` (fraction of (run, target) pairs reached, targets "
+        "-ln f <= -ln f_best + {2, 1, ..., 0.001}), `convergence.csv` (quartiles of best-so-far), "
+        "`ranksum.csv`, `timing.csv` (wall time; the only file that differs between reruns), and "
+        "`runs/` with every run's result.json and history.csv.\n";
+  write_file_atomic(out + "/fixed_budget.csv", fixed.str());
+  write_file_atomic(out + "/ecdf.csv", ecdf.str());
+  write_file_atomic(out + "/convergence.csv", conv.str());
+  write_file_atomic(out + "/ranksum.csv", ranks.str());
+  write_file_atomic(out + "/timing.csv", timing.str());
+  write_file_atomic(out + "/summary.md", md.str());
+}
+
+}  // namespace ismc::bench

@@ -1,0 +1,37 @@
+#pragma once
+// Designer suites (SPEC §10): designers x seeds x problems at a fixed budget. Every run keeps its
+// result.json and history.csv under runs/<problem>/<designer>/seed-<k>/; a run whose result.json
+// exists is done, so an interrupted suite resumes without redoing finished runs, and every file
+// is written atomically. The summary (fixed-budget table, COCO-style fixed-target ECDFs,
+// convergence quartiles, pairwise rank-sum tests) is computed from the run files alone.
+#include <string>
+#include <vector>
+
+#include "core/io/scenario.hpp"
+
+namespace ismc::bench {
+
+struct SuiteProblem {
+  std::string name;
+  std::string scenario;            // path
+  std::vector<std::string> sets;   // overrides
+};
+
+struct SuiteSpec {
+  std::string name = "suite";
+  std::string file;
+  long budget = 420;
+  std::vector<std::uint64_t> seeds;
+  int threads = 1;
+  std::vector<std::string> designers;
+  std::vector<SuiteProblem> problems;
+};
+
+// Parse and validate everything before any run (unknown designer, budget, seeds, scenarios).
+SuiteSpec load_suite(const std::string& path);
+// Run what is not done yet, then write the summary. Returns the number of runs done now.
+int run_suite(const SuiteSpec& spec, const std::string& out, bool progress);
+// Summarise the run files (also called by run_suite).
+void summarise_suite(const SuiteSpec& spec, const std::string& out);
+
+}  // namespace ismc::bench

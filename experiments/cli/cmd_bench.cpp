@@ -1,0 +1,74 @@
+// `ismc bench micro | scaling | suite`.
+#include <iostream>
+
+#include "benchmarks/harness/micro.hpp"
+#include "benchmarks/harness/scaling.hpp"
+#include "benchmarks/harness/suite.hpp"
+#include "core/sim/outputs.hpp"
+#include "experiments/cli/commands.hpp"
+#include "experiments/cli/plots.hpp"
+
+namespace ismc::cli {
+namespace {
+
+struct BenchArgs {
+  std::string out, scenario = "experiments/scenarios/paper.yaml", suite, filter;
+  std::vector<std::string> sets;
+  int repetitions = 5, max_threads = 2, batch = 8, repeats = 3;
+  bool quiet = false, no_plots = false;
+};
+
+}  // namespace
+
+Runner add_bench(CLI::App& app) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: micro, scaling, suite");
+  bench->require_subcommand(1);
+  CLI::App* micro = bench->add_subcommand("micro", "Google Benchmark micro-benchmarks, medians");
+  micro->add_option("--repetitions", a->repetitions, "repetitions per benchmark")->check(CLI::PositiveNumber);
+  micro->add_option("--filter", a->filter, "benchmark name regex");
+  micro->add_option("--out", a->out, "output directory")->required();
+  CLI::App* scaling = bench->add_subcommand("scaling", "OpenMP scaling of the batch evaluator");
+  scaling->add_option("--scenario", a->scenario, "scenario YAML file");
+  scaling->add_option("--set", a->sets, "override a scenario key");
+  scaling->add_option("--max-threads", a->max_threads, "threads 1..N")->check(CLI::PositiveNumber);
+  scaling->add_option("--batch", a->batch, "points per batch")->check(CLI::PositiveNumber);
+  scaling->add_option("--repeats", a->repeats, "batches per thread count (median)")->check(CLI::PositiveNumber);
+  scaling->add_option("--out", a->out, "output directory")->required();
+  scaling->add_flag("--quiet", a->quiet, "no progress on stderr");
+  CLI::App* suite = bench->add_subcommand("suite", "Designers x seeds x problems at a fixed budget (resumable)");
+  suite->add_option("--suite", a->suite, "suite YAML file")->required();
+  suite->add_option("--out", a->out, "output directory (rerun to resume)")->required();
+  suite->add_flag("--quiet", a->quiet, "no progress on stderr");
+  suite->add_flag("--no-plots", a->no_plots, "skip the matplotlib figures");
+
+  return [a, micro, scaling, suite]() {
+    if (micro->parsed()) {
+      const auto j = bench::run_micro(a->repetitions, a->filter);
+      ensure_directory(a->out);
+      write_file_atomic(a->out + "/micro.json", j.dump(2) + "\n");
+      write_file_atomic(a->out + "/micro.md", bench::micro_markdown(j));
+      std::cout << bench::micro_markdown(j);
+    } else if (scaling->parsed()) {
+      const Scenario s = load_scenario(a->scenario, a->sets);
+      ensure_directory(a->out);
+      bench::ScalingOptions o;
+      o.max_threads = a->max_threads;
+      o.batch = a->batch;
+      o.repeats = a->repeats;
+      o.progress = !a->quiet;
+      const auto j = bench::run_scaling(s, o);
+      write_file_atomic(a->out + "/scaling.json", j.dump(2) + "\n");
+      write_file_atomic(a->out + "/scaling.md", bench::scaling_markdown(j));
+      std::cout << bench::scaling_markdown(j);
+    } else if (suite->parsed()) {
+      const bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
+      bench::run_suite(spec, a->out, !a->quiet);
+      if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
+      std::cout << "suite summary: " << a->out << "/summary.md\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace ismc::cli
