@@ -9,6 +9,10 @@ add_executable(ismc
   cli/cmd_design.cpp
   cli/cmd_bench.cpp
   cli/plots.cpp
+  cli/cmd_reproduce.cpp
+  reproduction/reproduction.cpp
+  reproduction/claims.cpp
+  reproduction/report.cpp
 )
 ismc_target_defaults(ismc)
 target_link_libraries(ismc PRIVATE ismc_all ismc_bench_harness CLI11::CLI11)

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(ismc::cli::add_design);
   add(ismc::cli::add_designers);
   add(ismc::cli::add_bench);
+  add(ismc::cli::add_reproduce);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

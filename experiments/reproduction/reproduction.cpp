@@ -1,0 +1,135 @@
+#include "experiments/reproduction/reproduction.hpp"
+
+#include <chrono>
+#include <iostream>
+
+#include "core/control/controller_registry.hpp"
+#include "core/control/gains.hpp"
+#include "core/design/batch.hpp"
+
+namespace ismc::repro {
+namespace {
+
+YAML::Node gains_node(const Point& x, const DesignSpace& space, const std::string& controller,
+                      const Scenario& s) {
+  YAML::Node params = ControllerRegistry::instance().get(controller).resolve(
+      s.controllers[controller], s.source, "controllers." + controller + ".");
+  space.apply(x, params);
+  return params;
+}
+
+YAML::Node paper_ismc_gains() {
+  YAML::Node n(YAML::NodeType::Map);
+  const Vec6 c = paper_C1(), k = paper_K();
+  for (int i = 0; i < 6; ++i) {
+    n["C1"].push_back(c[i]);
+    n["K"].push_back(k[i]);
+  }
+  return n;
+}
+
+void say(const Options& o, const std::string& what) {
+  if (o.progress) std::cerr << "reproduce: " << what << "\n";
+}
+
+}  // namespace
+
+const ControllerRun& find_run(const Reproduction& r, const std::string& label) {
+  for (const auto& c : r.runs)
+    if (c.label == label) return c;
+  throw RuntimeFailure("no run labelled " + label);
+}
+
+Reproduction run(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Reproduction r;
+  r.options = o;
+  const std::string file = !o.scenario.empty() ? o.scenario
+                           : o.quick           ? "experiments/scenarios/quick.yaml"
+                                               : "experiments/scenarios/paper.yaml";
+  std::vector<std::string> sets;
+  if (o.quick) {
+    // the same pipeline with tiny budgets
+    sets = {"design.ga.population=6", "design.ga.generations=2"};
+  }
+  r.scenario = load_scenario(file, sets);
+  const Scenario& s = r.scenario;
+
+  // 1. the paper's GA design of the task-space surface (paper box, 20 x 20 = 420 evaluations)
+  say(o, "GA design of the task-space ISMC surface");
+  DesignRequest req;
+  req.designer = "ga";
+  req.budget = {o.quick ? 18 : 420, 0};
+  req.seed = o.seed;
+  req.threads = o.threads;
+  req.progress = o.progress;
+  Scenario ds = s;
+  ds.design["controller"] = "task-ismc";
+  ds.design["space"] = "paper";
+  r.design = run_design(ds, req);
+  const DesignSpace space = paper_box("task-ismc");
+
+  // 2. the comparison runs, in parallel
+  say(o, "closed-loop comparison runs");
+  r.runs = {{"pid", "pid", YAML::Node(YAML::NodeType::Map), {}},
+            {"ctc", "ctc", YAML::Node(YAML::NodeType::Map), {}},
+            {"smc", "smc", YAML::Node(YAML::NodeType::Map), {}},
+            {"task-ismc (paper gains)", "task-ismc", paper_ismc_gains(), {}},
+            {"task-ismc (GA gains)", "task-ismc",
+             gains_node(r.design.result.best_x, space, "task-ismc", s), {}},
+            {"hybrid-ismc (paper gains)", "hybrid-ismc", paper_ismc_gains(), {}}};
+  Scenario logged = s;
+  const long samples = std::lround(s.trajectory.duration / s.simulation.control_period());
+  logged.simulation.log_every = static_cast<int>(std::max<long>(1, samples / 2000));
+  parallel_for(static_cast<int>(r.runs.size()), o.threads, [&](int i) {
+    ControllerRun& c = r.runs[i];
+    Scenario sc = logged;
+    sc.controllers[c.controller] = YAML::Clone(c.params);
+    const ClosedLoop loop(sc);
+    auto ctrl = make_controller(sc, loop.nominal(), c.controller);
+    RunOptions opt;
+    opt.log = true;
+    c.result = loop.run(*ctrl, opt);
+  });
+
+  // 3. what the paper leaves open: u_m. A GA design per choice (full run: on a 2 s horizon)
+  say(o, "fitness-definition study (u_m)");
+  Scenario st = ds;
+  if (!o.quick) st.trajectory.duration = std::min(2.0, s.trajectory.duration);
+  r.study_note = o.quick ? "quick run: GA with population 6, 2 generations"
+                         : "GA with the paper's settings (420 evaluations) on the first " +
+                               std::to_string(st.trajectory.duration).substr(0, 3) +
+                               " s of the trajectory";
+  for (const char* um : {"unmatched", "chattering", "effort", "deviation"}) {
+    Scenario su = st;
+    su.fitness = YAML::Clone(s.fitness);
+    su.fitness["factors"] = YAML::Load(std::string("[c_s, ") + um + "]");
+    DesignRequest rq = req;
+    rq.progress = false;
+    const DesignOutcome d = run_design(su, rq);
+    r.study.push_back({um, d.result.best_x, d.result.best.fitness, d.result.best.terms});
+  }
+
+  // 4. 1-D fitness slices through the GA design for every variable
+  say(o, "landscape slices through the design");
+  const FitnessEvaluator f(ds, space);
+  const BatchEvaluator batch(f, o.threads);
+  const int n = o.quick ? 3 : 9;
+  for (int v = 0; v < space.dimension(); ++v) {
+    Slice sl;
+    sl.variable = space.variables[v].name;
+    std::vector<Point> pts;
+    for (int k = 0; k < n; ++k) {
+      Point x = r.design.result.best_x;
+      x[v] = space.variables[v].lower + (space.variables[v].upper - space.variables[v].lower) * k / (n - 1);
+      sl.values.push_back(x[v]);
+      pts.push_back(x);
+    }
+    for (const auto& e : batch.evaluate_batch(pts)) sl.fitness.push_back(e.fitness);
+    r.slices.push_back(sl);
+  }
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace ismc::repro

@@ -1,0 +1,69 @@
+#pragma once
+// `ismc reproduce`: the paper's experiments end to end (SPEC §11) — the GA design, the
+// comparison of PID, simple SMC, task-space ISMC and hybrid ISMC (and CTC), the figures of
+// Fig. 4-11 and 15-20, the claims with verdicts, the deviations, and what the paper leaves open
+// (the choice of u_m, the landscape around the design). `quick` runs the same pipeline on the
+// short scenario with tiny budgets, for tests.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/design/design_run.hpp"
+#include "core/sim/simulation.hpp"
+
+namespace ismc::repro {
+
+struct Options {
+  bool quick = false;
+  std::string out = "results/paper";
+  std::string scenario;  // default: experiments/scenarios/{paper,quick}.yaml
+  int threads = 2;
+  std::uint64_t seed = 1;
+  bool plots = true;
+  bool progress = true;
+};
+
+// One controller run of the comparison.
+struct ControllerRun {
+  std::string label;       // row name in the tables
+  std::string controller;  // registry name
+  YAML::Node params;       // its parameters
+  SimulationResult result;
+};
+
+struct StudyRow {
+  std::string u_m;
+  Point best;
+  double fitness = 0;
+  std::vector<double> terms;
+};
+
+struct Slice {
+  std::string variable;
+  std::vector<double> values, fitness;
+};
+
+struct Reproduction {
+  Options options;
+  Scenario scenario;
+  DesignOutcome design;
+  std::vector<ControllerRun> runs;
+  std::vector<StudyRow> study;
+  std::string study_note;
+  std::vector<Slice> slices;
+  double wall_time = 0;
+};
+
+Reproduction run(const Options& o);
+// REPORT.md and its CSV files into o.out (figures by the plotting script).
+void write_outputs(const Reproduction& r);
+
+// Claims of the paper's abstract and conclusion, each with a verdict and its numbers.
+struct Claim {
+  std::string text, source, verdict, evidence;
+};
+std::vector<Claim> assess_claims(const Reproduction& r);
+const ControllerRun& find_run(const Reproduction& r, const std::string& label);
+
+}  // namespace ismc::repro
