@@ -27,6 +27,32 @@ void visit_scenario(V& v, Scenario& s) {
 
 }  // namespace
 
+Scenario::Scenario(const Scenario& o)
+    : name(o.name), source(o.source), model(o.model), perturbation(o.perturbation),
+      trajectory(o.trajectory), simulation(o.simulation), measurement(o.measurement), fk(o.fk),
+      controller(o.controller), controllers(YAML::Clone(o.controllers)),
+      fitness(YAML::Clone(o.fitness)), design(YAML::Clone(o.design)),
+      perturbed_plant(o.perturbed_plant) {}
+
+Scenario& Scenario::operator=(const Scenario& o) {
+  if (this == &o) return *this;
+  name = o.name;
+  source = o.source;
+  model = o.model;
+  perturbation = o.perturbation;
+  trajectory = o.trajectory;
+  simulation = o.simulation;
+  measurement = o.measurement;
+  fk = o.fk;
+  controller = o.controller;
+  perturbed_plant = o.perturbed_plant;
+  // reset() rebinds the handle; operator= would overwrite the node other copies still share
+  controllers.reset(YAML::Clone(o.controllers));
+  fitness.reset(YAML::Clone(o.fitness));
+  design.reset(YAML::Clone(o.design));
+  return *this;
+}
+
 Scenario parse_scenario(YAML::Node root, const std::string& file) {
   Scenario s;
   s.source = file;

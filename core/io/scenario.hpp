@@ -43,7 +43,13 @@ struct FkSolverParams {  // standalone forward kinematics (CLI, tests)
   double tolerance = 1e-12;  // m
 };
 
+// Copies are deep: yaml-cpp nodes are references, so the copy constructor and assignment clone
+// the raw sections instead of aliasing them (a change to one copy never shows in another).
 struct Scenario {
+  Scenario() = default;
+  Scenario(const Scenario& o);
+  Scenario& operator=(const Scenario& o);
+
   std::string name = "paper";
   std::string source = "<defaults>";  // file it was read from
   ModelParams model;                  // nominal model (what the controller knows)

@@ -81,10 +81,13 @@ Reproduction run(const Options& o) {
   Scenario logged = s;
   const long samples = std::lround(s.trajectory.duration / s.simulation.control_period());
   logged.simulation.log_every = static_cast<int>(std::max<long>(1, samples / 2000));
+  // scenarios are prepared before the parallel region (yaml-cpp is not shared across threads)
+  std::vector<Scenario> per_run(r.runs.size(), logged);
+  for (std::size_t i = 0; i < r.runs.size(); ++i)
+    per_run[i].controllers[r.runs[i].controller] = YAML::Clone(r.runs[i].params);
   parallel_for(static_cast<int>(r.runs.size()), o.threads, [&](int i) {
     ControllerRun& c = r.runs[i];
-    Scenario sc = logged;
-    sc.controllers[c.controller] = YAML::Clone(c.params);
+    const Scenario& sc = per_run[i];
     const ClosedLoop loop(sc);
     auto ctrl = make_controller(sc, loop.nominal(), c.controller);
     RunOptions opt;
@@ -102,7 +105,6 @@ Reproduction run(const Options& o) {
                                " s of the trajectory";
   for (const char* um : {"unmatched", "chattering", "effort", "deviation"}) {
     Scenario su = st;
-    su.fitness = YAML::Clone(s.fitness);
     su.fitness["factors"] = YAML::Load(std::string("[c_s, ") + um + "]");
     DesignRequest rq = req;
     rq.progress = false;

@@ -1,0 +1,117 @@
+// `ismc reproduce --quick` end to end (issue 6 acceptance 1): REPORT.md has every section, its
+// tables parse, every figure is a valid non-empty PNG.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "tests/cli_support.hpp"
+
+namespace ismc {
+namespace {
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    if (line[i] == '|') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += line[i];
+    }
+  }
+  for (auto& c : out) {
+    c.erase(0, c.find_first_not_of(' '));
+    c.erase(c.find_last_not_of(' ') + 1);
+  }
+  return out;
+}
+
+// Every Markdown table under each "## " heading, checked for consistent column counts.
+std::map<std::string, std::vector<Table>> tables(const std::string& md) {
+  std::map<std::string, std::vector<Table>> out;
+  std::istringstream in(md);
+  std::string line, section;
+  Table* t = nullptr;
+  bool separator_seen = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) section = line.substr(3);
+    if (line.rfind("|", 0) != 0) {
+      t = nullptr;
+      continue;
+    }
+    if (!t) {
+      out[section].push_back({cells(line), {}});
+      t = &out[section].back();
+      separator_seen = false;
+      continue;
+    }
+    if (!separator_seen) {
+      EXPECT_TRUE(std::regex_match(line, std::regex("\\|(-+\\|)+"))) << line;
+      EXPECT_EQ(cells(line).size(), t->header.size()) << line;
+      separator_seen = true;
+      continue;
+    }
+    t->rows.push_back(cells(line));
+    EXPECT_EQ(t->rows.back().size(), t->header.size()) << section << ": " << line;
+  }
+  return out;
+}
+
+bool is_png(const std::string& path) {
+  const std::string data = test::slurp(path);
+  return data.size() > 1000 && data.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
+  test::TempDir dir;
+  const auto r = test::run_cli("reproduce --quick --quiet --out " + dir.file("paper"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = test::slurp(dir.file("paper/REPORT.md"));
+  for (const char* section : {"## Geometry used", "## Designed gains",
+                              "## Tracking: per-axis mean square error", "## Control effort",
+                              "## Figures", "## The paper's claims",
+                              "## What the paper leaves open: the uncertainty term u_m",
+                              "## Landscape: 1-D fitness slices through the GA design",
+                              "## Deviations from the paper, and why"})
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+
+  const auto t = tables(md);
+  ASSERT_EQ(t.at("Geometry used").at(0).rows.size(), 6u);
+  ASSERT_EQ(t.at("Designed gains").at(0).rows.size(), 13u);  // 12 gains + fitness
+  const auto& mse = t.at("Tracking: per-axis mean square error").at(0);
+  std::set<std::string> controllers;
+  for (const auto& row : mse.rows) {
+    controllers.insert(row[0]);
+    for (int a = 1; a <= 6; ++a) EXPECT_NO_THROW(std::stod(row[a])) << row[0];
+  }
+  for (const char* c : {"pid", "smc", "task-ismc (paper gains)", "task-ismc (GA gains)",
+                        "hybrid-ismc (paper gains)", "ctc"})
+    EXPECT_TRUE(controllers.count(c)) << c;
+  EXPECT_EQ(t.at("Control effort").at(0).rows.size(), mse.rows.size());
+  const auto& claims = t.at("The paper's claims").at(0);
+  EXPECT_GE(claims.rows.size(), 6u);
+  for (const auto& row : claims.rows)
+    EXPECT_TRUE(std::regex_search(row[3], std::regex("reproduced|partly|not reproduced"))) << row[1];
+  EXPECT_EQ(t.at("What the paper leaves open: the uncertainty term u_m").at(0).rows.size(), 4u);
+  EXPECT_EQ(t.at("Landscape: 1-D fitness slices through the GA design").at(0).rows.size(), 12u);
+
+  // every figure the report links exists and is a PNG
+  const std::regex link("\\]\\(([a-z0-9_]+\\.png)\\)");
+  int figures = 0;
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator(); ++it) {
+    EXPECT_TRUE(is_png(dir.file("paper/" + (*it)[1].str()))) << (*it)[1];
+    ++figures;
+  }
+  EXPECT_EQ(figures, 6 + 2 + 6 + 1);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("paper/scenario.yaml")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("paper/design/history.csv")));
+}
+
+}  // namespace
+}  // namespace ismc

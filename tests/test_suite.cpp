@@ -1,0 +1,92 @@
+// Designer suites (issue 6 acceptance 2 and 5): an interrupted suite resumes to the same tables;
+// bad suite files are refused before any run.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include "tests/cli_support.hpp"
+
+namespace ismc {
+namespace {
+
+const char* kSuite = R"(name: resume-test
+budget: 24
+seeds: [1, 2, 3]
+threads: 1
+designers: [ga, random, compass]
+problems:
+  - {name: quick, scenario: experiments/scenarios/quick.yaml, set: ["design.ga.population=6"]}
+  - {name: quick-chattering, scenario: experiments/scenarios/quick.yaml,
+     set: ["design.ga.population=6", "fitness.factors=[c_s, unmatched, chattering]"]}
+)";
+
+int count_results(const std::filesystem::path& dir) {
+  int n = 0;
+  if (!std::filesystem::exists(dir)) return 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    n += e.path().filename() == "result.json";
+  return n;
+}
+
+TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
+  test::TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kSuite);
+  const char* bin = std::getenv("ISMC_BIN");
+  ASSERT_NE(bin, nullptr);
+  // uninterrupted
+  auto full = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("full"));
+  ASSERT_EQ(full.code, 0) << full.err;
+  // interrupted: start it, kill it once some runs are done but not all, start it again
+  const std::string part = dir.file("part");
+  const std::string cmd = std::string(bin) + " bench suite --quiet --no-plots --suite " + suite +
+                          " --out " + part + " >/dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  int pid = 0;
+  ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+  pclose(p);
+  for (int i = 0; i < 2000 && count_results(part + "/runs") < 4; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const int before = count_results(part + "/runs");
+  EXPECT_GE(before, 1);
+  EXPECT_LT(before, 18) << "the suite finished before it could be interrupted";
+  auto resumed = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(count_results(part + "/runs"), 18);
+  for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
+    EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
+  // no half-written file anywhere
+  for (const auto& e : std::filesystem::recursive_directory_iterator(part))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+}
+
+void expect_refused(const std::string& text, const std::vector<std::string>& needles) {
+  test::TempDir dir;
+  const std::string suite = dir.write("suite.yaml", text);
+  const auto r = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("o"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/runs")));  // refused before any run
+}
+
+TEST(Suite, UnknownDesignerRefusedBeforeAnyRun) {
+  expect_refused("budget: 10\nseeds: [1]\ndesigners: [ga, annealing]\n"
+                 "problems: [{name: q, scenario: experiments/scenarios/quick.yaml}]\n",
+                 {"designers[1]", "annealing", "known designers"});
+}
+TEST(Suite, NegativeBudgetRefused) {
+  expect_refused("budget: -5\nseeds: [1]\ndesigners: [ga]\n"
+                 "problems: [{name: q, scenario: experiments/scenarios/quick.yaml}]\n",
+                 {"budget", "-5", ">= 1"});
+}
+TEST(Suite, NoSeedsRefused) {
+  expect_refused("budget: 10\nseeds: []\ndesigners: [ga]\n"
+                 "problems: [{name: q, scenario: experiments/scenarios/quick.yaml}]\n",
+                 {"seeds", "non-empty"});
+}
+
+}  // namespace
+}  // namespace ismc
