@@ -132,7 +132,7 @@ SuiteSpec load_suite(const std::string& path) {
   return s;
 }
 
-int run_suite(const SuiteSpec& spec, const std::string& out, bool progress) {
+int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs) {
   ensure_directory(out);
   int done_now = 0;
   const std::size_t total = spec.problems.size() * spec.designers.size() * spec.seeds.size();
@@ -144,6 +144,7 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress) {
         ++k;
         const std::string dir = run_dir(out, p, d, seed);
         if (fs::exists(dir + "/result.json")) continue;  // finished earlier
+        if (max_runs >= 0 && done_now >= max_runs) continue;
         ensure_directory(dir);
         DesignRequest req;
         req.designer = d;

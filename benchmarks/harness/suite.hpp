@@ -29,8 +29,9 @@ struct SuiteSpec {
 
 // Parse and validate everything before any run (unknown designer, budget, seeds, scenarios).
 SuiteSpec load_suite(const std::string& path);
-// Run what is not done yet, then write the summary. Returns the number of runs done now.
-int run_suite(const SuiteSpec& spec, const std::string& out, bool progress);
+// Run what is not done yet (at most max_runs new runs if >= 0: a suite may be run in parts),
+// then write the summary of every finished run. Returns the number of runs done now.
+int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs = -1);
 // Summarise the run files (also called by run_suite).
 void summarise_suite(const SuiteSpec& spec, const std::string& out);
 

@@ -14,7 +14,7 @@ namespace {
 struct BenchArgs {
   std::string out, scenario = "experiments/scenarios/paper.yaml", suite, filter;
   std::vector<std::string> sets;
-  int repetitions = 5, max_threads = 2, batch = 8, repeats = 3;
+  int repetitions = 5, max_threads = 2, batch = 8, repeats = 3, max_runs = -1;
   bool quiet = false, no_plots = false;
 };
 
@@ -39,6 +39,7 @@ Runner add_bench(CLI::App& app) {
   CLI::App* suite = bench->add_subcommand("suite", "Designers x seeds x problems at a fixed budget (resumable)");
   suite->add_option("--suite", a->suite, "suite YAML file")->required();
   suite->add_option("--out", a->out, "output directory (rerun to resume)")->required();
+  suite->add_option("--max-runs", a->max_runs, "run at most this many new runs, then summarise (run a suite in parts)");
   suite->add_flag("--quiet", a->quiet, "no progress on stderr");
   suite->add_flag("--no-plots", a->no_plots, "skip the matplotlib figures");
 
@@ -63,7 +64,7 @@ Runner add_bench(CLI::App& app) {
       std::cout << bench::scaling_markdown(j);
     } else if (suite->parsed()) {
       const bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
-      bench::run_suite(spec, a->out, !a->quiet);
+      bench::run_suite(spec, a->out, !a->quiet, a->max_runs);
       if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
       std::cout << "suite summary: " << a->out << "/summary.md\n";
     }
