@@ -11,6 +11,7 @@ void MeasurementChain::reset(const Vec6& X0) {
   rng_.seed(p_.seed);
   normal_.reset();
   warm_ = X0;
+  warm_ready_ = false;
 }
 
 const Measurement& MeasurementChain::sample(double t, const PlantState& truth,
@@ -33,10 +34,12 @@ const Measurement& MeasurementChain::sample(double t, const PlantState& truth,
       m_.q[i] = p_.length_quantization * std::round(m_.q[i] / p_.length_quantization);
   }
   // estimator: a few warm-started Newton steps per sample
+  // k_hat still holds the kinematics at the warm start (the last estimate) after the first sample
   m_.X_hat = warm_;
   m_.fk = forward_kinematics(geometry_, m_.q, m_.X_hat, p_.fk_iterations, p_.fk_tolerance,
-                             m_.k_hat);
+                             m_.k_hat, warm_ready_);
   warm_ = m_.X_hat;
+  warm_ready_ = true;
   m_.Xd_hat = m_.k_hat.JX.partialPivLu().solve(m_.qd);
   return m_;
 }

@@ -32,6 +32,7 @@ class MeasurementChain {
   Rng rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   Vec6 warm_;
+  bool warm_ready_ = false;  // m_.k_hat holds the kinematics at warm_
   Measurement m_;
 };
 

@@ -77,9 +77,10 @@ FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& 
 }
 
 FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
-                            int max_iterations, double tolerance, PoseKinematics& k) {
+                            int max_iterations, double tolerance, PoseKinematics& k,
+                            bool k_ready) {
   FkReport rep;
-  compute_kinematics(g, X, k);
+  if (!k_ready) compute_kinematics(g, X, k);
   rep.residual = (k.q - q_target).cwiseAbs().maxCoeff();
   while (rep.residual > tolerance && rep.iterations < max_iterations) {
     // Newton step on q(X) = q_target; a singular J_X ends the search unconverged.

@@ -45,7 +45,9 @@ struct FkReport {
 FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
                             int max_iterations, double tolerance);
 // Same, with the caller's workspace: on return `k` holds the kinematics at the returned X.
+// `k_ready`: k already holds the kinematics at the start X (a warm start from the last solve).
 FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
-                            int max_iterations, double tolerance, PoseKinematics& k);
+                            int max_iterations, double tolerance, PoseKinematics& k,
+                            bool k_ready = false);
 
 }  // namespace ismc

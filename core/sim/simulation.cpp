@@ -56,6 +56,7 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
 
   // the plant starts on the trajectory (plus an optional offset)
   TrajectoryPoint ref = trajectory_.at(0.0);
+  TrajectoryPoint next = ref;  // the reference at the next control sample (computed once)
   PlantState x{ref.X + sp.initial_offset, ref.Xd};
   PoseKinematics k;
   plant_.kinematics(x.X, k);
@@ -68,9 +69,10 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
   for (long n = 0; n < steps; ++n) {
     const double t = n * h;
     if (n % sp.control_every == 0) {
-      ref = trajectory_.at(t);
+      ref = n == 0 ? trajectory_.at(t) : next;
+      next = trajectory_.at((n + sp.control_every) * h);  // exactly the next sample's time
       // the command is held over [t, t + dt]: feed forward the mean desired acceleration
-      if (sp.hold_compensation) ref.Xdd = (trajectory_.at(t + dt_control).Xd - ref.Xd) / dt_control;
+      if (sp.hold_compensation) ref.Xdd = (next.Xd - ref.Xd) / dt_control;
       const Measurement& m = sensors.sample(t, x, k);
       if (m.fk.residual > s_.measurement.fk_failure_residual || !m.X_hat.allFinite()) {
         out.ok = false;
