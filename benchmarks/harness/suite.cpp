@@ -1,3 +1,4 @@
+#include "core/io/format.hpp"
 #include "benchmarks/harness/suite.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -19,6 +20,8 @@
 namespace ismc::bench {
 namespace fs = std::filesystem;
 namespace {
+
+std::string fmt(double v) { return format_number(v, 6); }
 
 std::string dir_name(std::string designer) {
   for (char& c : designer)
@@ -60,13 +63,6 @@ std::vector<double> best_so_far(const std::string& history) {
     out.push_back(best);
   }
   return out;
-}
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 }  // namespace

@@ -16,9 +16,7 @@ class ComputedTorque : public Controller {
     sig_.e = ref.X - m.X_hat;
     sig_.ed = ref.Xd - m.Xd_hat;
     const Vec6 a = ref.Xdd + g_.Kp.cwiseProduct(sig_.e) + g_.Kd.cwiseProduct(sig_.ed);
-    held_computed_torque(model_, m.k_hat, m.X_hat, m.Xd_hat, a, hold_, held_);
-    sig_.u0 = leg_forces_for(held_.k, held_.wrench);
-    return sig_.u0;
+    return task_space_law(model_, m, a, Vec6::Zero(), hold_, held_, sig_);
   }
 
  private:

@@ -23,12 +23,8 @@ class SimpleSmc : public Controller {
     sig_.ed = ref.Xd - m.Xd_hat;
     sig_.s = sig_.ed + g_.Lambda.cwiseProduct(sig_.e);
     const Vec6 a = ref.Xdd + g_.Lambda.cwiseProduct(sig_.ed);
-    held_computed_torque(model_, m.k_hat, m.X_hat, m.Xd_hat, a, hold_, held_);
     const Vec6 w1 = g_.K.cwiseProduct(switching(sig_.s, g_.phi));
-    const Eigen::PartialPivLU<Mat6> lu(held_.k.JX.transpose());
-    sig_.u0 = lu.solve(held_.wrench);
-    sig_.u1 = lu.solve(w1);
-    return sig_.u0 + sig_.u1;
+    return task_space_law(model_, m, a, w1, hold_, held_, sig_);
   }
 
  private:

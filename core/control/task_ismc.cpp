@@ -29,13 +29,8 @@ class TaskIsmc : public Controller {
     sig_.s = surface_.update(sig_.e, sig_.ed, first_ ? 0.0 : dt_);
     first_ = false;
     const Vec6 a = ref.Xdd + g_.pd.Kp.cwiseProduct(sig_.e) + g_.pd.Kd.cwiseProduct(sig_.ed);
-    held_computed_torque(model_, m.k_hat, m.X_hat, m.Xd_hat, a, hold_, held_);
     const Vec6 w1 = g_.K.cwiseProduct(switching(sig_.s, g_.phi));
-    // one factorisation of J_X^T for both parts
-    const Eigen::PartialPivLU<Mat6> lu(held_.k.JX.transpose());
-    sig_.u0 = lu.solve(held_.wrench);
-    sig_.u1 = lu.solve(w1);
-    return sig_.u0 + sig_.u1;
+    return task_space_law(model_, m, a, w1, hold_, held_, sig_);
   }
 
  private:

@@ -1,5 +1,6 @@
 #pragma once
 // Task-space helpers shared by the task-space controllers.
+#include "core/control/controller.hpp"
 #include "core/model/stewart_model.hpp"
 
 namespace ismc {
@@ -29,6 +30,18 @@ inline void held_computed_torque(const StewartModel& nominal, const PoseKinemati
   const Vec6 Xd_mid = Xd_hat + 0.5 * dt * a_cmd;
   nominal.kinematics(X_mid, out.k);
   out.wrench = computed_torque_wrench(nominal, out.k, Xd_mid, a_cmd);
+}
+
+// The task-space control law shared by ctc, smc and task-ismc: nominal wrench for a_cmd at the
+// (held) model terms, plus a switching wrench w1; both mapped to leg forces through one
+// factorisation of J_X^T. Returns u0 + u1 and leaves u0, u1 in `sig`.
+inline Vec6 task_space_law(const StewartModel& nominal, const Measurement& m, const Vec6& a_cmd,
+                           const Vec6& w1, double hold, HeldModelTerms& held, ControlSignals& sig) {
+  held_computed_torque(nominal, m.k_hat, m.X_hat, m.Xd_hat, a_cmd, hold, held);
+  const Eigen::PartialPivLU<Mat6> lu(held.k.JX.transpose());
+  sig.u0 = lu.solve(held.wrench);
+  sig.u1 = lu.solve(w1);
+  return sig.u0 + sig.u1;
 }
 
 // Leg forces that exert the generalised force w: solve J_X^T tau = w.

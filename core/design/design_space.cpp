@@ -1,3 +1,4 @@
+#include "core/io/format.hpp"
 #include "core/design/design_space.hpp"
 
 #include <cmath>
@@ -73,6 +74,8 @@ DesignVariable parse_variable(const std::string& name, double lower, double uppe
 }
 
 namespace {
+
+std::string num(double v) { return format_number(v, 15); }
 DesignSpace box(const std::string& controller, double c1_lower) {
   DesignSpace s;
   s.controller = controller;
@@ -81,12 +84,6 @@ DesignSpace box(const std::string& controller, double c1_lower) {
   for (int i = 1; i <= 6; ++i)
     s.variables.push_back(parse_variable("K_" + std::to_string(i), 5000.0, 15000.0));
   return s;
-}
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
 }
 }  // namespace
 

@@ -1,3 +1,4 @@
+#include "core/io/format.hpp"
 #include "core/design/fitness.hpp"
 
 #include <chrono>
@@ -9,12 +10,7 @@
 namespace ismc {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_number(v, 10); }
 
 std::vector<double> terms_of(const Metrics& m) {
   std::vector<double> t{m.c_s, m.unmatched, m.tv_u1, m.effort, m.deviation, m.s0_norm};

@@ -1,3 +1,4 @@
+#include "core/io/format.hpp"
 #include "core/io/scenario_checks.hpp"
 
 #include <sstream>
@@ -7,12 +8,7 @@
 namespace ismc {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_number(v, 12); }
 
 }  // namespace
 

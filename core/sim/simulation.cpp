@@ -1,3 +1,4 @@
+#include "core/io/format.hpp"
 #include "core/sim/simulation.hpp"
 
 #include <cmath>
@@ -6,12 +7,7 @@
 namespace ismc {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return format_number(v, 6); }
 
 // Safety checks on the true plant state; empty string if fine. The condition number (an LU and
 // an estimate) is checked every `kConditionEvery` steps: it changes slowly, the rest every step.

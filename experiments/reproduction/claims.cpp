@@ -2,18 +2,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/io/format.hpp"
 #include "core/control/gains.hpp"
 #include "experiments/reproduction/reproduction.hpp"
 
 namespace ismc::repro {
 namespace {
 
-std::string g(double v) {
-  std::ostringstream os;
-  os.precision(3);
-  os << v;
-  return os.str();
-}
+std::string g(double v) { return format_number(v, 3); }
 
 // axes where a's MSE is below b's
 int axes_better(const Metrics& a, const Metrics& b, std::string& detail) {

@@ -3,6 +3,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "core/io/format.hpp"
 #include "core/control/gains.hpp"
 #include "core/model/stewart_model.hpp"
 #include "core/sim/outputs.hpp"
@@ -12,12 +13,7 @@
 namespace ismc::repro {
 namespace {
 
-std::string g(double v, int p = 4) {
-  std::ostringstream os;
-  os.precision(p);
-  os << v;
-  return os.str();
-}
+std::string g(double v, int p = 4) { return format_number(v, p); }
 
 std::string slug(const std::string& label) {
   std::string s;
