@@ -135,8 +135,9 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
   std::size_t k = 0;
   for (const auto& p : spec.problems) {
     const Scenario sc = load_scenario(p.scenario, p.sets);
-    for (const auto& d : spec.designers)
-      for (std::uint64_t seed : spec.seeds) {
+    // seeds outermost: a suite run in parts covers every designer on the first seeds
+    for (std::uint64_t seed : spec.seeds)
+      for (const auto& d : spec.designers) {
         ++k;
         const std::string dir = run_dir(out, p, d, seed);
         if (fs::exists(dir + "/result.json")) continue;  // finished earlier

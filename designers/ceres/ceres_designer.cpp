@@ -1,0 +1,247 @@
+// `ceres`: bounded trust-region least squares on the residuals term/w (Evaluation::residuals,
+// Objective::residual_count() of them; -ln f = sum of their squares), with the box as parameter
+// bounds, Levenberg-Marquardt (default) or dogleg (SPEC §9). The Jacobian is a finite difference
+// (designers/common/finite_differences.hpp: central by default, one-sided at an active bound, step
+// relative to each range) evaluated as ONE batch through ctx.evaluate, so it runs in parallel on
+// the batch evaluator and counts against the budget; Ceres itself runs single-threaded
+// (num_threads = 1). Every point evaluated is cached, so the residuals Ceres asks for at a step and
+// the Jacobian it then asks for at the same point share one evaluation. A penalised point gets
+// large finite residuals (designers::bounded_residuals). When the budget or the wall time runs
+// out, ctx.evaluate throws BudgetExhausted: the cost function catches it and returns false, and an
+// iteration callback aborts the solve, so Ceres stops cleanly; termination is then "budget" (or
+// "wall_time"). The solver's BriefReport() is kept in details.ceres_report.
+// Only the headers of the API used here: none of them pulls in Eigen, so this translation unit
+// (built with the project's -march=native) shares no Eigen code with libceres.
+#include <ceres/cost_function.h>
+#include <ceres/iteration_callback.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+#include <ceres/types.h>
+#include <glog/logging.h>
+
+#include <algorithm>
+
+#include <cmath>
+#include <exception>
+#include <map>
+
+#include "core/design/designer_registry.hpp"
+#include "designers/common/finite_differences.hpp"
+#include "designers/common/objective_values.hpp"
+
+namespace ismc {
+namespace {
+
+struct CeresOptions {
+  std::vector<double> start;  // start point (empty: the box centre)
+  std::string trust_region = "levenberg_marquardt";  // levenberg_marquardt | dogleg
+  std::string dogleg_type = "traditional";           // traditional | subspace
+  std::string fd_scheme = "central";                 // central | forward
+  double fd_step = 1e-3;  // relative to each variable's range (h_i = fd_step (hi - lo))
+  int max_iterations = 1000;
+  double function_tolerance = 1e-6;  // Ceres' defaults
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+  double initial_trust_region_radius = 1e4;
+  std::string file, path;
+};
+template <class V>
+void visit(V& v, CeresOptions& o) {
+  v.vector_field("start", o.start, -1, any_finite());
+  v.field("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});
+  v.field("dogleg_type", o.dogleg_type, {"traditional", "subspace"});
+  v.field("fd_scheme", o.fd_scheme, {"central", "forward"});
+  v.field("fd_step", o.fd_step, Range{0.0, 0.25, true, false});
+  v.field("max_iterations", o.max_iterations, closed(0, 1e9));
+  v.field("function_tolerance", o.function_tolerance, nonnegative());
+  v.field("gradient_tolerance", o.gradient_tolerance, nonnegative());
+  v.field("parameter_tolerance", o.parameter_tolerance, nonnegative());
+  v.field("initial_trust_region_radius", o.initial_trust_region_radius, positive());
+}
+
+// Shared by the cost function and the iteration callback.
+struct SolveState {
+  DesignContext* ctx = nullptr;
+  fd::Options fd;
+  int m = 0;
+  int iteration = 0;
+  bool stopped = false;  // the budget or the wall time is spent
+  std::string why;
+  std::exception_ptr error;
+  long jacobians = 0;
+  std::map<Point, Evaluation> cache;
+
+  const Evaluation* cached(const Point& x) const {
+    const auto it = cache.find(x);
+    return it == cache.end() ? nullptr : &it->second;
+  }
+};
+
+class FiniteDifferenceResiduals : public ceres::CostFunction {
+ public:
+  explicit FiniteDifferenceResiduals(SolveState& s) : s_(s) {
+    set_num_residuals(s.m);
+    mutable_parameter_block_sizes()->push_back(s.ctx->dimension());
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    if (s_.stopped || s_.error) return false;
+    DesignContext& ctx = *s_.ctx;
+    const int n = ctx.dimension();
+    const Point x = designers::clip_to_box(Point(parameters[0], parameters[0] + n), ctx.lower(),
+                                           ctx.upper());
+    try {
+      const Evaluation* at_x = s_.cached(x);
+      if (jacobians != nullptr && jacobians[0] != nullptr) {
+        const fd::Derivatives d = fd::jacobian(
+            ctx, x, at_x, s_.fd, s_.m,
+            [m = s_.m](const Evaluation& e) { return designers::bounded_residuals(e, m); },
+            s_.iteration, /*want_centre=*/true);
+        if (at_x == nullptr) at_x = &s_.cache.emplace(x, d.centre).first->second;
+        std::copy(d.jacobian.begin(), d.jacobian.end(), jacobians[0]);  // row-major m x n
+        ++s_.jacobians;
+      } else if (at_x == nullptr) {
+        at_x = &s_.cache.emplace(x, ctx.evaluate_one(x, s_.iteration)).first->second;
+      }
+      const std::vector<double> r = designers::bounded_residuals(*at_x, s_.m);
+      std::copy(r.begin(), r.end(), residuals);
+      return true;
+    } catch (const BudgetExhausted& b) {
+      s_.stopped = true;
+      s_.why = b.why;
+    } catch (...) {
+      s_.error = std::current_exception();
+    }
+    return false;
+  }
+
+ private:
+  SolveState& s_;
+};
+
+class StopWhenSpent : public ceres::IterationCallback {
+ public:
+  explicit StopWhenSpent(SolveState& s) : s_(s) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    s_.iteration = summary.iteration + 1;
+    s_.ctx->end_iteration(summary.iteration);
+    return s_.stopped || s_.error ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  SolveState& s_;
+};
+
+struct QuietGlog {
+  QuietGlog() : saved(FLAGS_minloglevel) { FLAGS_minloglevel = google::GLOG_FATAL; }
+  ~QuietGlog() { FLAGS_minloglevel = saved; }
+  QuietGlog(const QuietGlog&) = delete;
+  QuietGlog& operator=(const QuietGlog&) = delete;
+  int saved;
+};
+
+std::string termination_name(ceres::TerminationType t) {
+  switch (t) {
+    case ceres::CONVERGENCE: return "CONVERGENCE";
+    case ceres::NO_CONVERGENCE: return "NO_CONVERGENCE";
+    case ceres::FAILURE: return "FAILURE";
+    case ceres::USER_SUCCESS: return "USER_SUCCESS";
+    case ceres::USER_FAILURE: return "USER_FAILURE";
+  }
+  return "UNKNOWN";
+}
+
+class CeresDesigner : public Designer {
+ public:
+  explicit CeresDesigner(CeresOptions o) : o_(std::move(o)) {}
+
+ private:
+  void run(DesignContext& ctx) override {
+    const int n = ctx.dimension();
+    Point x = designers::start_point(ctx, o_.start, o_.file, o_.path + "start");
+    SolveState state;
+    state.ctx = &ctx;
+    state.fd.scheme = o_.fd_scheme;
+    state.fd.step = o_.fd_step;
+    state.m = ctx.objective().residual_count();
+    if (state.m <= 0)
+      throw InputError("designer 'ceres' needs residuals; the objective has none");
+
+    ceres::Problem problem;
+    problem.AddResidualBlock(new FiniteDifferenceResiduals(state), nullptr, x.data());
+    for (int i = 0; i < n; ++i) {
+      problem.SetParameterLowerBound(x.data(), i, ctx.lower()[i]);
+      problem.SetParameterUpperBound(x.data(), i, ctx.upper()[i]);
+    }
+    StopWhenSpent callback(state);
+    ceres::Solver::Options options;
+    options.minimizer_type = ceres::TRUST_REGION;
+    options.trust_region_strategy_type =
+        o_.trust_region == "dogleg" ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
+    options.dogleg_type =
+        o_.dogleg_type == "subspace" ? ceres::SUBSPACE_DOGLEG : ceres::TRADITIONAL_DOGLEG;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.num_threads = 1;  // parallelism comes from the batch of finite differences
+    options.max_num_iterations = o_.max_iterations;
+    options.function_tolerance = o_.function_tolerance;
+    options.gradient_tolerance = o_.gradient_tolerance;
+    options.parameter_tolerance = o_.parameter_tolerance;
+    options.initial_trust_region_radius = o_.initial_trust_region_radius;
+    options.max_solver_time_in_seconds = 1e9;  // the wrapper enforces the wall-time budget
+    options.logging_type = ceres::SILENT;
+    options.minimizer_progress_to_stdout = false;
+    options.callbacks.push_back(&callback);
+
+    ceres::Solver::Summary summary;
+    {
+      // Ceres logs "Terminating: Residual and Jacobian evaluation failed" through glog when the
+      // cost function returns false, which is how the budget ends a solve; the message and
+      // details say it already, so glog stays quiet below FATAL during the solve.
+      const QuietGlog quiet;
+      ceres::Solve(options, &problem, &summary);
+    }
+    if (state.error) std::rethrow_exception(state.error);
+
+    const std::string tname = termination_name(summary.termination_type);
+    ctx.details["ceres_report"] = summary.BriefReport();
+    ctx.details["ceres_termination"] = tname;
+    ctx.details["ceres_message"] = summary.message;
+    ctx.details["ceres_iterations"] = summary.iterations.size();
+    ctx.details["jacobian_evaluations"] = state.jacobians;
+    ctx.details["trust_region"] = o_.trust_region;
+    ctx.details["fd_scheme"] = o_.fd_scheme;
+    ctx.details["fd_step"] = o_.fd_step;
+    ctx.details["neg_log_fitness_cap"] = designers::kNegLogFitnessCap;
+    if (state.stopped) {
+      ctx.termination = state.why;
+    } else {
+      switch (summary.termination_type) {
+        case ceres::CONVERGENCE: ctx.termination = "converged"; break;
+        case ceres::NO_CONVERGENCE: ctx.termination = "max_iterations"; break;
+        default: ctx.termination = "failed"; break;
+      }
+    }
+    ctx.message = "Ceres " + o_.trust_region + " returned " + tname + " (" + summary.message +
+                  ") after " + std::to_string(ctx.used()) + " evaluations";
+    if (state.stopped)
+      ctx.message += state.why == "wall_time" ? "; wall-time budget spent"
+                                              : "; evaluation budget spent";
+  }
+  CeresOptions o_;
+};
+
+const DesignerRegistration registration{DesignerInfo{
+    "ceres",
+    "Ceres bounded trust-region least squares (Levenberg-Marquardt or dogleg) on the residuals, "
+    "finite-difference Jacobian as one parallel batch",
+    false, {},
+    [](const std::string&, const YAML::Node& options, const std::string& file,
+       const std::string& path) -> std::unique_ptr<Designer> {
+      CeresOptions o = parse_options<CeresOptions>(options, file, path);
+      o.file = file;
+      o.path = path;
+      return std::make_unique<CeresDesigner>(std::move(o));
+    }}};
+
+}  // namespace
+}  // namespace ismc

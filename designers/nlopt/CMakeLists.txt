@@ -1,0 +1,15 @@
+# nlopt:ALG: NLopt's bound-constrained algorithms. Built when ISMC_WITH_NLOPT is ON and NLopt is
+# found (Debian: libnlopt-cxx-dev); otherwise asking for nlopt:ALG says how to enable it.
+if(ISMC_WITH_NLOPT)
+  find_package(NLopt CONFIG QUIET)
+endif()
+if(ISMC_WITH_NLOPT AND NLopt_FOUND AND (TARGET NLopt::nlopt_cxx OR TARGET NLopt::nlopt))
+  if(TARGET NLopt::nlopt_cxx)
+    set(nlopt_lib NLopt::nlopt_cxx)
+  else()
+    set(nlopt_lib NLopt::nlopt)
+  endif()
+  ismc_add_designer_family(nlopt SOURCES nlopt_designer.cpp LIBS ${nlopt_lib} ismc_designer_common)
+else()
+  ismc_unavailable_designer_family(nlopt libnlopt-cxx-dev ISMC_WITH_NLOPT)
+endif()

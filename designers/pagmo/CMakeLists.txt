@@ -1,0 +1,20 @@
+# pagmo:ALG: pagmo2's single-objective population-based algorithms on the box. Built when
+# ISMC_WITH_PAGMO is ON and pagmo is found (Debian: libpagmo-dev); otherwise asking for pagmo:ALG
+# says how to enable it.
+if(ISMC_WITH_PAGMO)
+  find_package(pagmo CONFIG QUIET)
+endif()
+if(ISMC_WITH_PAGMO AND pagmo_FOUND AND TARGET Pagmo::pagmo)
+  ismc_add_designer_family(pagmo SOURCES pagmo_designer.cpp pagmo_bridge.cpp
+                           LIBS ismc_designer_common)
+  target_link_libraries(ismc_designer_pagmo PRIVATE Pagmo::pagmo)
+  # pagmo_bridge.cpp is the only file that sees pagmo (and its Eigen members): it is compiled for
+  # the baseline instruction set libpagmo was built for, so both agree on Eigen's alignment
+  # (pagmo_bridge.hpp). The last -march wins over the project's -march=native.
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    set_source_files_properties(pagmo_bridge.cpp PROPERTIES COMPILE_OPTIONS
+                                "-march=x86-64;-mtune=generic")
+  endif()
+else()
+  ismc_unavailable_designer_family(pagmo libpagmo-dev ISMC_WITH_PAGMO)
+endif()

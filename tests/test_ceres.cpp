@@ -1,0 +1,73 @@
+// ceres (issue 5): reaches the shifted sphere's optimum, stays inside the bounds (also when the
+// optimum is on a bound, where the finite differences turn one-sided) and within the budget, stops
+// cleanly when the budget runs out with the solver's report kept, and does not depend on the
+// thread count.
+#include <gtest/gtest.h>
+
+#include "tests/designer_checks.hpp"
+
+namespace ismc {
+namespace {
+
+class Ceres : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!test::family_built("ceres")) GTEST_SKIP() << "ceres family not built";
+  }
+};
+
+// A 12-D sphere whose optimum (x_i = 6) lies outside [-5, 5]: the solution is the corner x = 5.
+test::TestFunction sphere_beyond_upper_bound() {
+  return test::TestFunction(
+      12, -5.0, 5.0,
+      [](const Point& x) {
+        std::vector<double> r(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i) r[i] = x[i] - 6.0;
+        return r;
+      },
+      12);
+}
+
+TEST_F(Ceres, LevenbergMarquardtReachesTheSphereOptimumWithin5000Evaluations) {
+  test::expect_converges_on_sphere("ceres");
+}
+
+TEST_F(Ceres, DoglegReachesTheSphereOptimumWithin5000Evaluations) {
+  test::expect_converges_on_sphere("ceres", "{trust_region: dogleg}");
+}
+
+TEST_F(Ceres, OptimumOnTheBoundIsReachedWithoutLeavingTheBox) {
+  const auto f = sphere_beyond_upper_bound();
+  const auto r = test::run_designer("ceres", f, 2000, 1);
+  test::expect_budget_and_bounds(r, f, 2000, "ceres");
+  ASSERT_FALSE(r.result.best_x.empty());
+  for (double v : r.result.best_x) EXPECT_NEAR(v, 5.0, 1e-6);
+}
+
+TEST_F(Ceres, StopsCleanlyWhenTheBudgetRunsOutAndKeepsTheReport) {
+  const auto f = test::shifted_rastrigin();
+  for (long budget : {1L, 30L, 100L}) {
+    const auto r = test::run_designer("ceres", f, budget, 1);
+    test::expect_budget_and_bounds(r, f, budget, "ceres");
+    EXPECT_EQ(r.result.termination, "budget") << r.result.message;
+    EXPECT_FALSE(r.result.best_x.empty());
+    ASSERT_TRUE(r.result.details.contains("ceres_report"));
+    EXPECT_NE(r.result.details["ceres_report"].get<std::string>().find("Ceres Solver Report"),
+              std::string::npos);
+  }
+}
+
+TEST_F(Ceres, SameResultWithOneAndTwoThreads) {
+  test::expect_thread_independent("ceres", true, 150);
+  test::expect_thread_independent("ceres", false, 150);
+  test::expect_thread_independent("ceres", false, 150, 5, "{trust_region: dogleg}");
+}
+
+TEST_F(Ceres, OptionsAreValidated) {
+  const auto f = test::shifted_sphere();
+  EXPECT_THROW(test::run_designer("ceres", f, 10, 1, "{trust_region: newton}"), InputError);
+  EXPECT_THROW(test::run_designer("ceres", f, 10, 1, "{start: [1, 2, 3]}"), InputError);
+}
+
+}  // namespace
+}  // namespace ismc
