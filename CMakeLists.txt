@@ -5,7 +5,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(ISMC_NATIVE_ARCH "Compile for this machine's instruction set (-march=native)" ON)
+option(ISMC_NATIVE_ARCH "Compile for this machine's instruction set (-march=native; faster, but Eigen's alignment then differs from prebuilt libraries that hold Eigen members, such as pagmo)" OFF)
 option(ISMC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ISMC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(ISMC_WITH_NLOPT "Build the nlopt designer family (libnlopt-cxx-dev)" ON)
