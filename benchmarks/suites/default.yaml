@@ -7,7 +7,12 @@ name: default
 budget: 420
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 threads: 2
-designers: [ga, random, analytic, compass]
+designers: [ga, random, analytic, compass,
+            "nlopt:LN_BOBYQA", "nlopt:LN_COBYLA", "nlopt:LN_SBPLX", "nlopt:LN_NELDERMEAD",
+            "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES", "nlopt:GN_DIRECT_L", "nlopt:GN_ESCH",
+            "nlopt:G_MLSL_LDS", ipopt, ceres,
+            "pagmo:sga", "pagmo:de", "pagmo:sade", "pagmo:cmaes", "pagmo:xnes", "pagmo:pso",
+            "pagmo:bee_colony"]
 problems:
   - {name: paper, scenario: experiments/scenarios/paper.yaml}
   - {name: paper-chattering, scenario: experiments/scenarios/paper.yaml,
