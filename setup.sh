@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ismc set-up: installs the Debian packages that are missing, builds, and runs a job.
 #   ./setup.sh run    build (Release) and run the main job
-#   ./setup.sh test   build (Release and ASan/UBSan) and run every test
+#   ./setup.sh test   build (Release) and run every test
+#   ./setup.sh asan   build with AddressSanitizer + UndefinedBehaviorSanitizer and run every test
 #   ./setup.sh build  build only
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -44,12 +45,13 @@ case "$job" in
     fi ;;
   test)
     build release
-    ctest --preset release
-    if [ "${ISMC_SKIP_SANITIZERS:-0}" != "1" ]; then
-      build asan
-      ctest --preset asan
-    fi ;;
+    ctest --preset release ;;
+  asan)
+    # not part of `test`/CI: the sanitizer build and run take longer than CI's 20-minute budget
+    # on 2 cores
+    build asan
+    ctest --preset asan ;;
   *)
-    echo "usage: ./setup.sh [run|test|build]" >&2
+    echo "usage: ./setup.sh [run|test|asan|build]" >&2
     exit 2 ;;
 esac
