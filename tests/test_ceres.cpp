@@ -4,6 +4,8 @@
 // thread count.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "tests/designer_checks.hpp"
 
 namespace ismc {
@@ -55,6 +57,15 @@ TEST_F(Ceres, StopsCleanlyWhenTheBudgetRunsOutAndKeepsTheReport) {
     EXPECT_NE(r.result.details["ceres_report"].get<std::string>().find("Ceres Solver Report"),
               std::string::npos);
   }
+}
+
+// Every point is evaluated once: the value and the derivative at the same point share their
+// evaluations, and a derivative asked for again at the same point is not recomputed.
+TEST_F(Ceres, NoPointIsEvaluatedTwice) {
+  const auto f = test::shifted_rastrigin();
+  const auto r = test::run_designer("ceres", f, 600, 1);
+  std::set<Point> points;
+  for (const auto& rec : r.log.records) EXPECT_TRUE(points.insert(rec.x).second) << rec.index;
 }
 
 TEST_F(Ceres, SameResultWithOneAndTwoThreads) {

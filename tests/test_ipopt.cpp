@@ -3,6 +3,8 @@
 // cleanly when the budget runs out, and does not depend on the thread count.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "tests/designer_checks.hpp"
 
 namespace ismc {
@@ -53,6 +55,15 @@ TEST_F(Ipopt, StopsCleanlyWhenTheBudgetRunsOut) {
     EXPECT_FALSE(r.result.best_x.empty());
     EXPECT_TRUE(r.result.details.contains("ipopt_status"));
   }
+}
+
+// Every point is evaluated once: the value and the derivative at the same point share their
+// evaluations, and a derivative asked for again at the same point is not recomputed.
+TEST_F(Ipopt, NoPointIsEvaluatedTwice) {
+  const auto f = test::shifted_rastrigin();
+  const auto r = test::run_designer("ipopt", f, 600, 1);
+  std::set<Point> points;
+  for (const auto& rec : r.log.records) EXPECT_TRUE(points.insert(rec.x).second) << rec.index;
 }
 
 TEST_F(Ipopt, SameResultWithOneAndTwoThreads) {

@@ -31,10 +31,10 @@ TEST_P(Pagmo, SameResultWithOneAndTwoThreads) {
   test::expect_thread_independent(name(), true, 200);
 }
 
-// Each generation is one batch: the evaluations of one iteration are consecutive records, and
-// the generational algorithms (all but pso and bee_colony, whose points may depend on earlier
-// points of the same generation) evaluate no speculative point. The budget is used up to less
-// than one generation.
+// Each generation is one batch: the evaluations of one iteration are consecutive records; no
+// point is evaluated that the run does not ask for (pso and bee_colony, whose points may depend on
+// earlier points of the same generation, evaluate one point at a time by default). The budget is
+// used up to less than one generation.
 TEST_P(Pagmo, UsesTheBudgetInOneBatchPerGeneration) {
   const auto f = test::shifted_rastrigin();
   const auto r = test::run_designer(name(), f, 420, 3);
@@ -48,10 +48,12 @@ TEST_P(Pagmo, UsesTheBudgetInOneBatchPerGeneration) {
     if (i > 0 && it == r.log.records[i - 1].iteration) continue;
     EXPECT_TRUE(seen.insert(it).second) << name() << ": iteration " << it << " split";
   }
+  EXPECT_EQ(r.result.details.value("speculative_unused", -1L), 0L) << r.result.message;
   const bool asynchronous = GetParam() == "pso" || GetParam() == "bee_colony";
   if (!asynchronous) {
-    EXPECT_EQ(r.result.details.value("speculative_unused", -1L), 0L) << r.result.message;
     EXPECT_EQ(static_cast<long>(seen.size()), r.result.details.value("batches", -1L));
+  } else {
+    EXPECT_EQ(r.result.evaluations, r.result.details.value("batches", -1L));
   }
 }
 
@@ -60,6 +62,19 @@ INSTANTIATE_TEST_SUITE_P(Pagmo, Pagmo, ::testing::ValuesIn(kAlgorithms), param_n
 TEST(PagmoFamily, UnknownAlgorithmListsTheKnownOnes) {
   if (!test::family_built("pagmo")) GTEST_SKIP();
   test::expect_unknown_algorithm_refused("pagmo", {"sga", "de", "cmaes", "bee_colony"});
+}
+
+// With `speculative`, pso's generations are batches too; the points the true run never asks for
+// are evaluated, logged and counted, and reported.
+TEST(PagmoFamily, SpeculativeBatchesOfPsoCountAgainstTheBudget) {
+  if (!test::family_built("pagmo")) GTEST_SKIP();
+  const auto f = test::shifted_rastrigin();
+  const auto r = test::run_designer("pagmo:pso", f, 420, 3, "{speculative: true}");
+  test::expect_budget_and_bounds(r, f, 420, "pagmo:pso");
+  EXPECT_EQ(r.result.details.value("batch", ""), "generation");
+  EXPECT_LT(r.result.details.value("batches", 1000L), 100L);
+  EXPECT_GT(r.result.details.value("speculative_unused", -1L), 0L) << r.result.message;
+  test::expect_thread_independent("pagmo:pso", true, 200, 5, "{speculative: true}");
 }
 
 TEST(PagmoFamily, SmallBudgetsAreRespected) {

@@ -5,7 +5,9 @@
 // relative to each range) evaluated as ONE batch through ctx.evaluate, so it runs in parallel on
 // the batch evaluator and counts against the budget; Ceres itself runs single-threaded
 // (num_threads = 1). Every point evaluated is cached, so the residuals Ceres asks for at a step and
-// the Jacobian it then asks for at the same point share one evaluation. A penalised point gets
+// the Jacobian it then asks for at the same point share one evaluation, and the last Jacobian is
+// kept (Ceres asks for it twice at each new point). The projected line search Ceres runs on a
+// bounded problem interpolates with values only, so its trial steps cost one evaluation each. A penalised point gets
 // large finite residuals (designers::bounded_residuals). When the budget or the wall time runs
 // out, ctx.evaluate throws BudgetExhausted: the cost function catches it and returns false, and an
 // iteration callback aborts the solve, so Ceres stops cleanly; termination is then "budget" (or
@@ -70,6 +72,9 @@ struct SolveState {
   std::exception_ptr error;
   long jacobians = 0;
   std::map<Point, Evaluation> cache;
+  // the last Jacobian: Ceres asks for it again at the same point (twice per iteration)
+  Point jacobian_x;
+  std::vector<double> jacobian;
 
   const Evaluation* cached(const Point& x) const {
     const auto it = cache.find(x);
@@ -93,13 +98,17 @@ class FiniteDifferenceResiduals : public ceres::CostFunction {
     try {
       const Evaluation* at_x = s_.cached(x);
       if (jacobians != nullptr && jacobians[0] != nullptr) {
-        const fd::Derivatives d = fd::jacobian(
-            ctx, x, at_x, s_.fd, s_.m,
-            [m = s_.m](const Evaluation& e) { return designers::bounded_residuals(e, m); },
-            s_.iteration, /*want_centre=*/true);
-        if (at_x == nullptr) at_x = &s_.cache.emplace(x, d.centre).first->second;
-        std::copy(d.jacobian.begin(), d.jacobian.end(), jacobians[0]);  // row-major m x n
-        ++s_.jacobians;
+        if (at_x == nullptr || x != s_.jacobian_x) {
+          const fd::Derivatives d = fd::jacobian(
+              ctx, x, at_x, s_.fd, s_.m,
+              [m = s_.m](const Evaluation& e) { return designers::bounded_residuals(e, m); },
+              s_.iteration, /*want_centre=*/true);
+          if (at_x == nullptr) at_x = &s_.cache.emplace(x, d.centre).first->second;
+          s_.jacobian_x = x;
+          s_.jacobian = d.jacobian;
+          ++s_.jacobians;
+        }
+        std::copy(s_.jacobian.begin(), s_.jacobian.end(), jacobians[0]);  // row-major m x n
       } else if (at_x == nullptr) {
         at_x = &s_.cache.emplace(x, ctx.evaluate_one(x, s_.iteration)).first->second;
       }
@@ -181,6 +190,11 @@ class CeresDesigner : public Designer {
     options.dogleg_type =
         o_.dogleg_type == "subspace" ? ceres::SUBSPACE_DOGLEG : ceres::TRADITIONAL_DOGLEG;
     options.linear_solver_type = ceres::DENSE_QR;
+    // On a bounded problem Ceres follows each trust-region step with a projected Armijo line
+    // search; with its default cubic interpolation every trial step needs the gradient, i.e. a
+    // whole finite-difference Jacobian. Quadratic interpolation uses values only: one evaluation
+    // per trial step.
+    options.line_search_interpolation_type = ceres::QUADRATIC;
     options.num_threads = 1;  // parallelism comes from the batch of finite differences
     options.max_num_iterations = o_.max_iterations;
     options.function_tolerance = o_.function_tolerance;

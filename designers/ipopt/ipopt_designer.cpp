@@ -5,7 +5,8 @@
 // difference (designers/common/finite_differences.hpp: central by default, one-sided at an active
 // bound so no point leaves the box, step relative to each range) evaluated as ONE batch through
 // ctx.evaluate: it runs in parallel and counts against the budget. Every point evaluated is cached,
-// so the objective and the gradient at the same point share one evaluation.
+// so the objective and the gradient at the same point share one evaluation, and the last gradient
+// is kept (Ipopt may ask for it again at the same point).
 // When the budget (or the wall time) runs out, eval_f / eval_grad_f return false and
 // intermediate_callback returns false, so Ipopt stops cleanly; the wrapper keeps the best point
 // seen. Ipopt's status is reported in the message and in details.
@@ -131,12 +132,16 @@ class Nlp : public Ipopt::TNLP {
     const Point x = to_x(u, n);
     const auto it = cache_.find(x);
     try {
-      const fd::Derivatives d = fd::gradient(
-          ctx_, x, it == cache_.end() ? nullptr : &it->second, fd_,
-          [](const Evaluation& e) { return designers::capped_neg_log_fitness(e); }, iterations);
-      if (d.has_centre && it == cache_.end()) cache_.emplace(x, d.centre);
-      for (Ipopt::Index i = 0; i < n; ++i) grad[i] = d.jacobian[i] * range(i);  // d/du = d/dx dx/du
-      ++gradients;
+      if (x != gradient_x_ || gradient_.empty()) {
+        const fd::Derivatives d = fd::gradient(
+            ctx_, x, it == cache_.end() ? nullptr : &it->second, fd_,
+            [](const Evaluation& e) { return designers::capped_neg_log_fitness(e); }, iterations);
+        if (d.has_centre && it == cache_.end()) cache_.emplace(x, d.centre);
+        gradient_x_ = x;
+        gradient_ = d.jacobian;
+        ++gradients;
+      }
+      for (Ipopt::Index i = 0; i < n; ++i) grad[i] = gradient_[i] * range(i);  // d/du = d/dx dx/du
       return true;
     } catch (const BudgetExhausted& b) {
       stop(b);
@@ -198,6 +203,8 @@ class Nlp : public Ipopt::TNLP {
   Point x0_;
   fd::Options fd_;
   std::map<Point, Evaluation> cache_;
+  Point gradient_x_;  // the last gradient (in x): Ipopt may ask again at the same point
+  std::vector<double> gradient_;
 };
 
 class IpoptDesigner : public Designer {

@@ -88,6 +88,10 @@ std::vector<std::string> algorithm_names() {
   return {"sga", "de", "sade", "de1220", "cmaes", "xnes", "pso", "pso_gen", "bee_colony"};
 }
 
+bool generational(const std::string& algorithm) {
+  return algorithm != "pso" && algorithm != "bee_colony";
+}
+
 unsigned evaluations_per_generation(const std::string& algorithm, unsigned population) {
   // bee_colony: employed bees (or a scout) and onlooker bees, one population each
   return algorithm == "bee_colony" ? 2 * population : population;

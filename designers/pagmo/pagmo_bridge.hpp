@@ -38,6 +38,9 @@ struct Settings {
 };
 
 std::vector<std::string> algorithm_names();
+// Whether the points of one generation depend only on the state at its start (all but pso and
+// bee_colony, which update their state after every point).
+bool generational(const std::string& algorithm);
 // Fitness requests per generation, for planning the generations of a budget.
 unsigned evaluations_per_generation(const std::string& algorithm, unsigned population);
 

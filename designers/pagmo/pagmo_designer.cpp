@@ -20,10 +20,14 @@
 // new point is the finished run: pagmo's own evolve(gen = G), bit for bit, whatever the thread
 // count, with its stopping rules (ftol, xtol) and state (bee_colony's trial counters) intact.
 // For the generational algorithms (sga, de, sade, de1220, cmaes, xnes, pso_gen) the points of a
-// generation do not depend on one another, so every window costs exactly its points. For the
-// asynchronous ones (pso, bee_colony: a point may depend on an earlier point of the same
-// generation) a point computed from a placeholder may never be asked for by the true run: it is
-// still evaluated and logged (and counts), and details.speculative_unused says how many.
+// generation do not depend on one another, so every window costs exactly its points. The
+// asynchronous ones (pso, bee_colony) update their state after every point, so a point of a
+// generation may depend on the value of an earlier one: by default their window is one point
+// (evaluated alone, exact, no parallelism within the generation); with design.pagmo.speculative
+// their windows are whole generations too, and a point computed from a placeholder may never be
+// asked for by the true run: it is still evaluated and logged (and counts against the budget;
+// on the paper scenario about half of pso's evaluations), details.speculative_unused says how many.
+// (pso_gen is pagmo's generational PSO, batched exactly.)
 // The budget: before each window, if the remaining evaluations cannot cover it, the run stops
 // ("budget"). BudgetExhausted never crosses pagmo: ctx.evaluate is only called between passes;
 // the only exception thrown through pagmo's evolve is the bridge's private Abandon (pagmo is
@@ -108,6 +112,7 @@ void visit(V& v, BeeOptions& o) {
 struct PagmoOptions {
   int population = 20;
   int generations = 0;  // 0: as many as the budget covers
+  bool speculative = false;  // pso, bee_colony: whole generations as one batch (see above)
   double ftol = 1e-6, xtol = 1e-6;
   SgaOptions sga;
   DeOptions de;
@@ -121,6 +126,7 @@ template <class V>
 void visit(V& v, PagmoOptions& o) {
   v.field("population", o.population, closed(2, 1e6));
   v.field("generations", o.generations, closed(0, 1e9));
+  v.field("speculative", o.speculative);
   v.field("ftol", o.ftol, nonnegative());
   v.field("xtol", o.xtol, nonnegative());
   v.section("sga", o.sga);
@@ -233,10 +239,12 @@ class PagmoDesigner : public Designer {
     s.seed = seeds(ctx.rng());
     const unsigned population_seed = seeds(ctx.rng());
 
-    ReplayOracle oracle(n);
+    const bool one_by_one = !pagmo_bridge::generational(algorithm_) && !o_.speculative;
+    ReplayOracle oracle(one_by_one ? 1 : n);
     pagmo_bridge::PassResult pass;
     bool finished = false;
     std::string stop;
+    std::string stop_detail = "evaluation budget spent";
     long windows = 0;
     try {
       for (;;) {
@@ -249,6 +257,10 @@ class PagmoDesigner : public Designer {
         const std::vector<Point>& miss = oracle.misses();
         if (ctx.used() > 0 && static_cast<long>(miss.size()) > ctx.remaining()) {
           stop = "budget";
+          if (ctx.remaining() > 0)
+            stop_detail = "the remaining " + std::to_string(ctx.remaining()) +
+                          " evaluations cannot cover the next generation (" +
+                          std::to_string(miss.size()) + " points)";
           break;
         }
         std::vector<Point> points;
@@ -282,6 +294,7 @@ class PagmoDesigner : public Designer {
     ctx.details["population_seed"] = population_seed;
     ctx.details["batches"] = windows;
     ctx.details["speculative_unused"] = unused;
+    ctx.details["batch"] = one_by_one ? "point" : "generation";
     ctx.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
     std::string what;
     if (finished) {
@@ -292,8 +305,7 @@ class PagmoDesigner : public Designer {
                    : "ran its " + std::to_string(s.generations) + " generations";
     } else {
       ctx.termination = stop;
-      what = stop == "wall_time" ? "stopped: wall-time budget spent"
-                                 : "stopped: the remaining budget cannot cover the next generation";
+      what = "stopped: " + (stop == "wall_time" ? std::string("wall-time budget spent") : stop_detail);
     }
     ctx.message = "pagmo " + algorithm_ + " (population " + std::to_string(n) + ") " + what +
                   "; " + std::to_string(ctx.used()) + " evaluations in " + std::to_string(windows) +
