@@ -18,18 +18,6 @@ class Ceres : public ::testing::Test {
   }
 };
 
-// A 12-D sphere whose optimum (x_i = 6) lies outside [-5, 5]: the solution is the corner x = 5.
-test::TestFunction sphere_beyond_upper_bound() {
-  return test::TestFunction(
-      12, -5.0, 5.0,
-      [](const Point& x) {
-        std::vector<double> r(x.size());
-        for (std::size_t i = 0; i < x.size(); ++i) r[i] = x[i] - 6.0;
-        return r;
-      },
-      12);
-}
-
 TEST_F(Ceres, LevenbergMarquardtReachesTheSphereOptimumWithin5000Evaluations) {
   test::expect_converges_on_sphere("ceres");
 }
@@ -39,7 +27,7 @@ TEST_F(Ceres, DoglegReachesTheSphereOptimumWithin5000Evaluations) {
 }
 
 TEST_F(Ceres, OptimumOnTheBoundIsReachedWithoutLeavingTheBox) {
-  const auto f = sphere_beyond_upper_bound();
+  const auto f = test::sphere_beyond_upper_bound();
   const auto r = test::run_designer("ceres", f, 2000, 1);
   test::expect_budget_and_bounds(r, f, 2000, "ceres");
   ASSERT_FALSE(r.result.best_x.empty());

@@ -89,4 +89,17 @@ inline TestFunction shifted_rastrigin(int dim = 12, int threads = 1) {
       1, threads);
 }
 
+// A 12-D sphere whose optimum (x_i = 6) lies outside [-5, 5]: the solution is the corner x = 5,
+// where finite differences must turn one-sided.
+inline TestFunction sphere_beyond_upper_bound() {
+  return TestFunction(
+      12, -5.0, 5.0,
+      [](const Point& x) {
+        std::vector<double> r(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i) r[i] = x[i] - 6.0;
+        return r;
+      },
+      12);
+}
+
 }  // namespace ismc::test
