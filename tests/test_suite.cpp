@@ -61,6 +61,31 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   // no half-written file anywhere
   for (const auto& e : std::filesystem::recursive_directory_iterator(part))
     EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+
+  // split in two shards sharing one folder: each takes its own runs, together the same tables
+  const std::string sharded = dir.file("sharded");
+  auto first = test::run_cli("bench suite --quiet --no-plots --shard 1/2 --suite " + suite + " --out " + sharded);
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_EQ(count_results(sharded + "/runs"), 9);
+  auto second = test::run_cli("bench suite --quiet --no-plots --shard 2/2 --suite " + suite + " --out " + sharded);
+  ASSERT_EQ(second.code, 0) << second.err;
+  EXPECT_EQ(count_results(sharded + "/runs"), 18);
+  for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
+    EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(sharded + "/" + f)) << f;
+}
+
+TEST(Suite, MalformedShardRefusedBeforeAnyRun) {
+  for (const char* bad : {"3/2", "0/2", "1/0", "1-2", "1/2x"}) {
+    test::TempDir dir;
+    const std::string suite = dir.write("suite.yaml", kSuite);
+    const auto r = test::run_cli(std::string("bench suite --quiet --no-plots --shard ") + bad +
+                                 " --suite " + suite + " --out " + dir.file("o"));
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--shard"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("1 <= K <= N"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("o/runs")));
+  }
 }
 
 void expect_refused(const std::string& text, const std::vector<std::string>& needles) {

@@ -128,7 +128,18 @@ SuiteSpec load_suite(const std::string& path) {
   return s;
 }
 
-int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs) {
+SuiteShard parse_shard(const std::string& text, const std::string& what) {
+  SuiteShard s;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> s.index >> slash >> s.count) || slash != '/' || in.peek() != EOF || s.count < 1 ||
+      s.index < 1 || s.index > s.count)
+    throw InputError(what + " has value '" + text + "': expected K/N with 1 <= K <= N, e.g. 1/2");
+  return s;
+}
+
+int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs,
+              SuiteShard shard) {
   ensure_directory(out);
   int done_now = 0;
   const std::size_t total = spec.problems.size() * spec.designers.size() * spec.seeds.size();
@@ -139,6 +150,7 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     for (std::uint64_t seed : spec.seeds)
       for (const auto& d : spec.designers) {
         ++k;
+        if (static_cast<int>((k - 1) % shard.count) != shard.index - 1) continue;  // another shard's
         const std::string dir = run_dir(out, p, d, seed);
         if (fs::exists(dir + "/result.json")) continue;  // finished earlier
         if (max_runs >= 0 && done_now >= max_runs) continue;

@@ -29,9 +29,20 @@ struct SuiteSpec {
 
 // Parse and validate everything before any run (unknown designer, budget, seeds, scenarios).
 SuiteSpec load_suite(const std::string& path);
+// Which runs one process takes: run k (1-based, in suite order) belongs to shard
+// ((k - 1) mod count) + 1, so `count` processes (or machines) sharing one output folder split a
+// suite without overlap. A shard is a scheduling choice only: results do not depend on it.
+struct SuiteShard {
+  int index = 1;
+  int count = 1;
+};
+// Parse "K/N" (1 <= K <= N); `what` names the option in the error.
+SuiteShard parse_shard(const std::string& text, const std::string& what);
+
 // Run what is not done yet (at most max_runs new runs if >= 0: a suite may be run in parts),
 // then write the summary of every finished run. Returns the number of runs done now.
-int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs = -1);
+int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs = -1,
+              SuiteShard shard = {});
 // Summarise the run files (also called by run_suite).
 void summarise_suite(const SuiteSpec& spec, const std::string& out);
 

@@ -12,9 +12,9 @@ namespace ismc::cli {
 namespace {
 
 struct BenchArgs {
-  std::string out, scenario = "experiments/scenarios/paper.yaml", suite, filter;
+  std::string out, scenario = "experiments/scenarios/paper.yaml", suite, filter, shard = "1/1";
   std::vector<std::string> sets;
-  int repetitions = 5, max_threads = 2, batch = 8, repeats = 3, max_runs = -1;
+  int repetitions = 5, max_threads = 2, batch = 8, repeats = 3, max_runs = -1, threads = 0;
   bool quiet = false, no_plots = false;
 };
 
@@ -40,6 +40,11 @@ Runner add_bench(CLI::App& app) {
   suite->add_option("--suite", a->suite, "suite YAML file")->required();
   suite->add_option("--out", a->out, "output directory (rerun to resume)")->required();
   suite->add_option("--max-runs", a->max_runs, "run at most this many new runs, then summarise (run a suite in parts)");
+  suite->add_option("--shard", a->shard,
+                    "K/N: take every N-th run starting at the K-th, so N processes sharing --out "
+                    "split the suite (results do not depend on it)");
+  suite->add_option("--threads", a->threads, "threads per run, overriding the suite file's")
+      ->check(CLI::Range(1, 1024));
   suite->add_flag("--quiet", a->quiet, "no progress on stderr");
   suite->add_flag("--no-plots", a->no_plots, "skip the matplotlib figures");
 
@@ -63,8 +68,10 @@ Runner add_bench(CLI::App& app) {
       write_file_atomic(a->out + "/scaling.md", bench::scaling_markdown(j));
       std::cout << bench::scaling_markdown(j);
     } else if (suite->parsed()) {
-      const bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
-      bench::run_suite(spec, a->out, !a->quiet, a->max_runs);
+      bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
+      const bench::SuiteShard shard = bench::parse_shard(a->shard, "option '--shard'");
+      if (a->threads > 0) spec.threads = a->threads;
+      bench::run_suite(spec, a->out, !a->quiet, a->max_runs, shard);
       if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
       std::cout << "suite summary: " << a->out << "/summary.md\n";
     }
