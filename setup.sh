@@ -33,16 +33,7 @@ case "$job" in
     build release ;;
   run)
     build release
-    bin=build/release/experiments/ismc
-    if "$bin" --help | grep -q reproduce; then
-      "$bin" reproduce --out results/paper
-    else
-      # until the reproduction exists: the model at the home pose and a short closed-loop run
-      "$bin" dynamics --pose 0 0 1.5 0 0 0
-      "$bin" simulate --scenario experiments/scenarios/paper.yaml --controller task-ismc \
-        --duration 2 --out out/simulate-task-ismc
-      cat out/simulate-task-ismc/metrics.json
-    fi ;;
+    build/release/experiments/ismc reproduce --out results/paper ;;
   test)
     build release
     ctest --preset release ;;
