@@ -11,6 +11,12 @@ if(ISMC_WITH_PAGMO AND pagmo_FOUND AND TARGET Pagmo::pagmo)
   # pagmo_bridge.cpp is the only file that sees pagmo (and its Eigen members): it is compiled for
   # the baseline instruction set libpagmo was built for, so both agree on Eigen's alignment
   # (pagmo_bridge.hpp). The last -march wins over the project's -march=native.
+  # Eigen also switches to its own aligned malloc/free when it sees -fsanitize=address
+  # (__SANITIZE_ADDRESS__), while libpagmo's Eigen vectors come from plain malloc: pin the choice
+  # libpagmo was built with (glibc's malloc is 16-byte aligned), or the ASan build frees pagmo's
+  # vectors with the wrong deallocator.
+  set_source_files_properties(pagmo_bridge.cpp PROPERTIES COMPILE_DEFINITIONS
+                              EIGEN_MALLOC_ALREADY_ALIGNED=1)
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     set_source_files_properties(pagmo_bridge.cpp PROPERTIES COMPILE_OPTIONS
                                 "-march=x86-64;-mtune=generic")

@@ -4,7 +4,8 @@
 // alignment), while the project builds with -march=native (wider alignment, another allocator
 // path): copying or destroying such an object in a translation unit with the other setting would
 // free memory the wrong way. So pagmo is used only from pagmo_bridge.cpp, compiled with
-// -march=x86-64 like libpagmo, and this header exposes nothing but standard types (no pagmo, no
+// -march=x86-64 like libpagmo and with EIGEN_MALLOC_ALREADY_ALIGNED=1 (which Eigen would turn off
+// under AddressSanitizer), and this header exposes nothing but standard types (no pagmo, no
 // Eigen, no project headers).
 #include <string>
 #include <vector>
