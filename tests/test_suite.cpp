@@ -56,6 +56,9 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   auto resumed = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(count_results(part + "/runs"), 18);
+  const std::string md = test::slurp(part + "/summary.md");
+  EXPECT_NE(md.find("18 of 18 runs finished"), std::string::npos) << md;
+  EXPECT_EQ(md.find("rerun the command"), std::string::npos) << md;  // not called partial
   for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
   // no half-written file anywhere
@@ -72,6 +75,21 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   EXPECT_EQ(count_results(sharded + "/runs"), 18);
   for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(sharded + "/" + f)) << f;
+}
+
+TEST(Suite, MaxRunsDoesAPartAndTheSummarySaysHowMuchIsFinished) {
+  test::TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kSuite);
+  const std::string out = dir.file("o");
+  auto part = test::run_cli("bench suite --quiet --no-plots --max-runs 2 --suite " + suite + " --out " + out);
+  ASSERT_EQ(part.code, 0) << part.err;
+  EXPECT_EQ(count_results(out + "/runs"), 2);
+  const std::string md = test::slurp(out + "/summary.md");
+  EXPECT_NE(md.find("2 of 18 runs finished"), std::string::npos) << md;
+  EXPECT_NE(md.find("rerun the command"), std::string::npos) << md;
+  auto none = test::run_cli("bench suite --quiet --no-plots --max-runs 0 --suite " + suite + " --out " + out);
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_EQ(count_results(out + "/runs"), 2);  // summarises only
 }
 
 TEST(Suite, MalformedShardRefusedBeforeAnyRun) {

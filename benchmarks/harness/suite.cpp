@@ -179,6 +179,18 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   md << "# Suite `" << spec.name << "`\n\nBudget " << spec.budget << " evaluations, seeds";
   for (auto s : spec.seeds) md << " " << s;
   md << ", " << spec.threads << " thread(s). Fitness is maximised (f in [0, 1]).\n\n";
+  std::size_t finished = 0, total = 0;
+  for (const auto& p : spec.problems)
+    for (const auto& d : spec.designers)
+      for (std::uint64_t seed : spec.seeds) {
+        ++total;
+        finished += fs::exists(run_dir(out, p, d, seed) + "/result.json");
+      }
+  md << "**" << finished << " of " << total << " runs finished**"
+     << (finished < total ? " (a suite run in parts: rerun the command to go on; the tables cover "
+                            "the finished runs only)"
+                          : "")
+     << ".\n\n";
   fixed << "problem,designer,runs,median,q1,q3,best\n";
   ecdf << "problem,designer,evaluations,fraction\n";
   conv << "problem,designer,evaluations,q1,median,q3\n";
