@@ -92,6 +92,21 @@ TEST(Suite, MaxRunsDoesAPartAndTheSummarySaysHowMuchIsFinished) {
   EXPECT_EQ(count_results(out + "/runs"), 2);  // summarises only
 }
 
+// Every committed suite file is valid: designers known, scenarios and overrides load.
+TEST(Suite, EveryCommittedSuiteFileLoads) {
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator("benchmarks/suites")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    test::TempDir dir;
+    const auto r = test::run_cli("bench suite --quiet --no-plots --max-runs 0 --suite " +
+                                 e.path().string() + " --out " + dir.file("o"));
+    EXPECT_EQ(r.code, 0) << e.path() << ": " << r.err;
+    EXPECT_NE(test::slurp(dir.file("o/summary.md")).find(" runs finished"), std::string::npos);
+  }
+  EXPECT_GE(files, 3);
+}
+
 TEST(Suite, MalformedShardRefusedBeforeAnyRun) {
   for (const char* bad : {"3/2", "0/2", "1/0", "1-2", "1/2x"}) {
     test::TempDir dir;

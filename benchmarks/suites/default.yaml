@@ -1,8 +1,8 @@
-# The default designer suite (SPEC §10): every designer, 10 seeds, the paper's budget of 420
-# evaluations, on two problems of the paper scenario: the paper's default fitness, and the same
-# with a third factor for chattering (total variation of u1), which trades off inside the box.
-# Resumable: rerun the same command and finished runs are kept.
+# The default designer suite (SPEC §10, issue 6): every designer, 10 seeds, the paper's budget of
+# 420 evaluations, on the paper scenario with the paper's default fitness. 220 runs of about
+# 3 minutes each on one core: run it in parts (--max-runs) or in shards (--shard K/N), it resumes.
 #   ismc bench suite --suite benchmarks/suites/default.yaml --out results/suites/default
+# The same comparison with a chattering factor in the fitness is benchmarks/suites/chattering.yaml.
 name: default
 budget: 420
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
@@ -15,5 +15,3 @@ designers: [ga, random, analytic, compass,
             "pagmo:bee_colony"]
 problems:
   - {name: paper, scenario: experiments/scenarios/paper.yaml}
-  - {name: paper-chattering, scenario: experiments/scenarios/paper.yaml,
-     set: ["fitness.factors=[c_s, unmatched, chattering]"]}
