@@ -26,47 +26,55 @@ def save(fig, path):
     os.replace(tmp, path)
 
 
+# one line style per designer family, so 20+ designers stay apart in one legend
+FAMILY_STYLE = {"nlopt": "--", "pagmo": ":", "ipopt": "-.", "ceres": "-."}
+
+
+def style(i, name):
+    return {"color": plt.get_cmap("tab20")(i % 20),
+            "linestyle": FAMILY_STYLE.get(name.split(":")[0], "-"), "linewidth": 1.6}
+
+
+def by_designer(rows, problem):
+    by = defaultdict(list)
+    for r in rows:
+        if r["problem"] == problem:
+            by[r["designer"]].append(r)
+    return by
+
+
+def finish(fig, ax, ylabel, title, path):
+    ax.set_xscale("log")
+    ax.set_xlabel("fitness evaluations")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    save(fig, path)
+
+
 def main(d):
     conv = read(os.path.join(d, "convergence.csv"))
     ecdf = read(os.path.join(d, "ecdf.csv"))
-    problems = sorted({r["problem"] for r in conv})
-    for p in problems:
-        fig, ax = plt.subplots(figsize=(7, 4.5))
-        by = defaultdict(list)
-        for r in conv:
-            if r["problem"] == p:
-                by[r["designer"]].append(r)
-        for name, rows in by.items():
+    for p in sorted({r["problem"] for r in conv}):
+        fig, ax = plt.subplots(figsize=(9, 4.8))
+        for i, (name, rows) in enumerate(by_designer(conv, p).items()):
             e = [int(r["evaluations"]) for r in rows]
-            med = [float(r["median"]) for r in rows]
-            ax.plot(e, med, label=name)
-            ax.fill_between(e, [float(r["q1"]) for r in rows], [float(r["q3"]) for r in rows], alpha=0.2)
-        ax.set_xscale("log")
-        ax.set_xlabel("fitness evaluations")
-        ax.set_ylabel("best fitness so far (median, quartile band)")
-        ax.set_title(f"convergence: {p}")
-        ax.legend(fontsize=7, ncol=2)
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        save(fig, os.path.join(d, f"convergence_{p}.png"))
+            st = style(i, name)
+            ax.plot(e, [float(r["median"]) for r in rows], label=name, **st)
+            ax.fill_between(e, [float(r["q1"]) for r in rows], [float(r["q3"]) for r in rows],
+                            color=st["color"], alpha=0.15)
+        finish(fig, ax, "best fitness so far (median, quartile band)", f"convergence: {p}",
+               os.path.join(d, f"convergence_{p}.png"))
 
-        fig, ax = plt.subplots(figsize=(7, 4.5))
-        by = defaultdict(list)
-        for r in ecdf:
-            if r["problem"] == p:
-                by[r["designer"]].append(r)
-        for name, rows in by.items():
+        fig, ax = plt.subplots(figsize=(9, 4.8))
+        for i, (name, rows) in enumerate(by_designer(ecdf, p).items()):
             ax.step([int(r["evaluations"]) for r in rows], [float(r["fraction"]) for r in rows],
-                    where="post", label=name)
-        ax.set_xscale("log")
+                    where="post", label=name, **style(i, name))
         ax.set_ylim(-0.02, 1.02)
-        ax.set_xlabel("fitness evaluations")
-        ax.set_ylabel("fraction of (run, target) pairs reached")
-        ax.set_title(f"fixed-target ECDF: {p}")
-        ax.legend(fontsize=7, ncol=2)
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        save(fig, os.path.join(d, f"ecdf_{p}.png"))
+        finish(fig, ax, "fraction of (run, target) pairs reached", f"fixed-target ECDF: {p}",
+               os.path.join(d, f"ecdf_{p}.png"))
 
 
 if __name__ == "__main__":
