@@ -1,6 +1,6 @@
 # Every designer on the quick scenario (1 s at a 1e-3 s step), 5 seeds, 420 evaluations, on the
-# two problems of the default suite (default fitness; with a third factor for chattering): the
-# default suite's comparison at about 1/100 of its cost.
+# problems of the default and chattering suites (default fitness; with a third factor for
+# chattering): their comparison at about 1/100 of the cost.
 # Resumable: rerun the same command and finished runs are kept.
 #   ismc bench suite --suite benchmarks/suites/quick-all.yaml --out results/suites/quick-all
 name: quick-all
