@@ -52,12 +52,14 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const int before = count_results(part + "/runs");
   EXPECT_GE(before, 1);
-  EXPECT_LT(before, 18) << "the suite finished before it could be interrupted";
+  EXPECT_LT(before, 14) << "the suite finished before it could be interrupted";
   auto resumed = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  EXPECT_EQ(count_results(part + "/runs"), 18);
+  // 3 seeds x 2 problems for ga and random; compass does not use the seed: one run per problem
+  EXPECT_EQ(count_results(part + "/runs"), 14);
   const std::string md = test::slurp(part + "/summary.md");
-  EXPECT_NE(md.find("18 of 18 runs finished"), std::string::npos) << md;
+  EXPECT_NE(md.find("14 of 14 runs finished"), std::string::npos) << md;
+  EXPECT_NE(md.find("| compass (1) | 3 |"), std::string::npos) << md;  // its run for all 3 seeds
   EXPECT_EQ(md.find("rerun the command"), std::string::npos) << md;  // not called partial
   for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
@@ -69,10 +71,10 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   const std::string sharded = dir.file("sharded");
   auto first = test::run_cli("bench suite --quiet --no-plots --shard 1/2 --suite " + suite + " --out " + sharded);
   ASSERT_EQ(first.code, 0) << first.err;
-  EXPECT_EQ(count_results(sharded + "/runs"), 9);
+  EXPECT_EQ(count_results(sharded + "/runs"), 7);
   auto second = test::run_cli("bench suite --quiet --no-plots --shard 2/2 --suite " + suite + " --out " + sharded);
   ASSERT_EQ(second.code, 0) << second.err;
-  EXPECT_EQ(count_results(sharded + "/runs"), 18);
+  EXPECT_EQ(count_results(sharded + "/runs"), 14);
   for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(sharded + "/" + f)) << f;
 }
@@ -85,7 +87,7 @@ TEST(Suite, MaxRunsDoesAPartAndTheSummarySaysHowMuchIsFinished) {
   ASSERT_EQ(part.code, 0) << part.err;
   EXPECT_EQ(count_results(out + "/runs"), 2);
   const std::string md = test::slurp(out + "/summary.md");
-  EXPECT_NE(md.find("2 of 18 runs finished"), std::string::npos) << md;
+  EXPECT_NE(md.find("2 of 14 runs finished"), std::string::npos) << md;
   EXPECT_NE(md.find("rerun the command"), std::string::npos) << md;
   auto none = test::run_cli("bench suite --quiet --no-plots --max-runs 0 --suite " + suite + " --out " + out);
   ASSERT_EQ(none.code, 0) << none.err;

@@ -96,7 +96,7 @@ SuiteSpec load_suite(const std::string& path) {
   for (std::size_t i = 0; i < designers.size(); ++i) {
     const std::string d = designers[i].as<std::string>();
     try {
-      DesignerRegistry::instance().make(d, YAML::Node(), path);
+      s.uses_seed.push_back(DesignerRegistry::instance().make(d, YAML::Node(), path)->uses_seed());
     } catch (const InputError& e) {
       throw InputError(path + ": key 'designers[" + std::to_string(i) + "]' has value '" + d +
                        "': " + e.what());
@@ -148,9 +148,11 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     const Scenario sc = load_scenario(p.scenario, p.sets);
     // seeds outermost: a suite run in parts covers every designer on the first seeds
     for (std::uint64_t seed : spec.seeds)
-      for (const auto& d : spec.designers) {
+      for (std::size_t di = 0; di < spec.designers.size(); ++di) {
+        const std::string& d = spec.designers[di];
         ++k;
         if (static_cast<int>((k - 1) % shard.count) != shard.index - 1) continue;  // another shard's
+        if (!spec.uses_seed[di] && seed != spec.seeds.front()) continue;  // the first seed's run stands
         const std::string dir = run_dir(out, p, d, seed);
         if (fs::exists(dir + "/result.json")) continue;  // finished earlier
         if (max_runs >= 0 && done_now >= max_runs) continue;
@@ -181,10 +183,11 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   md << ", " << spec.threads << " thread(s). Fitness is maximised (f in [0, 1]).\n\n";
   std::size_t finished = 0, total = 0;
   for (const auto& p : spec.problems)
-    for (const auto& d : spec.designers)
+    for (std::size_t di = 0; di < spec.designers.size(); ++di)
       for (std::uint64_t seed : spec.seeds) {
+        if (!spec.uses_seed[di] && seed != spec.seeds.front()) continue;
         ++total;
-        finished += fs::exists(run_dir(out, p, d, seed) + "/result.json");
+        finished += fs::exists(run_dir(out, p, spec.designers[di], seed) + "/result.json");
       }
   md << "**" << finished << " of " << total << " runs finished**"
      << (finished < total ? " (a suite run in parts: rerun the command to go on; the tables cover "
@@ -203,15 +206,23 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   grid.push_back(spec.budget);
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
 
+  std::vector<std::string> inconsistent;  // a seed-independent designer that gave another result
   for (const auto& p : spec.problems) {
     std::map<std::string, std::vector<std::vector<double>>> curves;  // designer -> runs
     std::map<std::string, std::vector<double>> finals, walls, evals;
     double f_best = 0;
-    for (const auto& d : spec.designers)
+    for (std::size_t di = 0; di < spec.designers.size(); ++di)
       for (std::uint64_t seed : spec.seeds) {
-        const std::string dir = run_dir(out, p, d, seed);
+        const std::string& d = spec.designers[di];
+        const std::string own = run_dir(out, p, d, seed);
+        const std::string dir = spec.uses_seed[di] ? own : run_dir(out, p, d, spec.seeds.front());
         if (!fs::exists(dir + "/result.json")) continue;
         const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
+        if (dir != own && fs::exists(own + "/result.json")) {  // a real run at this seed too
+          const auto jo = nlohmann::json::parse(slurp(own + "/result.json"));
+          if (jo["fitness"] != j["fitness"] || jo["best"] != j["best"])
+            inconsistent.push_back(p.name + " " + d + " seed " + std::to_string(seed));
+        }
         curves[d].push_back(best_so_far(slurp(dir + "/history.csv")));
         finals[d].push_back(j["fitness"].get<double>());
         walls[d].push_back(j["wall_time_s"].get<double>());
@@ -222,15 +233,17 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
     for (const auto& s : p.sets) md << ", `" << s << "`";
     md << ". Best fitness reached by any run: " << fmt(f_best) << ".\n\n";
     md << "| designer | runs | median | Q1 | Q3 | best |\n|---|---|---|---|---|---|\n";
-    for (const auto& d : spec.designers) {
+    for (std::size_t di = 0; di < spec.designers.size(); ++di) {
+      const std::string& d = spec.designers[di];
+      const std::string mark = spec.uses_seed[di] ? "" : " (1)";
       if (!finals.count(d)) {
-        md << "| " << d << " | 0 | | | | |\n";
+        md << "| " << d << mark << " | 0 | | | | |\n";
         continue;
       }
       const auto& f = finals[d];
       const double med = quantile(f, 0.5), q1 = quantile(f, 0.25), q3 = quantile(f, 0.75),
                    best = *std::max_element(f.begin(), f.end());
-      md << "| " << d << " | " << f.size() << " | " << fmt(med) << " | " << fmt(q1) << " | "
+      md << "| " << d << mark << " | " << f.size() << " | " << fmt(med) << " | " << fmt(q1) << " | "
          << fmt(q3) << " | " << fmt(best) << " |\n";
       fixed << p.name << "," << d << "," << f.size() << "," << med << "," << q1 << "," << q3
             << "," << best << "\n";
@@ -253,6 +266,9 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
              << quantile(at, 0.5) << "," << quantile(at, 0.75) << "\n";
       }
     }
+    if (std::find(spec.uses_seed.begin(), spec.uses_seed.end(), false) != spec.uses_seed.end())
+      md << "\n(1) does not use the seed (a fixed start, no random numbers): its run at seed "
+         << spec.seeds.front() << " stands for every seed.\n";
     md << "\nPairwise two-sided Mann-Whitney rank-sum tests on the final best fitness "
           "(p < 0.05 in bold):\n\n| A | B | U | p | better |\n|---|---|---|---|---|\n";
     for (std::size_t a = 0; a < spec.designers.size(); ++a)
@@ -267,6 +283,12 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
            << fmt(t.p) << (t.p < 0.05 ? "**" : "") << " | " << better << " |\n";
       }
     md << "\n";
+  }
+  if (!inconsistent.empty()) {
+    md << "**Inconsistent**: these runs of a designer that says it does not use the seed differ "
+          "from its run at the first seed:";
+    for (const auto& s : inconsistent) md << " " << s << ";";
+    md << "\n\n";
   }
   md << "Files: `fixed_budget.csv`, `ecdf.csv` (fraction of (run, target) pairs reached, targets "
         "-ln f <= -ln f_best + {2, 1, ..., 0.001}), `convergence.csv` (quartiles of best-so-far), "

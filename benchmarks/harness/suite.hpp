@@ -24,6 +24,9 @@ struct SuiteSpec {
   std::vector<std::uint64_t> seeds;
   int threads = 1;
   std::vector<std::string> designers;
+  // per designer: false if it does not use the seed (Designer::uses_seed), so its run at the
+  // first seed stands for every seed
+  std::vector<bool> uses_seed;
   std::vector<SuiteProblem> problems;
 };
 

@@ -104,6 +104,10 @@ class Designer {
   virtual ~Designer() = default;
   DesignResult design(const Objective& objective, Budget budget, std::uint64_t seed,
                       DesignObserver* observer = nullptr);
+  // False for a designer whose result cannot depend on the seed (a fixed start, no random
+  // generator): a suite runs it once and lets that run stand for every seed. Tested for every
+  // designer that says so (tests/test_seed_independence.cpp).
+  virtual bool uses_seed() const { return true; }
 
  private:
   virtual void run(DesignContext& ctx) = 0;

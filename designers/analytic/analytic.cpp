@@ -52,6 +52,7 @@ Vec6 switching_gain_bound(const FitnessEvaluator& f, double dt) {
 class AnalyticDesign : public Designer {
  public:
   explicit AnalyticDesign(const AnalyticOptions& o) : o_(o) {}
+  bool uses_seed() const override { return false; }  // deterministic from its start point
 
  private:
   void run(DesignContext& ctx) override {

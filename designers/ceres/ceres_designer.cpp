@@ -163,6 +163,7 @@ std::string termination_name(ceres::TerminationType t) {
 class CeresDesigner : public Designer {
  public:
   explicit CeresDesigner(CeresOptions o) : o_(std::move(o)) {}
+  bool uses_seed() const override { return false; }  // deterministic from its start point
 
  private:
   void run(DesignContext& ctx) override {

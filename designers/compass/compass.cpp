@@ -20,6 +20,7 @@ void visit(V& v, CompassOptions& o) {
 class CompassSearch : public Designer {
  public:
   explicit CompassSearch(const CompassOptions& o) : o_(o) {}
+  bool uses_seed() const override { return false; }  // deterministic from its start point
 
  private:
   void run(DesignContext& ctx) override {

@@ -210,6 +210,7 @@ class Nlp : public Ipopt::TNLP {
 class IpoptDesigner : public Designer {
  public:
   explicit IpoptDesigner(IpoptOptions o) : o_(std::move(o)) {}
+  bool uses_seed() const override { return false; }  // deterministic from its start point
 
  private:
   void run(DesignContext& ctx) override {

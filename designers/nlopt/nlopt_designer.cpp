@@ -129,6 +129,8 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
 class NloptDesigner : public Designer {
  public:
   NloptDesigner(const AlgorithmEntry& a, NloptOptions o) : a_(a), o_(std::move(o)) {}
+  // local algorithms start at a fixed point and draw no random numbers; global ones do
+  bool uses_seed() const override { return a_.global; }
 
  private:
   void run(DesignContext& ctx) override {
