@@ -34,6 +34,12 @@ std::string run_dir(const std::string& out, const SuiteProblem& p, const std::st
   return out + "/runs/" + p.name + "/" + dir_name(d) + "/seed-" + std::to_string(seed);
 }
 
+// A designer that does not use the seed has one run per problem, at the first seed, which stands
+// for every seed.
+bool has_own_run(const SuiteSpec& spec, std::size_t designer, std::uint64_t seed) {
+  return spec.uses_seed[designer] || seed == spec.seeds.front();
+}
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -152,7 +158,7 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
         const std::string& d = spec.designers[di];
         ++k;
         if (static_cast<int>((k - 1) % shard.count) != shard.index - 1) continue;  // another shard's
-        if (!spec.uses_seed[di] && seed != spec.seeds.front()) continue;  // the first seed's run stands
+        if (!has_own_run(spec, di, seed)) continue;  // the first seed's run stands for it
         const std::string dir = run_dir(out, p, d, seed);
         if (fs::exists(dir + "/result.json")) continue;  // finished earlier
         if (max_runs >= 0 && done_now >= max_runs) continue;
@@ -185,7 +191,7 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   for (const auto& p : spec.problems)
     for (std::size_t di = 0; di < spec.designers.size(); ++di)
       for (std::uint64_t seed : spec.seeds) {
-        if (!spec.uses_seed[di] && seed != spec.seeds.front()) continue;
+        if (!has_own_run(spec, di, seed)) continue;
         ++total;
         finished += fs::exists(run_dir(out, p, spec.designers[di], seed) + "/result.json");
       }
@@ -215,7 +221,7 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
       for (std::uint64_t seed : spec.seeds) {
         const std::string& d = spec.designers[di];
         const std::string own = run_dir(out, p, d, seed);
-        const std::string dir = spec.uses_seed[di] ? own : run_dir(out, p, d, spec.seeds.front());
+        const std::string dir = has_own_run(spec, di, seed) ? own : run_dir(out, p, d, spec.seeds.front());
         if (!fs::exists(dir + "/result.json")) continue;
         const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
         if (dir != own && fs::exists(own + "/result.json")) {  // a real run at this seed too
