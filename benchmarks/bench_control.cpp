@@ -1,5 +1,5 @@
-// Micro-benchmarks of the closed loop (SPEC §13): one control step of each controller, and one
-// 10 s paper-scenario task-ismc run (1e5 RK4 steps at 1e-4 s).
+// Micro-benchmarks of the closed loop (docs/benchmarks.md#micro-benchmarks): one control step of
+// each controller, and one 10 s paper-scenario task-ismc run (1e5 RK4 steps at 1e-4 s).
 #include <benchmark/benchmark.h>
 
 #include "core/control/controller_registry.hpp"

@@ -1,4 +1,5 @@
-// Micro-benchmark of one paper-scenario fitness evaluation (SPEC §13: target <= 0.3 s).
+// Micro-benchmark of one paper-scenario fitness evaluation (docs/benchmarks.md#performance-targets:
+// <= 0.3 s).
 #include <benchmark/benchmark.h>
 
 #include "core/design/fitness.hpp"

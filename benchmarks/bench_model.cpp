@@ -1,4 +1,5 @@
-// Micro-benchmarks of the model (SPEC §13): IK, Jacobian, FK, M/V/G, one RK4 plant step.
+// Micro-benchmarks of the model (docs/benchmarks.md#micro-benchmarks): IK, Jacobian, FK, M/V/G, one
+// RK4 plant step.
 #include <benchmark/benchmark.h>
 
 #include "core/model/plant.hpp"

@@ -6,7 +6,8 @@
 // finite differences of those body poses along X +/- h Xdot. Energies are then textbook formulas:
 //   translational 1/2 m |v|^2 for every body,
 //   platform rotational 1/2 w^T (R I_p R^T) w, with [w]x = (R(+) - R(-)) / (2h) R^T,
-//   leg rotational 1/2 I_transverse |n x ndot|^2 (spin about the leg axis is neglected, SPEC §2),
+//   leg rotational 1/2 I_transverse |n x ndot|^2 (spin about the leg axis is neglected,
+//   docs/model.md#legs),
 //   potential m g z_com.
 // With massless_legs the leg bodies contribute nothing.
 #include <array>

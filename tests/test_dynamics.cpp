@@ -1,6 +1,7 @@
-// Task-space dynamics of the Stewart platform (SPEC §2, paper eq. 7):
+// Task-space dynamics of the Stewart platform (docs/model.md#dynamics, paper eq. 7):
 //   M(X) Xdd + V(X, Xd) Xd + G(X) = J_X^T (tau - f_f(qd)).
-// Checked against: the platform's rigid-body inertia (massless legs), the SPEC's static leg forces,
+// Checked against: the platform's rigid-body inertia (massless legs), the static leg forces of
+// docs/model.md#dynamics,
 // the two internal derivations against each other, an independent Lagrangian reference built only
 // from body poses (tests/reference_bodies.hpp), and the power balance of a simulated motion.
 #include <gtest/gtest.h>
@@ -89,7 +90,7 @@ TEST(Dynamics, MasslessLegsMassMatrixIsPlatformRigidBodyInertia) {
 
 // ---------------------------------------------------------------- statics
 
-TEST(Dynamics, StaticLegForcesAtHomeMatchSpecWithLegs) {
+TEST(Dynamics, StaticLegForcesAtHomeMatchDocumentedValueWithLegs) {
   const StewartModel model{ModelParams{}};
   PoseKinematics k;
   model.kinematics(kHome, k);
@@ -98,7 +99,7 @@ TEST(Dynamics, StaticLegForcesAtHomeMatchSpecWithLegs) {
   for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(tau[i], 93.138, 1e-3) << "leg " << i + 1;
 }
 
-TEST(Dynamics, StaticLegForcesAtHomeMatchSpecMasslessLegs) {
+TEST(Dynamics, StaticLegForcesAtHomeMatchDocumentedValueMasslessLegs) {
   const StewartModel model{massless()};
   PoseKinematics k;
   model.kinematics(kHome, k);

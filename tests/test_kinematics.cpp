@@ -1,6 +1,6 @@
-// Kinematics of the 6-6 Stewart platform (SPEC §2): inverse/forward kinematics, J_X, R, T, T_dot.
-// Every test checks the code against an independent computation (round trip, finite differences,
-// orthonormality identities); the test name says which.
+// Kinematics of the 6-6 Stewart platform (docs/model.md#kinematics): inverse/forward kinematics,
+// J_X, R, T, T_dot. Every test checks the code against an independent computation (round trip,
+// finite differences, orthonormality identities); the test name says which.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +30,7 @@ const StewartModel& model() {
   return m;
 }
 
-TEST(Kinematics, HomePoseLegLengthsMatchSpecValue) {
+TEST(Kinematics, HomePoseLegLengthsMatchDocumentedValue) {
   const Vec6 X = (Vec6() << 0, 0, 1.5, 0, 0, 0).finished();
   const Vec6 q = leg_lengths(model().geometry(), X);
   for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(q[i], 1.538590, 1e-6) << "leg " << i + 1;

@@ -1,7 +1,7 @@
-// Scenario files (SPEC §1, §12): the shipped scenarios load, bad input is refused with exit code 2
-// and a message naming the file, the key, the value and what is allowed (through the `ismc` CLI
-// and through load_scenario), --set overrides work, the resolved YAML round-trips, and
-// `ismc dynamics` prints the documented JSON.
+// Scenario files (docs/scenarios.md#bad-input): the shipped scenarios load, bad input is refused
+// with exit code 2 and a message naming the file, the key, the value and what is allowed (through
+// the `ismc` CLI and through load_scenario), --set overrides work, the resolved YAML round-trips,
+// and `ismc dynamics` prints the documented JSON.
 //
 // CLI tests run $ISMC_BIN (set by CTest); tests run with the repository root as working directory.
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
-// The paper's desired trajectory (eq. 39, SPEC §3): analytic derivatives against central finite
-// differences, the printed formulas, the h0/gamma0 parameters, and the workspace it sweeps.
+// The paper's desired trajectory (eq. 39, docs/model.md#trajectory): analytic derivatives against
+// central finite differences, the printed formulas, the h0/gamma0 parameters, and the workspace it
+// sweeps.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
@@ -16,7 +17,8 @@ namespace {
 
 using test::max_abs_diff;
 
-// eq. 39 written out independently (with z's offset h0 instead of the printed 3, SPEC §3)
+// eq. 39 written out independently (with z's offset h0 instead of the printed 3,
+// docs/deviations.md#heave-offset)
 Vec6 eq39(double t, double h0, double gamma0) {
   const double pi = std::acos(-1.0);
   const double ramp = 1.0 - std::exp(-pi * t);

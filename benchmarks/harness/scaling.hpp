@@ -1,8 +1,8 @@
 #pragma once
-// The OpenMP scaling harness (SPEC §10): evaluations per second and parallel efficiency of the
-// batch evaluator for 1..N threads (medians over repeats, all measured in one run), the cost of
-// one evaluation against trajectory duration, and of one GA generation against population size.
-// It also checks that every thread count returns bit-identical evaluations.
+// The OpenMP scaling harness (docs/benchmarks.md#scaling): evaluations per second and parallel
+// efficiency of the batch evaluator for 1..N threads (medians over repeats, all measured in one
+// run), the cost of one evaluation against trajectory duration, and of one GA generation against
+// population size. It also checks that every thread count returns bit-identical evaluations.
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -1,8 +1,8 @@
 #pragma once
-// Designer suites (SPEC §10): designers x seeds x problems at a fixed budget. Every run keeps its
-// result.json and history.csv under runs/<problem>/<designer>/seed-<k>/; a run whose result.json
-// exists is done, so an interrupted suite resumes without redoing finished runs, and every file
-// is written atomically. The summary (fixed-budget table, COCO-style fixed-target ECDFs,
+// Designer suites (docs/suites.md): designers x seeds x problems at a fixed budget. Every run keeps
+// its result.json and history.csv under runs/<problem>/<designer>/seed-<k>/; a run whose
+// result.json exists is done, so an interrupted suite resumes without redoing finished runs, and
+// every file is written atomically. The summary (fixed-budget table, COCO-style fixed-target ECDFs,
 // convergence quartiles, pairwise rank-sum tests) is computed from the run files alone.
 #include <string>
 #include <vector>

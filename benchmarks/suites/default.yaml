@@ -1,5 +1,5 @@
-# The default designer suite (SPEC §10, issue 6): every designer, 10 seeds, the paper's budget of
-# 420 evaluations, on the paper scenario with the paper's default fitness. 220 runs of about
+# The default designer suite (docs/suites.md, issue 6): every designer, 10 seeds, the paper's budget
+# of 420 evaluations, on the paper scenario with the paper's default fitness. 220 runs of about
 # 3 minutes each on one core: run it in parts (--max-runs) or in shards (--shard K/N), it resumes.
 #   ismc bench suite --suite benchmarks/suites/default.yaml --out results/suites/default
 # The same comparison with a chattering factor in the fitness is benchmarks/suites/chattering.yaml.

@@ -1,8 +1,8 @@
 #pragma once
-// The controller interface (SPEC §5). A controller is reset once per run, then called at every
-// control sample with the measurement and the desired trajectory; it returns leg forces (N).
-// Internal signals (sliding variable s, nominal u0, switching u1, error state) are exposed for
-// logging and for the fitness terms, which need nothing else.
+// The controller interface (docs/control.md#interface). A controller is reset once per run, then
+// called at every control sample with the measurement and the desired trajectory; it returns leg
+// forces (N). Internal signals (sliding variable s, nominal u0, switching u1, error state) are
+// exposed for logging and for the fitness terms, which need nothing else.
 #include <memory>
 #include <string>
 

@@ -1,4 +1,5 @@
-// `hybrid-ismc`: joint/task hybrid integral sliding mode control (paper eq. 22-38, SPEC §5).
+// `hybrid-ismc`: joint/task hybrid integral sliding mode control (paper eq. 22-38,
+// docs/control.md#hybrid-ismc).
 // Model terms at the desired pose, feedback from measured leg lengths, no FK in the loop:
 //   tau0 = tau_ID,N(X_d, X_dot_d, X_ddot_d) + D_N(X_d) (Kp e + Kd e_dot),  D_N = J_X^-T M_N J_X^-1
 //   s    = C1 (e - e(0) - int e_dot) + C2 (e_dot - e_dot(0) + int (Kp e + Kd e_dot)),  e = q_d - q

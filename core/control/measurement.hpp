@@ -1,6 +1,7 @@
 #pragma once
-// The measurement chain (SPEC §4): leg-length sensors (quantisation, optional seeded Gaussian
-// noise), leg-rate sensors, and the task-space estimate by warm-started Newton forward kinematics:
+// The measurement chain (docs/model.md#measurement-chain): leg-length sensors (quantisation,
+// optional seeded Gaussian noise), leg-rate sensors, and the task-space estimate by warm-started
+// Newton forward kinematics:
 //   X_hat from q_meas (at most fk_iterations per sample), X_hat_dot = J_X(X_hat)^-1 q_dot_meas.
 // This is where unmatched uncertainty enters task space (paper §V).
 #include "core/io/scenario.hpp"

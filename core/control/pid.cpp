@@ -1,4 +1,5 @@
-// `pid`: joint-space PID per leg with gravity feed-forward at the desired pose (SPEC §5).
+// `pid`: joint-space PID per leg with gravity feed-forward at the desired pose
+// (docs/control.md#pid).
 // Gain rule: leg i gets kp_i = D_ii Kp_i, kd_i = D_ii Kd_i, ki_i = ki_ratio kp_i, where D_ii is the
 // i-th diagonal entry of the nominal joint-space inertia D_N = J_X^-T M_N J_X^-1 at the home pose
 // (0, 0, h0, 0, 0, 0); each leg loop then has the bandwidth of the task-space Kp, Kd.

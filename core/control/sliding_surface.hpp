@@ -1,5 +1,6 @@
 #pragma once
-// The integral sliding surface of the ISM controllers (paper eq. 41-43, SPEC §5):
+// The integral sliding surface of the ISM controllers (paper eq. 41-43,
+// docs/control.md#integral-sliding-surface):
 //   s = C1 (e - e(0) - I1) + C2 (e_dot - e_dot(0) + I2),  I1 = int e_dot, I2 = int (Kp e + Kd e_dot)
 // Integrals by the trapezoidal rule over control samples (the same rule in every controller).
 #include "core/model/types.hpp"

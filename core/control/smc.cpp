@@ -1,4 +1,4 @@
-// `smc`: simple task-space sliding mode control (SPEC §5), the paper's baseline.
+// `smc`: simple task-space sliding mode control (docs/control.md#smc), the paper's baseline.
 //   s = e_dot + Lambda e,
 //   tau = J_X^-T [ M_N (X_ddot_d + Lambda e_dot) + V_N X_dot_hat + G_N + K s/(|s| + phi) ]
 #include "core/control/controller_registry.hpp"

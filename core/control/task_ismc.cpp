@@ -1,4 +1,5 @@
-// `task-ismc`: task-space integral sliding mode control (paper eq. 17, 20, 43; SPEC §5).
+// `task-ismc`: task-space integral sliding mode control (paper eq. 17, 20, 43;
+// docs/control.md#task-ismc).
 //   tau = J_X^-T [ M_N (X_ddot_d + Kp e + Kd e_dot) + V_N X_dot_hat + G_N + K s/(|s| + phi) ]
 // with every model term at the estimate X_hat and e = X_d - X_hat.
 #include "core/control/controller_registry.hpp"

@@ -45,7 +45,8 @@ inline Vec6 task_space_law(const StewartModel& nominal, const Measurement& m, co
 }
 
 // Leg forces that exert the generalised force w: solve J_X^T tau = w.
-// (The SPEC's and paper's "J^T" in the control laws is this task-to-leg map.)
+// (The paper's "J^T" in the control laws is this task-to-leg map,
+// docs/deviations.md#control-law-notation.)
 inline Vec6 leg_forces_for(const PoseKinematics& k, const Vec6& w) {
   return k.JX.transpose().partialPivLu().solve(w);
 }

@@ -1,7 +1,7 @@
 #pragma once
-// The batch evaluator (SPEC §10): points in, evaluations out in input order, on OpenMP threads
-// with a dynamic schedule. Each evaluation is independent and deterministic, so results are
-// bit-identical for any thread count.
+// The batch evaluator (docs/design.md#batch-evaluation): points in, evaluations out in input order,
+// on OpenMP threads with a dynamic schedule. Each evaluation is independent and deterministic, so
+// results are bit-identical for any thread count.
 #include "core/design/fitness.hpp"
 
 namespace ismc {

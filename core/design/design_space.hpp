@@ -1,7 +1,7 @@
 #pragma once
-// A design space: named variables with bounds, each one a controller parameter (SPEC §8).
-// A variable named `K_3` is element 3 (1-based) of the controller's vector parameter `K`;
-// a name without an index (`phi`) is a scalar parameter.
+// A design space: named variables with bounds, each one a controller parameter
+// (docs/design.md#design-spaces). A variable named `K_3` is element 3 (1-based) of the controller's
+// vector parameter `K`; a name without an index (`phi`) is a scalar parameter.
 #include <yaml-cpp/yaml.h>
 
 #include <string>

@@ -1,9 +1,9 @@
 #pragma once
-// The designer interface (SPEC §9). `Designer::design` is the one public entry: it validates the
-// problem and the budget, seeds the designer's generator, counts every evaluation, enforces the
-// budget (evaluations and optional wall time), keeps the best point seen and logs every
-// evaluation to the observer. A plugin overrides only `run`, asking its DesignContext for
-// evaluations.
+// The designer interface (docs/design.md#designer-interface). `Designer::design` is the one public
+// entry: it validates the problem and the budget, seeds the designer's generator, counts every
+// evaluation, enforces the budget (evaluations and optional wall time), keeps the best point seen
+// and logs every evaluation to the observer. A plugin overrides only `run`, asking its
+// DesignContext for evaluations.
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>

@@ -1,6 +1,6 @@
 #pragma once
-// What one fitness evaluation returns (SPEC §7), and the objective interface every designer
-// optimises: a batch of points in, one Evaluation per point out, in input order.
+// What one fitness evaluation returns (docs/fitness.md#evaluation), and the objective interface
+// every designer optimises: a batch of points in, one Evaluation per point out, in input order.
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The one fitness evaluator shared by every designer (SPEC §7, paper eq. 11-12):
+// The one fitness evaluator shared by every designer (docs/fitness.md, paper eq. 11-12):
 //   f = prod_j exp(-(term_j / w_j)^2), maximised; default factors c_s and unmatched.
 // One evaluation = one closed-loop run per listed perturbation, terms aggregated by mean or worst
 // case. Weights default to the term values at the scenario's own controller gains (the paper's),

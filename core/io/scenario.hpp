@@ -1,6 +1,6 @@
 #pragma once
 // A scenario: everything one experiment needs, loaded from YAML with every key validated
-// (SPEC §2-6, §12). Defaults are the SPEC's; the resolved scenario is written beside results.
+// (docs/scenarios.md). Defaults are the paper's; the resolved scenario is written beside results.
 #include <yaml-cpp/yaml.h>
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Pose kinematics of the 6-6 Stewart platform (SPEC §2).
+// Pose kinematics of the 6-6 Stewart platform (docs/model.md#kinematics).
 //   X = [p; Theta], R = Rz(gamma) Ry(beta) Rx(alpha), omega = T(Theta) Theta_dot.
 //   leg i: l_i = p + R a_i - b_i, q_i = |l_i|, n_i = l_i / q_i.
 //   twist Jacobian row i = [n_i^T, (R a_i x n_i)^T], q_dot = J [p_dot; omega];

@@ -1,5 +1,5 @@
 #pragma once
-// Physical parameters of the Stewart platform (SPEC §2, paper Table I), and the
+// Physical parameters of the Stewart platform (docs/model.md#geometry, paper Table I), and the
 // perturbation that turns the nominal model into the simulated plant (paper eq. 8-9).
 #include <string>
 
@@ -35,7 +35,7 @@ struct ModelParams {
   FrictionParams friction;  // actuator friction (none in the nominal model)
 };
 
-// Plant = nominal scaled by these factors, plus actuator friction (SPEC §2 "paper" default).
+// Plant = nominal scaled by these factors, plus actuator friction (docs/model.md#perturbation).
 struct Perturbation {
   double platform_mass_factor = 1.25;
   double platform_inertia_factor = 1.25;

@@ -1,5 +1,6 @@
 #pragma once
-// Task-space rigid-body dynamics of the Stewart platform with two-body legs (SPEC §2, paper eq. 7):
+// Task-space rigid-body dynamics of the Stewart platform with two-body legs
+// (docs/model.md#dynamics, eq. 7):
 //   M(X) X_ddot + V(X, X_dot) X_dot + G(X) = J_X^T (tau - f_f(q_dot)) + w_ext
 // The model object is immutable; every function is const and allocation-free, so one model is
 // shared by all threads (each thread keeps its own PoseKinematics as workspace).

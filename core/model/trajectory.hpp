@@ -1,6 +1,7 @@
 #pragma once
 // The paper's desired trajectory (eq. 39), with analytic first and second derivatives.
-// Heave offset h0 replaces the printed "3" (SPEC §3); gamma0 is not given by the paper.
+// Heave offset h0 replaces the printed "3" (docs/deviations.md#heave-offset); gamma0 is not given
+// by the paper.
 #include "core/model/types.hpp"
 
 namespace ismc {

@@ -22,7 +22,7 @@ void MetricsAccumulator::add(const Sample& x) {
   if (have_prev_) {
     m.tv_tau += (x.tau - prev_tau_).cwiseAbs().sum();
     m.tv_u1 += (x.u1 - prev_u1_).cwiseAbs().sum();
-    // Unmatched part of the lumped perturbation seen by the controller (SPEC §7):
+    // Unmatched part of the lumped perturbation seen by the controller (docs/fitness.md#unmatched):
     //   d_hat = (x_{k+1} - x_k)/dt - (f_N + g_N u) with x = [e; e_dot], g_N = [0; -B], B invertible.
     // With C = [C1 C2], P_C = I - g (C g)^-1 C = [[I, 0], [-C2^-1 C1, 0]] for any B, so
     //   P_C d_hat = [d1; -C2^-1 C1 d1],  d1 = (e_{k+1} - e_k)/dt - e_dot_k

@@ -1,5 +1,6 @@
 #pragma once
-// Per-run metrics (SPEC §6) and the fitness terms accumulated over control samples (SPEC §7).
+// Per-run metrics (docs/simulation.md#metrics) and the fitness terms accumulated over control
+// samples (docs/fitness.md#terms).
 #include <nlohmann/json.hpp>
 
 #include "core/model/types.hpp"

@@ -1,7 +1,7 @@
 #pragma once
-// The closed loop (SPEC §6): perturbed plant by RK4, control sampled and held every
-// `control_every` steps, measurement chain, per-step checks that stop a failing run with a
-// recorded reason, optional logging, metrics.
+// The closed loop (docs/simulation.md#closed-loop): perturbed plant by RK4, control sampled and
+// held every `control_every` steps, measurement chain, per-step checks that stop a failing run with
+// a recorded reason, optional logging, metrics.
 #include <string>
 #include <vector>
 

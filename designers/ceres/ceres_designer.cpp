@@ -1,9 +1,9 @@
 // `ceres`: bounded trust-region least squares on the residuals term/w (Evaluation::residuals,
 // Objective::residual_count() of them; -ln f = sum of their squares), with the box as parameter
-// bounds, Levenberg-Marquardt (default) or dogleg (SPEC §9). The Jacobian is a finite difference
-// (designers/common/finite_differences.hpp: central by default, one-sided at an active bound, step
-// relative to each range) evaluated as ONE batch through ctx.evaluate, so it runs in parallel on
-// the batch evaluator and counts against the budget; Ceres itself runs single-threaded
+// bounds, Levenberg-Marquardt (default) or dogleg (docs/designers.md). The Jacobian is a finite
+// difference (designers/common/finite_differences.hpp: central by default, one-sided at an active
+// bound, step relative to each range) evaluated as ONE batch through ctx.evaluate, so it runs in
+// parallel on the batch evaluator and counts against the budget; Ceres itself runs single-threaded
 // (num_threads = 1). Every point evaluated is cached, so the residuals Ceres asks for at a step and
 // the Jacobian it then asks for at the same point share one evaluation, and the last Jacobian is
 // kept (Ceres asks for it twice at each new point). The projected line search Ceres runs on a

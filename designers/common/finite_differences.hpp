@@ -1,7 +1,8 @@
 #pragma once
 // Finite-difference derivatives for the gradient-based designers (ipopt, ceres), computed as ONE
 // batch through DesignContext::evaluate: the stencil points run in parallel on the batch
-// evaluator and count against the budget like every other evaluation (SPEC §9).
+// evaluator and count against the budget like every other evaluation
+// (docs/designers.md#finite-differences).
 //
 // Step along variable i: h_i = step * (hi_i - lo_i) (relative to the box, so variables of very
 // different ranges are handled alike). Schemes:

@@ -1,5 +1,6 @@
 #pragma once
-// What the library-backed designers minimise, from one Evaluation (SPEC §7, designers/README.md):
+// What the library-backed designers minimise, from one Evaluation
+// (docs/designers.md#objective-values):
 // - minimisers: -ln f = sum (term/w)^2, computed from the residuals so that it stays exact (and
 //   informative) where f itself underflows to 0 (-ln f > 745, common far from the reference
 //   gains), and capped at kNegLogFitnessCap = 1e10. A penalised point (f = 0 with a reason:

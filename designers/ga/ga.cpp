@@ -1,4 +1,5 @@
-// `ga`: the paper's genetic algorithm, MATLAB R2010 `ga` with the paper's settings (SPEC §9):
+// `ga`: the paper's genetic algorithm, MATLAB R2010 `ga` with the paper's settings
+// (docs/designers.md#ga):
 // population 20, 20 generations, 2 elites, crossover fraction 0.8, rank scaling, stochastic
 // uniform selection, scattered crossover, uniform mutation at rate 0.01, uniform initial
 // population in the bounds; the whole population is evaluated every generation (20 + 20 x 20 =

@@ -1,12 +1,12 @@
 // `ipopt`: a bounded nonlinear program on -ln f (capped at designers::kNegLogFitnessCap for a
 // penalised point), solved by Ipopt's interior-point method with a limited-memory (L-BFGS) Hessian
-// (SPEC §9). Ipopt works on the box mapped to [0, 1]^n (x = lo + u (hi - lo)), so variables of
-// very different ranges (C1 and K of the paper) are alike to it. The gradient is a finite
-// difference (designers/common/finite_differences.hpp: central by default, one-sided at an active
-// bound so no point leaves the box, step relative to each range) evaluated as ONE batch through
-// ctx.evaluate: it runs in parallel and counts against the budget. Every point evaluated is cached,
-// so the objective and the gradient at the same point share one evaluation, and the last gradient
-// is kept (Ipopt may ask for it again at the same point).
+// (docs/designers.md). Ipopt works on the box mapped to [0, 1]^n (x = lo + u (hi - lo)), so
+// variables of very different ranges (C1 and K of the paper) are alike to it. The gradient is a
+// finite difference (designers/common/finite_differences.hpp: central by default, one-sided at an
+// active bound so no point leaves the box, step relative to each range) evaluated as ONE batch
+// through ctx.evaluate: it runs in parallel and counts against the budget. Every point evaluated is
+// cached, so the objective and the gradient at the same point share one evaluation, and the last
+// gradient is kept (Ipopt may ask for it again at the same point).
 // When the budget (or the wall time) runs out, eval_f / eval_grad_f return false and
 // intermediate_callback returns false, so Ipopt stops cleanly; the wrapper keeps the best point
 // seen. Ipopt's status is reported in the message and in details.

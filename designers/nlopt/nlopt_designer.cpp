@@ -1,4 +1,4 @@
-// `nlopt:ALG`: NLopt's algorithms that handle bound constraints (SPEC §9).
+// `nlopt:ALG`: NLopt's algorithms that handle bound constraints (docs/designers.md).
 // - local, derivative-free: LN_BOBYQA, LN_COBYLA, LN_SBPLX, LN_NELDERMEAD, from the box centre or
 //   design.nlopt.start;
 // - global, over the bounds: GN_CRS2_LM, GN_ISRES, GN_DIRECT_L, GN_ESCH, and G_MLSL_LDS (low-

@@ -1,13 +1,14 @@
-// `pagmo:ALG`: pagmo2's single-objective population-based algorithms on the box (SPEC §9): sga,
-// de, sade, de1220, cmaes, xnes, pso, pso_gen, bee_colony. The objective is a pagmo problem with
-// fitness -ln f (= sum (term/w)^2, capped at designers::kNegLogFitnessCap for a penalised point)
-// and the box as bounds; the initial population (uniform in the box) is evaluated through a
-// user-defined pagmo::bfe. Population size design.pagmo.population (20); seeds (algorithm and
-// population) drawn from the run's generator; generations: as many as the budget covers (the run
-// ends when the remaining budget cannot cover the next generation), or design.pagmo.generations.
-// Defaults are pagmo's, except xnes.sigma0 = 0.1 (pagmo: 0.5 of the box width, with which, its
-// samples clipped to the box, xNES does worse than random search at 420 evaluations on the test
-// functions) and force_bounds on for cmaes and xnes (samples clipped to the box).
+// `pagmo:ALG`: pagmo2's single-objective population-based algorithms on the box
+// (docs/designers.md): sga, de, sade, de1220, cmaes, xnes, pso, pso_gen, bee_colony. The objective
+// is a pagmo problem with fitness -ln f (= sum (term/w)^2, capped at designers::kNegLogFitnessCap
+// for a penalised point) and the box as bounds; the initial population (uniform in the box) is
+// evaluated through a user-defined pagmo::bfe. Population size design.pagmo.population (20); seeds
+// (algorithm and population) drawn from the run's generator; generations: as many as the budget
+// covers (the run ends when the remaining budget cannot cover the next generation), or
+// design.pagmo.generations. Defaults are pagmo's, except xnes.sigma0 = 0.1 (pagmo: 0.5 of the box
+// width, with which, its samples clipped to the box, xNES does worse than random search at 420
+// evaluations on the test functions) and force_bounds on for cmaes and xnes (samples clipped to the
+// box).
 //
 // Batches. pagmo 2.18 asks the problem for one fitness at a time inside evolve() (only pso_gen
 // takes a bfe), but every generation of these algorithms asks for `population` points (bee_colony:

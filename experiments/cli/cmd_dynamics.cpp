@@ -69,7 +69,7 @@ Runner add_dynamics(CLI::App& app) {
   sub->add_option("--vel", args->vel, "task-space rate (6 values)")->expected(6);
   sub->add_option("--acc", args->acc, "task-space acceleration (6 values)")->expected(6);
   sub->add_flag("--massless-legs", args->massless, "ignore the leg bodies");
-  sub->add_option("--scenario", args->scenario, "scenario YAML file (defaults: SPEC values)");
+  sub->add_option("--scenario", args->scenario, "scenario YAML file (default: the paper's values)");
   sub->add_option("--set", args->sets, "override a scenario key: key.path=value");
   return [args] { return run(*args); };
 }

@@ -31,7 +31,7 @@ void geometry_section(std::ostream& md, const Scenario& s) {
   Vec6 home = Vec6::Zero();
   home[2] = s.trajectory.h0;
   m.kinematics(home, k);
-  md << "## Geometry used\n\nTable I, resolved as in SPEC §2: base joints on radius "
+  md << "## Geometry used\n\nTable I, resolved as in docs/model.md#geometry: base joints on radius "
      << s.model.base_radius << " m, platform joints on radius " << s.model.platform_radius
      << " m; leg i joins b_i to a_i.\n\n"
      << "| leg | base angle (deg) | b_i x (m) | b_i y (m) | platform angle (deg) | a_i x (m) | a_i y (m) |\n"
@@ -91,7 +91,8 @@ void write_outputs(const Reproduction& r) {
     gains << name << "," << paper << "," << r.design.result.best_x[i] << "\n";
   }
   md << "| fitness | " << g(r.design.reference.fitness) << " | " << g(r.design.result.best.fitness)
-     << " |\n\nFitness f = exp(-(c_s/w1)^2) exp(-(u_m/w2)^2) with u_m = unmatched (SPEC §7); the "
+     << " |\n\nFitness f = exp(-(c_s/w1)^2) exp(-(u_m/w2)^2) with u_m = unmatched "
+        "(docs/fitness.md#unmatched); the "
         "weights w1 = " << g(r.design.result_json["fitness_weights"][0].get<double>()) << ", w2 = "
      << g(r.design.result_json["fitness_weights"][1].get<double>())
      << " are the terms at the paper's gains, so the paper's design scores exp(-2) = 0.1353 "
@@ -207,7 +208,8 @@ void write_outputs(const Reproduction& r) {
         "extended box.\n"
      << "3. **Fitness.** c_s = sum |s_k| dt (step-size independent); u_m is undefined in the paper "
         "and defaults to the part of the lumped perturbation that the surface cannot reject "
-        "(Castanos-Fridman projection, SPEC §7); weights are the terms at the paper's gains.\n"
+        "(Castanos-Fridman projection, docs/fitness.md#unmatched); weights are the terms at the "
+        "paper's gains.\n"
      << "4. **Control-law notation.** The paper writes J^T for the nominal part and J^-T for the "
         "switching part of the same task-to-leg map; both use tau = J_X^-T w here (J_X the task "
         "Jacobian, q_dot = J_X X_dot), so K is a task-space wrench gain (N, N m) in the task-space "
@@ -232,7 +234,7 @@ void write_outputs(const Reproduction& r) {
         "at the desired pose, kp_i = D_ii Kp, kd_i = D_ii Kd, ki = 20 kp with D_N the joint-space "
         "inertia at the home pose.\n"
      << "10. **Boundary layer.** s/(|s| + phi) with phi = "
-     << "1.0 (SPEC §5); the paper's ||s + phi|| is read as |s| + phi.\n\n";
+     << "1.0 (docs/control.md#boundary-layer); the paper's ||s + phi|| is read as |s| + phi.\n\n";
 
   md << "## Files\n\n`mse.csv`, `effort.csv`, `gains.csv`, `claims.csv`, `study.csv`, "
         "`slices.csv`, `timeseries_*.csv` (decimated time series of every run), `design/` (the GA's "

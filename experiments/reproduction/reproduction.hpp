@@ -1,5 +1,5 @@
 #pragma once
-// `ismc reproduce`: the paper's experiments end to end (SPEC §11) — the GA design, the
+// `ismc reproduce`: the paper's experiments end to end (docs/reproduction.md) — the GA design, the
 // comparison of PID, simple SMC, task-space ISMC and hybrid ISMC (and CTC), the figures of
 // Fig. 4-11 and 15-20, the claims with verdicts, the deviations, and what the paper leaves open
 // (the choice of u_m, the landscape around the design). `quick` runs the same pipeline on the

@@ -1,6 +1,6 @@
-# The paper's scenario (SPEC §2-6): Table I platform, perturbed plant, default measurement chain,
-# the eq. 39 trajectory over 10 s at a 1e-4 s RK4 step. Values not listed take the SPEC defaults;
-# `ismc` writes the fully resolved scenario beside every result.
+# The paper's scenario (docs/scenarios.md): Table I platform, perturbed plant, default measurement
+# chain, the eq. 39 trajectory over 10 s at a 1e-4 s RK4 step. Values not listed take the documented
+# defaults; `ismc` writes the fully resolved scenario beside every result.
 name: paper
 model:
   base_radius: 0.8
