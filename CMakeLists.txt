@@ -19,6 +19,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 include(cmake/IsmcHelpers.cmake)
 
 add_subdirectory(core)
@@ -29,3 +31,13 @@ if(ISMC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The installable package: `cmake --install` puts the ismc program, the layer libraries, headers
+# and ismcConfig.cmake; find_package(ismc) then works (docs/plugins.md).
+install(EXPORT ismcTargets NAMESPACE ismc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ismc)
+configure_package_config_file(cmake/ismcConfig.cmake.in ${PROJECT_BINARY_DIR}/ismcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ismc PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ismcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ismcConfig.cmake ${PROJECT_BINARY_DIR}/ismcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ismc)

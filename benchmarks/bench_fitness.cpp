@@ -2,7 +2,9 @@
 // <= 0.3 s).
 #include <benchmark/benchmark.h>
 
+#include "core/control/controller_registry.hpp"
 #include "core/design/fitness.hpp"
+#include "core/io/scenario.hpp"
 
 namespace ismc {
 namespace {
@@ -14,6 +16,41 @@ void BM_PaperFitnessEvaluation(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(f.evaluate(x));
 }
 BENCHMARK(BM_PaperFitnessEvaluation)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Candidate to controller, the per-evaluation overhead outside the simulation: the typed path
+// (copy the parsed parameters, write the bound doubles) against the YAML round trip it replaced
+// (parse the parameters' YAML text, write the variables into the tree, validate and build).
+struct CandidateSetup {
+  Scenario s = load_scenario("experiments/scenarios/paper.yaml");
+  DesignSpace space = paper_box("task-ismc");
+  const ControllerEntry& entry = ControllerRegistry::instance().get("task-ismc");
+  StewartModel nominal{s.model};
+  ControlContext ctx = control_context(s);
+  Point x{150, 150, 150, 150, 150, 150, 8000, 8000, 8000, 8000, 8000, 8000};
+};
+
+void BM_CandidateToControllerTyped(benchmark::State& st) {
+  CandidateSetup c;
+  const auto proto = c.entry.prototype(c.s.controllers["task-ismc"], c.s.source, "controllers.task-ismc.");
+  std::vector<int> bound;
+  for (const auto& v : c.space.variables)
+    for (std::size_t k = 0; k < proto->slots().size(); ++k)
+      if (proto->slots()[k].name == v.name) bound.push_back(static_cast<int>(k));
+  for (auto _ : st) benchmark::DoNotOptimize(proto->make(bound, c.x.data(), c.nominal, c.ctx, nullptr));
+}
+BENCHMARK(BM_CandidateToControllerTyped)->Unit(benchmark::kNanosecond);
+
+void BM_CandidateToControllerYamlRoundTrip(benchmark::State& st) {
+  CandidateSetup c;
+  const std::string text = to_yaml(c.entry.resolve(c.s.controllers["task-ismc"], c.s.source,
+                                                   "controllers.task-ismc."));
+  for (auto _ : st) {
+    YAML::Node params = YAML::Load(text);
+    c.space.apply(c.x, params);
+    benchmark::DoNotOptimize(c.entry.make(params, "design candidate", c.nominal, c.ctx));
+  }
+}
+BENCHMARK(BM_CandidateToControllerYamlRoundTrip)->Unit(benchmark::kNanosecond);
 
 }  // namespace
 }  // namespace ismc

@@ -26,12 +26,17 @@ function(ismc_unavailable_designer_family name package option)
   set_property(GLOBAL APPEND PROPERTY ISMC_UNAVAILABLE_FAMILIES "${name}|${package}|${option}")
 endfunction()
 
-# ismc_add_test(NAME SOURCES ...): one GoogleTest binary per component, registered with CTest.
+# ismc_add_test(NAME SOURCES ... [LABEL unit|cli]): one GoogleTest binary per component,
+# registered with CTest. Labels: `unit` for fast in-process tests, `cli` for tests that run the
+# ismc program, designs or suites (`ctest -L unit` runs the fast ones only).
 function(ismc_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   ismc_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ismc_all GTest::gtest_main ${ARG_LIBS})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "ISMC_BIN=$<TARGET_FILE:ismc>")
+                       PROPERTIES ENVIRONMENT "ISMC_BIN=$<TARGET_FILE:ismc>" LABELS ${ARG_LABEL})
 endfunction()

@@ -1,30 +1,59 @@
-configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/core/version.hpp @ONLY)
+# One library per layer; each links only the layers below it (docs/architecture.md):
+#   util < model < control < sim < design < io
+# tests/check_layers.py fails the build's tests if a file includes from a layer above its own.
+configure_file(util/version.hpp.in ${PROJECT_BINARY_DIR}/generated/core/util/version.hpp @ONLY)
 
-add_library(ismc_core STATIC
-  io/schema.cpp
-  io/scenario.cpp
-  io/scenario_checks.cpp
-  model/kinematics.cpp
-  model/stewart_model.cpp
-  model/trajectory.cpp
+function(ismc_add_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(ismc_${name} STATIC ${ARG_SOURCES})
+  add_library(ismc::${name} ALIAS ismc_${name})
+  set_target_properties(ismc_${name} PROPERTIES EXPORT_NAME ${name})
+  ismc_target_defaults(ismc_${name})
+  target_include_directories(ismc_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:include/ismc>)
+  target_link_libraries(ismc_${name} PUBLIC ${ARG_DEPS})
+  set_property(GLOBAL APPEND PROPERTY ISMC_LAYER_TARGETS ismc_${name})
+endfunction()
+
+ismc_add_layer(util SOURCES util/schema.cpp
+  DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+ismc_add_layer(model SOURCES model/kinematics.cpp model/stewart_model.cpp model/trajectory.cpp
   model/plant.cpp
-  control/measurement.cpp
-  control/controller_registry.cpp
-  control/pid.cpp
-  control/ctc.cpp
-  control/smc.cpp
-  control/task_ismc.cpp
-  control/hybrid_ismc.cpp
-  sim/metrics.cpp
-  sim/simulation.cpp
-  sim/outputs.cpp
-  design/design_space.cpp
-  design/fitness.cpp
-  design/batch.cpp
-  design/designer.cpp
-  design/designer_registry.cpp
-  design/design_run.cpp
-)
-ismc_target_defaults(ismc_core)
-target_include_directories(ismc_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(ismc_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json)
+  DEPS ismc_util)
+ismc_add_layer(control SOURCES control/measurement.cpp control/controller_registry.cpp
+  control/pid.cpp control/ctc.cpp control/smc.cpp control/task_ismc.cpp control/hybrid_ismc.cpp
+  DEPS ismc_model)
+ismc_add_layer(sim SOURCES sim/scenario.cpp sim/metrics.cpp sim/simulation.cpp sim/outputs.cpp
+  DEPS ismc_control)
+ismc_add_layer(design SOURCES design/design_space.cpp design/fitness.cpp design/batch.cpp
+  design/designer.cpp design/designer_registry.cpp design/design_run.cpp
+  DEPS ismc_sim OpenMP::OpenMP_CXX)
+ismc_add_layer(io SOURCES io/scenario.cpp io/scenario_checks.cpp io/plugins.cpp
+  DEPS ismc_design ${CMAKE_DL_LIBS})
+
+# Everything of core, for the designer families, benchmarks, the CLI and tests.
+add_library(ismc_core INTERFACE)
+add_library(ismc::core ALIAS ismc_core)
+set_target_properties(ismc_core PROPERTIES EXPORT_NAME core)
+target_link_libraries(ismc_core INTERFACE ismc_io)
+
+# Headers only, for designer plugins: a plugin is a MODULE library loaded by the ismc program,
+# whose references to ismc code resolve against the program (docs/plugins.md).
+add_library(ismc_plugin_api INTERFACE)
+add_library(ismc::plugin_api ALIAS ismc_plugin_api)
+set_target_properties(ismc_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+target_compile_features(ismc_plugin_api INTERFACE cxx_std_17)
+target_include_directories(ismc_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include/ismc>)
+target_link_libraries(ismc_plugin_api INTERFACE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+
+# Installed: the layer libraries, their headers and the generated version header.
+get_property(layer_targets GLOBAL PROPERTY ISMC_LAYER_TARGETS)
+install(TARGETS ${layer_targets} ismc_core ismc_plugin_api EXPORT ismcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION include/ismc)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/ismc/core
+        FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/generated/core/util/version.hpp
+        DESTINATION include/ismc/core/util)

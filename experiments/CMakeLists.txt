@@ -17,3 +17,6 @@ add_executable(ismc
 ismc_target_defaults(ismc)
 target_link_libraries(ismc PRIVATE ismc_all ismc_bench_harness CLI11::CLI11)
 target_compile_definitions(ismc PRIVATE ISMC_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+# exported symbols: designer plugins resolve their references to ismc code against the program
+set_target_properties(ismc PROPERTIES ENABLE_EXPORTS ON)
+install(TARGETS ismc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

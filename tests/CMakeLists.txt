@@ -2,7 +2,30 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# binaries that run the ismc program, designs, suites or the reproduction
+set(cli_tests test_bad_input test_design test_reproduce test_scenario test_suite
+    test_seed_independence)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
-  ismc_add_test(${name} SOURCES ${src})
+  if(name IN_LIST cli_tests)
+    ismc_add_test(${name} SOURCES ${src} LABEL cli)
+  else()
+    ismc_add_test(${name} SOURCES ${src} LABEL unit)
+  endif()
 endforeach()
+
+# The layering of core/ and the folders above it (no upward include), and the checker's own
+# self-test (an upward include in a synthetic tree must be reported).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers.no_upward_include
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.checker_reports_upward_include
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
+set_tests_properties(layers.no_upward_include layers.checker_reports_upward_include
+                     PROPERTIES LABELS unit)
+
+# The installed package and an out-of-tree designer plugin built against it (slow: it installs
+# and configures a second CMake project).
+add_test(NAME plugin.out_of_tree_design_and_suite
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(plugin.out_of_tree_design_and_suite PROPERTIES LABELS cli TIMEOUT 600)

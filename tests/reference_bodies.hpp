@@ -15,7 +15,7 @@
 
 #include "core/model/kinematics.hpp"  // rotation() only
 #include "core/model/model_params.hpp"
-#include "core/model/types.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc::ref {
 

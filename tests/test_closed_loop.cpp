@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/sim/simulation.hpp"
 #include "tests/cli_support.hpp"

@@ -1,6 +1,7 @@
 // Controller registry and parameter validation (issue 3 acceptance 6).
 #include <gtest/gtest.h>
 
+#include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
 #include "tests/cli_support.hpp"
 

@@ -3,16 +3,17 @@
 
 #include <cmath>
 
+#include "core/io/scenario.hpp"
 #include "core/design/batch.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "tests/cli_support.hpp"
+#include "tests/registry_support.hpp"
 #include "tests/test_functions.hpp"
 
 namespace ismc {
 namespace {
 
-const char* kDesigners[] = {"ga", "random", "analytic", "compass"};
 
 // result.json without the fields that legitimately differ between runs (wall times, threads)
 nlohmann::json comparable_result(const std::string& path) {
@@ -30,11 +31,10 @@ std::vector<std::string> comparable_history(const std::string& path) {
 }
 
 TEST(Design, SameSeedSameResultsWithOneAndTwoThreads) {
-  for (const char* d : kDesigners) {
+  for (const std::string& d : test::every_designer()) {
     test::TempDir dir;
     for (int threads : {1, 2}) {
-      const auto r = test::run_cli(std::string("design --scenario experiments/scenarios/quick.yaml"
-                                               " --designer ") + d +
+      const auto r = test::run_cli("design --scenario experiments/scenarios/quick.yaml --designer '" + d + "'" +
                                    " --budget 45 --seed 7 --quiet --threads " +
                                    std::to_string(threads) + " --out " +
                                    dir.file("t" + std::to_string(threads)));
@@ -51,7 +51,7 @@ TEST(Design, SameSeedSameResultsWithOneAndTwoThreads) {
 
 TEST(Design, NoDesignerExceedsItsBudgetAndEveryEvaluationIsLogged) {
   const auto f = test::shifted_sphere();
-  for (const char* d : kDesigners) {
+  for (const std::string& d : test::every_designer()) {
     for (long budget : {1L, 37L, 100L}) {
       auto designer = DesignerRegistry::instance().make(d, YAML::Node(), "test");
       DesignLog log(false);
@@ -179,7 +179,10 @@ TEST(DesignCli, UnknownDesignSectionKeyRefused) {
 TEST(DesignCli, DesignersListsEveryDesignerWithDescription) {
   const auto r = test::run_cli("designers");
   ASSERT_EQ(r.code, 0);
-  for (const char* d : kDesigners) EXPECT_NE(r.out.find(std::string(d) + "  "), std::string::npos);
+  for (const auto& d : DesignerRegistry::instance().list())
+    EXPECT_NE(r.out.find(d.name + (d.takes_algorithm ? ":ALG  " : "  ") + d.description),
+              std::string::npos)
+        << d.name;
 }
 
 }  // namespace

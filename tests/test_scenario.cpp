@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/errors.hpp"
+#include "core/util/errors.hpp"
 #include "core/io/scenario.hpp"
 #include "core/model/stewart_model.hpp"
 #include "tests/cli_support.hpp"

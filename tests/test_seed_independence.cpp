@@ -6,20 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "core/io/scenario.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
+#include "tests/registry_support.hpp"
 
 namespace ismc {
 namespace {
 
-std::vector<std::string> every_designer() {
-  std::vector<std::string> names;
-  for (const auto& d : DesignerRegistry::instance().list()) {
-    if (d.algorithms.empty()) names.push_back(d.name);
-    for (const auto& a : d.algorithms) names.push_back(d.name + ":" + a);
-  }
-  return names;
-}
+using test::every_designer;
 
 bool uses_seed(const std::string& name) {
   return DesignerRegistry::instance().make(name, YAML::Node(), "test")->uses_seed();

@@ -2,7 +2,7 @@
 // Small helpers shared by the model tests: seeded random states in the trajectory's workspace.
 #include <random>
 
-#include "core/model/types.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc::test {
 

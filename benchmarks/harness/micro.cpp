@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/io/errors.hpp"
+#include "core/util/errors.hpp"
 
 namespace ismc::bench {
 

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "core/design/batch.hpp"
-#include "core/rng.hpp"
-#include "core/version.hpp"
+#include "core/util/rng.hpp"
+#include "core/util/version.hpp"
 
 namespace ismc::bench {
 namespace {

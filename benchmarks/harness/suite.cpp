@@ -1,4 +1,6 @@
-#include "core/io/format.hpp"
+#include "core/io/scenario.hpp"
+#include "core/io/plugins.hpp"
+#include "core/util/format.hpp"
 #include "benchmarks/harness/suite.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -90,10 +92,22 @@ SuiteSpec load_suite(const std::string& path) {
   r.field("threads", s.threads, closed(1, 1024));
   std::vector<double> seeds;
   r.vector_field("seeds", seeds, -1, nonnegative());
-  YAML::Node designers, problems;
+  YAML::Node designers, problems, plugins;
   r.raw("designers", designers);
   r.raw("problems", problems);
+  r.raw("plugins", plugins);
   r.finish();
+  // designer plugins (paths relative to the suite file), loaded before the designers are checked
+  if (plugins.IsDefined() && !plugins.IsNull()) {
+    if (!plugins.IsSequence())
+      r.fail("plugins", to_yaml(plugins), "a list of shared-library paths");
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    for (std::size_t i = 0; i < plugins.size(); ++i) {
+      const std::filesystem::path p(plugins[i].as<std::string>());
+      s.plugins.push_back((p.is_absolute() ? p : dir / p).lexically_normal().string());
+    }
+    load_plugins(s.plugins);
+  }
   if (seeds.empty()) r.fail("seeds", to_yaml(root["seeds"]), "a non-empty list of seeds");
   for (double x : seeds) s.seeds.push_back(static_cast<std::uint64_t>(x));
   if (!designers.IsSequence() || designers.size() == 0)

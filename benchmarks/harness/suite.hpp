@@ -28,6 +28,7 @@ struct SuiteSpec {
   // first seed stands for every seed
   std::vector<bool> uses_seed;
   std::vector<SuiteProblem> problems;
+  std::vector<std::string> plugins;  // designer plugins, resolved against the suite file's folder
 };
 
 // Parse and validate everything before any run (unknown designer, budget, seeds, scenarios).

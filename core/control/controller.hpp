@@ -24,6 +24,13 @@ struct ControlSignals {
   Vec6 C2 = Vec6::Ones();
 };
 
+// What a controller knows of the loop it runs in (from the scenario's simulation and trajectory).
+struct ControlContext {
+  double control_period = 1e-4;    // s, the sample-and-hold period
+  bool hold_compensation = true;   // feed-forward and model terms over the hold (docs/control.md)
+  double home_heave = 1.5;         // m, heave of the trajectory's centre pose (joint-space gains)
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;

@@ -36,32 +36,4 @@ const ControllerEntry& ControllerRegistry::get(const std::string& name) const {
   return it->second;
 }
 
-std::unique_ptr<Controller> make_controller(const Scenario& s, const StewartModel& nominal,
-                                            const std::string& name) {
-  const std::string n = name.empty() ? s.controller : name;
-  const ControllerEntry& e = ControllerRegistry::instance().get(n);
-  return e.make(s.controllers[n], s.source, nominal, s);
-}
-
-YAML::Node validate_controllers(const Scenario& s) {
-  const ControllerRegistry& reg = ControllerRegistry::instance();
-  const auto names = reg.names();
-  if (std::find(names.begin(), names.end(), s.controller) == names.end())
-    throw InputError(s.source + ": key 'controller' has value '" + s.controller +
-                     "'; allowed: one of " + reg.names_list());
-  YAML::Node out(YAML::NodeType::Map);
-  for (const auto& kv : s.controllers) {
-    const std::string n = kv.first.as<std::string>();
-    if (std::find(names.begin(), names.end(), n) == names.end())
-      throw InputError(s.source + ": unknown key 'controllers." + n +
-                       "'; allowed keys in 'controllers': " + reg.names_list());
-    if (!kv.second.IsMap() && !kv.second.IsNull())
-      throw InputError(s.source + ": key 'controllers." + n + "' has value '" +
-                       to_yaml(kv.second) + "'; allowed: a mapping of parameters");
-  }
-  for (const auto& n : names)
-    out[n] = reg.get(n).resolve(s.controllers[n], s.source, "controllers." + n + ".");
-  return out;
-}
-
 }  // namespace ismc

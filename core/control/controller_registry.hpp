@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
-#include "core/io/scenario.hpp"
+#include "core/control/parameter_binding.hpp"
+#include "core/util/schema.hpp"
 
 namespace ismc {
 
@@ -20,8 +21,13 @@ struct ControllerEntry {
                            const std::string& path)>
       resolve;
   std::function<std::unique_ptr<Controller>(const YAML::Node& params, const std::string& file,
-                                            const StewartModel& nominal, const Scenario& s)>
+                                            const StewartModel& nominal, const ControlContext& ctx)>
       make;
+  // parse `params` once into the typed struct, for design variables bound to its doubles
+  std::function<std::unique_ptr<ControllerPrototype>(const YAML::Node& params,
+                                                     const std::string& file,
+                                                     const std::string& path)>
+      prototype;
 };
 
 class ControllerRegistry {
@@ -38,7 +44,7 @@ class ControllerRegistry {
 };
 
 // Build a controller entry from a parameter struct P (with visit()) and a controller class C
-// constructible as C(const P&, const StewartModel& nominal, const Scenario&).
+// constructible as C(const P&, const StewartModel& nominal, const ControlContext&).
 template <class P, class C>
 ControllerEntry controller_entry(std::string name, std::string description) {
   ControllerEntry e;
@@ -58,18 +64,16 @@ ControllerEntry controller_entry(std::string name, std::string description) {
     return w.node();
   };
   e.make = [parse, n = e.name](const YAML::Node& params, const std::string& file,
-                               const StewartModel& nominal, const Scenario& s) {
+                               const StewartModel& nominal, const ControlContext& ctx) {
     return std::unique_ptr<Controller>(
-        std::make_unique<C>(parse(params, file, "controllers." + n + "."), nominal, s));
+        std::make_unique<C>(parse(params, file, "controllers." + n + "."), nominal, ctx));
+  };
+  e.prototype = [parse](const YAML::Node& params, const std::string& file,
+                        const std::string& path) -> std::unique_ptr<ControllerPrototype> {
+    return std::make_unique<TypedPrototype<P, C>>(parse(params, file, path), path);
   };
   return e;
 }
-
-// The controller named by the scenario (or `name`), with its parameters from the scenario.
-std::unique_ptr<Controller> make_controller(const Scenario& s, const StewartModel& nominal,
-                                            const std::string& name = "");
-// Validate `controller` and every `controllers.<name>` section; returns resolved sections.
-YAML::Node validate_controllers(const Scenario& s);
 
 // Built-in controllers (each defined in its own file).
 void register_pid(ControllerRegistry& r);

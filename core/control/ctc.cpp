@@ -8,9 +8,9 @@ namespace {
 
 class ComputedTorque : public Controller {
  public:
-  ComputedTorque(const PdGains& g, const StewartModel& nominal, const Scenario& s)
-      : g_(g), model_(nominal), dt_(s.simulation.control_period()),
-        hold_(s.simulation.hold_compensation ? dt_ : 0.0) {}
+  ComputedTorque(const PdGains& g, const StewartModel& nominal, const ControlContext& ctx)
+      : g_(g), model_(nominal), dt_(ctx.control_period),
+        hold_(ctx.hold_compensation ? dt_ : 0.0) {}
   void reset(const Measurement&, const TrajectoryPoint&) override {}
   Vec6 control(double, const Measurement& m, const TrajectoryPoint& ref) override {
     sig_.e = ref.X - m.X_hat;

@@ -1,7 +1,7 @@
 #pragma once
 // Controller parameter sets with their schema (docs/control.md#paper-gains). Defaults are the
 // paper's gains (eq. 43-47); every value can be set under `controllers.<name>` in a scenario.
-#include "core/io/schema.hpp"
+#include "core/util/schema.hpp"
 
 namespace ismc {
 

@@ -14,8 +14,8 @@ namespace {
 
 class HybridIsmc : public Controller {
  public:
-  HybridIsmc(const IsmcGains& g, const StewartModel& nominal, const Scenario& s)
-      : g_(g), model_(nominal), dt_(s.simulation.step * s.simulation.control_every) {
+  HybridIsmc(const IsmcGains& g, const StewartModel& nominal, const ControlContext& ctx)
+      : g_(g), model_(nominal), dt_(ctx.control_period) {
     surface_.configure(g.C1, g.C2, g.pd.Kp, g.pd.Kd);
     sig_.has_surface = true;
     sig_.C1 = g.C1;

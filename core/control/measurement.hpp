@@ -4,9 +4,9 @@
 // Newton forward kinematics:
 //   X_hat from q_meas (at most fk_iterations per sample), X_hat_dot = J_X(X_hat)^-1 q_dot_meas.
 // This is where unmatched uncertainty enters task space (paper §V).
-#include "core/io/scenario.hpp"
+#include "core/control/measurement_params.hpp"
 #include "core/model/plant.hpp"
-#include "core/rng.hpp"
+#include "core/util/rng.hpp"
 
 namespace ismc {
 

@@ -12,11 +12,11 @@ namespace {
 
 class JointPid : public Controller {
  public:
-  JointPid(const PidGains& g, const StewartModel& nominal, const Scenario& s)
-      : g_(g), model_(nominal), dt_(s.simulation.step * s.simulation.control_every) {
+  JointPid(const PidGains& g, const StewartModel& nominal, const ControlContext& ctx)
+      : g_(g), model_(nominal), dt_(ctx.control_period) {
     PoseKinematics home;
     Vec6 Xh = Vec6::Zero();
-    Xh[2] = s.trajectory.h0;
+    Xh[2] = ctx.home_heave;
     model_.kinematics(Xh, home);
     const Mat6 Jinv = home.JX.inverse();
     const Mat6 D = Jinv.transpose() * model_.mass_matrix(home) * Jinv;

@@ -3,7 +3,7 @@
 // docs/control.md#integral-sliding-surface):
 //   s = C1 (e - e(0) - I1) + C2 (e_dot - e_dot(0) + I2),  I1 = int e_dot, I2 = int (Kp e + Kd e_dot)
 // Integrals by the trapezoidal rule over control samples (the same rule in every controller).
-#include "core/model/types.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc {
 

@@ -11,9 +11,8 @@ namespace {
 
 class SimpleSmc : public Controller {
  public:
-  SimpleSmc(const SmcGains& g, const StewartModel& nominal, const Scenario& s)
-      : g_(g), model_(nominal),
-        hold_(s.simulation.hold_compensation ? s.simulation.control_period() : 0.0) {
+  SimpleSmc(const SmcGains& g, const StewartModel& nominal, const ControlContext& ctx)
+      : g_(g), model_(nominal), hold_(ctx.hold_compensation ? ctx.control_period : 0.0) {
     sig_.has_surface = true;
     sig_.C1 = g.Lambda;
   }

@@ -12,9 +12,9 @@ namespace {
 
 class TaskIsmc : public Controller {
  public:
-  TaskIsmc(const IsmcGains& g, const StewartModel& nominal, const Scenario& s)
-      : g_(g), model_(nominal), dt_(s.simulation.control_period()),
-        hold_(s.simulation.hold_compensation ? dt_ : 0.0) {
+  TaskIsmc(const IsmcGains& g, const StewartModel& nominal, const ControlContext& ctx)
+      : g_(g), model_(nominal), dt_(ctx.control_period),
+        hold_(ctx.hold_compensation ? dt_ : 0.0) {
     surface_.configure(g.C1, g.C2, g.pd.Kp, g.pd.Kd);
     sig_.has_surface = true;
     sig_.C1 = g.C1;

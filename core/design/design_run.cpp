@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/design/designer_registry.hpp"
-#include "core/version.hpp"
+#include "core/util/version.hpp"
 
 namespace ismc {
 
@@ -66,14 +66,18 @@ nlohmann::json named(const std::vector<std::string>& names, const std::vector<do
 }
 }  // namespace
 
+bool DesignRequest::is_valid(std::string* why) const {
+  if (threads < 1) {
+    if (why) *why = "threads has value '" + std::to_string(threads) + "'; allowed: an integer >= 1";
+    return false;
+  }
+  return budget.is_valid(why);
+}
+
 DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   validate_design_section(s);
-  if (req.threads < 1)
-    throw InputError("--threads has value '" + std::to_string(req.threads) +
-                     "'; allowed: an integer >= 1");
-  if (req.budget.evaluations < 1)
-    throw InputError("--budget has value '" + std::to_string(req.budget.evaluations) +
-                     "'; allowed: an integer >= 1");
+  std::string why;
+  if (!req.is_valid(&why)) throw InputError(why);
   const std::string family = req.designer.substr(0, req.designer.find(':'));
   auto designer = DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
   const DesignSpace space = design_space_from(s.design, s.controller, s.source);

@@ -17,6 +17,9 @@ struct DesignRequest {
   std::uint64_t seed = 1;
   int threads = 1;
   bool progress = false;  // progress lines on stderr
+  // Every check of a request in one place (threads, budget): false and `why` naming the key,
+  // its value and what is allowed. run_design refuses an invalid request with InputError.
+  bool is_valid(std::string* why) const;
 };
 
 // Records every evaluation (for history.csv) and prints progress if asked.

@@ -1,11 +1,11 @@
-#include "core/io/format.hpp"
+#include "core/util/format.hpp"
 #include "core/design/design_space.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "core/io/errors.hpp"
-#include "core/io/schema.hpp"
+#include "core/util/errors.hpp"
+#include "core/util/schema.hpp"
 
 namespace ismc {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/io/errors.hpp"
+#include "core/util/errors.hpp"
 
 namespace ismc {
 
@@ -49,14 +49,22 @@ void DesignContext::end_iteration(int iteration) {
                             elapsed());
 }
 
+bool Budget::is_valid(std::string* why) const {
+  std::string w;
+  if (evaluations <= 0)
+    w = "budget.evaluations has value '" + std::to_string(evaluations) +
+        "'; allowed: an integer >= 1";
+  else if (wall_seconds < 0 || !std::isfinite(wall_seconds))
+    w = "budget.wall_seconds has value '" + std::to_string(wall_seconds) +
+        "'; allowed: a number >= 0 (0: none)";
+  if (why) *why = w;
+  return w.empty();
+}
+
 DesignResult Designer::design(const Objective& objective, Budget budget, std::uint64_t seed,
                               DesignObserver* observer) {
-  if (budget.evaluations <= 0)
-    throw InputError("--budget has value '" + std::to_string(budget.evaluations) +
-                     "'; allowed: an integer >= 1");
-  if (budget.wall_seconds < 0 || !std::isfinite(budget.wall_seconds))
-    throw InputError("wall-time budget has value '" + std::to_string(budget.wall_seconds) +
-                     "'; allowed: a number >= 0 (0: none)");
+  std::string why;
+  if (!budget.is_valid(&why)) throw InputError(why);
   const int d = objective.dimension();
   if (d <= 0) throw InputError("the design space is empty; allowed: at least one variable");
   for (int i = 0; i < d; ++i) {

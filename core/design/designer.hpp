@@ -13,13 +13,16 @@
 #include <vector>
 
 #include "core/design/evaluation.hpp"
-#include "core/rng.hpp"
+#include "core/util/rng.hpp"
 
 namespace ismc {
 
 struct Budget {
   long evaluations = 420;   // fitness evaluations, finite differences included
   double wall_seconds = 0;  // 0: no wall-time limit
+  // Ceres-style validation in one place: false and `why` (naming the key, its value and what is
+  // allowed) if the budget cannot be run.
+  bool is_valid(std::string* why) const;
 };
 
 struct EvaluationRecord {

@@ -1,6 +1,6 @@
 #include "core/design/designer_registry.hpp"
 
-#include "core/io/errors.hpp"
+#include "core/util/errors.hpp"
 
 namespace ismc {
 
@@ -9,11 +9,21 @@ DesignerRegistry& DesignerRegistry::instance() {
   return r;
 }
 
-void DesignerRegistry::add(DesignerInfo info) { designers_[info.name] = std::move(info); }
+void DesignerRegistry::add(DesignerInfo info) {
+  if (designers_.count(info.name))
+    throw InputError("designer family '" + info.name + "' is registered twice; allowed: one "
+                     "registration per name (rename one of them)");
+  designers_[info.name] = std::move(info);
+}
 
 void DesignerRegistry::add_unavailable(const UnavailableFamily& f) { unavailable_.push_back(f); }
 
+void DesignerRegistry::check() const {
+  if (!deferred_error_.empty()) throw InputError(deferred_error_);
+}
+
 std::vector<DesignerInfo> DesignerRegistry::list() const {
+  check();
   std::vector<DesignerInfo> out;
   for (const auto& kv : designers_) out.push_back(kv.second);
   return out;
@@ -29,6 +39,7 @@ std::string DesignerRegistry::names_list() const {
 std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name,
                                                  const YAML::Node& options,
                                                  const std::string& file) const {
+  check();
   const auto colon = name.find(':');
   const std::string family = name.substr(0, colon);
   const std::string algorithm = colon == std::string::npos ? "" : name.substr(colon + 1);

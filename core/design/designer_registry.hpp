@@ -6,10 +6,11 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/design/designer.hpp"
-#include "core/io/schema.hpp"
+#include "core/util/schema.hpp"
 
 namespace ismc {
 
@@ -34,25 +35,23 @@ struct UnavailableFamily {
 class DesignerRegistry {
  public:
   static DesignerRegistry& instance();
+  // InputError if `info.name` is already registered (two families must not share a name).
   void add(DesignerInfo info);
   void add_unavailable(const UnavailableFamily& f);
   // Build `name` (e.g. "ga", "nlopt:LN_BOBYQA") with options; InputError if unknown.
   std::unique_ptr<Designer> make(const std::string& name, const YAML::Node& options,
                                  const std::string& file) const;
   std::vector<DesignerInfo> list() const;
+  // A registration error found before main; make() and list() raise it as an InputError.
+  void defer_error(const std::string& message) { deferred_error_ = message; }
   std::vector<UnavailableFamily> unavailable() const { return unavailable_; }
   std::string names_list() const;
 
  private:
   std::map<std::string, DesignerInfo> designers_;
   std::vector<UnavailableFamily> unavailable_;
-};
-
-// Registers a designer family at static-initialisation time.
-struct DesignerRegistration {
-  explicit DesignerRegistration(DesignerInfo info) {
-    DesignerRegistry::instance().add(std::move(info));
-  }
+  std::string deferred_error_;
+  void check() const;
 };
 
 // Parse a designer's options struct O (with visit()) and refuse unknown keys.
@@ -66,5 +65,49 @@ O parse_options(const YAML::Node& options, const std::string& file, const std::s
   r.finish();
   return o;
 }
+
+// Where a designer's options came from and which sub-algorithm was asked for, for designers
+// that need them (messages, `family:ALG`).
+struct DesignerArgs {
+  std::string algorithm;  // empty for families without sub-algorithms
+  std::string file;       // the scenario file, for messages
+  std::string path;       // the options' key prefix, e.g. "design.ga."
+};
+
+// The one way to describe a designer family: its options struct O (with visit(V&, O&), parsed
+// and checked for unknown keys) and its class D, built as D(const O&) or, when it needs them,
+// D(const O&, const DesignerArgs&). Cross-field checks belong in D's constructor (InputError).
+// `algorithms` non-empty: the family is selected as `name:ALG`.
+template <class D, class O>
+DesignerInfo designer_entry(std::string name, std::string description,
+                            std::vector<std::string> algorithms = {}) {
+  DesignerInfo info;
+  info.name = std::move(name);
+  info.description = std::move(description);
+  info.takes_algorithm = !algorithms.empty();
+  info.algorithms = std::move(algorithms);
+  info.make = [](const std::string& algorithm, const YAML::Node& options,
+                 const std::string& file, const std::string& path) -> std::unique_ptr<Designer> {
+    const O o = parse_options<O>(options, file, path);
+    if constexpr (std::is_constructible_v<D, const O&, const DesignerArgs&>)
+      return std::make_unique<D>(o, DesignerArgs{algorithm, file, path});
+    else
+      return std::make_unique<D>(o);
+  };
+  return info;
+}
+
+// Registers a designer family at static-initialisation time.
+// An error here cannot be thrown (it would end the process before main), so it is kept and
+// raised by the registry's first use.
+struct DesignerRegistration {
+  explicit DesignerRegistration(DesignerInfo info) {
+    try {
+      DesignerRegistry::instance().add(std::move(info));
+    } catch (const std::exception& e) {
+      DesignerRegistry::instance().defer_error(e.what());
+    }
+  }
+};
 
 }  // namespace ismc

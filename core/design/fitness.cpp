@@ -1,4 +1,4 @@
-#include "core/io/format.hpp"
+#include "core/util/format.hpp"
 #include "core/design/fitness.hpp"
 
 #include <chrono>
@@ -93,8 +93,24 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
   ControllerRegistry::instance().get(space_.controller);
   // resolved: every parameter present with its value, so a design variable replaces one element
   const YAML::Node given = s.controllers[space_.controller];
-  base_params_ = to_yaml(ControllerRegistry::instance().get(space_.controller).resolve(
-      given, s.source, "controllers." + space_.controller + "."));
+  const ControllerEntry& entry = ControllerRegistry::instance().get(space_.controller);
+  prototype_ = entry.prototype(given, s.source, "controllers." + space_.controller + ".");
+  // every variable binds to a double of that controller's parameters, once, here: a name that
+  // binds to none is refused with the names that exist
+  const auto& slots = prototype_->slots();
+  for (const DesignVariable& v : space_.variables) {
+    int found = -1;
+    for (std::size_t k = 0; k < slots.size(); ++k)
+      if (slots[k].name == v.name) found = static_cast<int>(k);
+    if (found < 0) {
+      std::string list;
+      for (const auto& sl : slots) list += (list.empty() ? "" : ", ") + sl.name;
+      throw InputError(s.source + ": key 'design.space' has a variable named '" + v.name +
+                       "'; allowed: a parameter of controller '" + space_.controller + "': " +
+                       list);
+    }
+    bound_.push_back(found);
+  }
   // one closed loop per perturbation (the plant differs, the nominal model does not)
   const std::vector<Perturbation> perts =
       config_.perturbations.empty() ? std::vector<Perturbation>{s.perturbation}
@@ -113,7 +129,7 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
   bool need_reference = config_.weights.empty();
   for (double w : config_.weights) need_reference = need_reference || w == 0.0;
   if (need_reference) {
-    const Evaluation ref = run(YAML::Load(base_params_));
+    const Evaluation ref = run(Point{});
     if (!ref.reason.empty())
       throw InputError(s.source + ": the reference run at the scenario's own '" +
                        space_.controller + "' gains failed (" + ref.reason +
@@ -127,17 +143,17 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
   }
 }
 
-Evaluation FitnessEvaluator::run(const YAML::Node& params) const {
+Evaluation FitnessEvaluator::run(const Point& x) const {
   Evaluation e;
   std::vector<std::vector<double>> per_loop;
+  static const std::vector<int> kNone;
   for (const auto& loop : loops_) {
-    std::unique_ptr<Controller> c;
-    try {
-      c = ControllerRegistry::instance().get(space_.controller).make(params, "design candidate",
-                                                                      loop->nominal(),
-                                                                      loop->scenario());
-    } catch (const InputError& err) {
-      e.reason = std::string("invalid controller parameters: ") + err.what();
+    std::string error;
+    const std::unique_ptr<Controller> c =
+        prototype_->make(x.empty() ? kNone : bound_, x.data(), loop->nominal(),
+                         control_context(loop->scenario()), &error);
+    if (!c) {
+      e.reason = "invalid controller parameters: " + error;
       return e;
     }
     const SimulationResult r = loop->run(*c);
@@ -199,9 +215,13 @@ Evaluation FitnessEvaluator::evaluate(const Point& x) const {
       }
     }
   } else {
-    YAML::Node params = YAML::Load(base_params_);
-    space_.apply(x, params);
-    e = run(params);
+    // never throws: a failure of any kind is a penalised evaluation with its reason
+    try {
+      e = run(x);
+    } catch (const std::exception& err) {
+      e = Evaluation{};
+      e.reason = std::string("evaluation failed: ") + err.what();
+    }
   }
   if (e.terms.empty()) e.terms.assign(fitness_term_names().size(), 0.0);
   score(e);
@@ -211,7 +231,7 @@ Evaluation FitnessEvaluator::evaluate(const Point& x) const {
 
 Evaluation FitnessEvaluator::evaluate_reference() const {
   const auto t0 = std::chrono::steady_clock::now();
-  Evaluation e = run(YAML::Load(base_params_));
+  Evaluation e = run(Point{});
   if (e.terms.empty()) e.terms.assign(fitness_term_names().size(), 0.0);
   score(e);
   e.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -11,6 +11,7 @@
 
 #include "core/design/design_space.hpp"
 #include "core/design/evaluation.hpp"
+#include "core/control/parameter_binding.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace ismc {
@@ -44,14 +45,18 @@ class FitnessEvaluator {
   const std::vector<double>& reference_terms() const { return reference_terms_; }
 
  private:
-  Evaluation run(const YAML::Node& params) const;
+  // One closed-loop run per perturbation with the design variables at `x` (empty: the
+  // scenario's own gains).
+  Evaluation run(const Point& x) const;
   void score(Evaluation& e) const;
 
   Scenario scenario_;
   DesignSpace space_;
   FitnessConfig config_;
   std::vector<std::unique_ptr<ClosedLoop>> loops_;  // one per perturbation
-  std::string base_params_;  // the controller's parameters as YAML text (parsed per evaluation)
+  // the controller's parsed parameters, with each design variable bound to one of its doubles
+  std::unique_ptr<ControllerPrototype> prototype_;
+  std::vector<int> bound_;  // slot of variable i
   std::vector<int> factor_index_;
   std::vector<double> weights_;
   std::vector<double> reference_terms_;

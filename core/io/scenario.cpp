@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/control/controller_registry.hpp"
+#include "core/util/format.hpp"
 #include "core/io/scenario_checks.hpp"
 
 namespace ismc {
@@ -26,32 +27,6 @@ void visit_scenario(V& v, Scenario& s) {
 }
 
 }  // namespace
-
-Scenario::Scenario(const Scenario& o)
-    : name(o.name), source(o.source), model(o.model), perturbation(o.perturbation),
-      trajectory(o.trajectory), simulation(o.simulation), measurement(o.measurement), fk(o.fk),
-      controller(o.controller), controllers(YAML::Clone(o.controllers)),
-      fitness(YAML::Clone(o.fitness)), design(YAML::Clone(o.design)),
-      perturbed_plant(o.perturbed_plant) {}
-
-Scenario& Scenario::operator=(const Scenario& o) {
-  if (this == &o) return *this;
-  name = o.name;
-  source = o.source;
-  model = o.model;
-  perturbation = o.perturbation;
-  trajectory = o.trajectory;
-  simulation = o.simulation;
-  measurement = o.measurement;
-  fk = o.fk;
-  controller = o.controller;
-  perturbed_plant = o.perturbed_plant;
-  // reset() rebinds the handle; operator= would overwrite the node other copies still share
-  controllers.reset(YAML::Clone(o.controllers));
-  fitness.reset(YAML::Clone(o.fitness));
-  design.reset(YAML::Clone(o.design));
-  return *this;
-}
 
 Scenario parse_scenario(YAML::Node root, const std::string& file) {
   Scenario s;
@@ -101,6 +76,27 @@ YAML::Node resolved_yaml(const Scenario& s) {
   visit_scenario(w, copy);
   YAML::Node out = w.node();
   out["controllers"] = validate_controllers(s);  // every controller's resolved parameters
+  return out;
+}
+
+YAML::Node validate_controllers(const Scenario& s) {
+  const ControllerRegistry& reg = ControllerRegistry::instance();
+  const auto names = reg.names();
+  if (std::find(names.begin(), names.end(), s.controller) == names.end())
+    throw InputError(s.source + ": key 'controller' has value '" + s.controller +
+                     "'; allowed: one of " + reg.names_list());
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : s.controllers) {
+    const std::string n = kv.first.as<std::string>();
+    if (std::find(names.begin(), names.end(), n) == names.end())
+      throw InputError(s.source + ": unknown key 'controllers." + n +
+                       "'; allowed keys in 'controllers': " + reg.names_list());
+    if (!kv.second.IsMap() && !kv.second.IsNull())
+      throw InputError(s.source + ": key 'controllers." + n + "' has value '" +
+                       to_yaml(kv.second) + "'; allowed: a mapping of parameters");
+  }
+  for (const auto& n : names)
+    out[n] = reg.get(n).resolve(s.controllers[n], s.source, "controllers." + n + ".");
   return out;
 }
 

@@ -1,4 +1,4 @@
-#include "core/io/format.hpp"
+#include "core/util/format.hpp"
 #include "core/io/scenario_checks.hpp"
 
 #include <sstream>

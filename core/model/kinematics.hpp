@@ -6,7 +6,7 @@
 //   task Jacobian J_X = J blkdiag(I, T), q_dot = J_X X_dot.
 #include <array>
 
-#include "core/model/types.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc {
 

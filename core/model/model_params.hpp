@@ -3,7 +3,7 @@
 // perturbation that turns the nominal model into the simulated plant (paper eq. 8-9).
 #include <string>
 
-#include "core/model/types.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc {
 

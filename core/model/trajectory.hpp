@@ -2,7 +2,7 @@
 // The paper's desired trajectory (eq. 39), with analytic first and second derivatives.
 // Heave offset h0 replaces the printed "3" (docs/deviations.md#heave-offset); gamma0 is not given
 // by the paper.
-#include "core/model/types.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc {
 

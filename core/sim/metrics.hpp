@@ -3,7 +3,7 @@
 // samples (docs/fitness.md#terms).
 #include <nlohmann/json.hpp>
 
-#include "core/model/types.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc {
 

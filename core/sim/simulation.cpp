@@ -1,4 +1,4 @@
-#include "core/io/format.hpp"
+#include "core/util/format.hpp"
 #include "core/sim/simulation.hpp"
 
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
-#include "core/io/scenario.hpp"
+#include "core/sim/scenario.hpp"
 #include "core/model/plant.hpp"
 #include "core/sim/metrics.hpp"
 

@@ -85,12 +85,8 @@ class AnalyticDesign : public Designer {
   AnalyticOptions o_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
-    "analytic", "Castanos-Fridman: C1 = 0, K from the eq. 21 bound along the trajectory", false, {},
-    [](const std::string&, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      return std::make_unique<AnalyticDesign>(parse_options<AnalyticOptions>(options, file, path));
-    }}};
+const DesignerRegistration registration{designer_entry<AnalyticDesign, AnalyticOptions>(
+    "analytic", "Castanos-Fridman: C1 = 0, K from the eq. 21 bound along the trajectory")};
 
 }  // namespace
 }  // namespace ismc

@@ -162,7 +162,10 @@ std::string termination_name(ceres::TerminationType t) {
 
 class CeresDesigner : public Designer {
  public:
-  explicit CeresDesigner(CeresOptions o) : o_(std::move(o)) {}
+  CeresDesigner(const CeresOptions& o, const DesignerArgs& args) : o_(o) {
+    o_.file = args.file;
+    o_.path = args.path;
+  }
   bool uses_seed() const override { return false; }  // deterministic from its start point
 
  private:
@@ -245,18 +248,10 @@ class CeresDesigner : public Designer {
   CeresOptions o_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
+const DesignerRegistration registration{designer_entry<CeresDesigner, CeresOptions>(
     "ceres",
     "Ceres bounded trust-region least squares (Levenberg-Marquardt or dogleg) on the residuals, "
-    "finite-difference Jacobian as one parallel batch",
-    false, {},
-    [](const std::string&, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      CeresOptions o = parse_options<CeresOptions>(options, file, path);
-      o.file = file;
-      o.path = path;
-      return std::make_unique<CeresDesigner>(std::move(o));
-    }}};
+    "finite-difference Jacobian as one parallel batch")};
 
 }  // namespace
 }  // namespace ismc

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/io/errors.hpp"
+#include "core/util/errors.hpp"
 
 namespace ismc::fd {
 namespace {

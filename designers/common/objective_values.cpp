@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/io/errors.hpp"
+#include "core/util/errors.hpp"
 
 namespace ismc::designers {
 

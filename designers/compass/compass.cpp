@@ -57,12 +57,8 @@ class CompassSearch : public Designer {
   CompassOptions o_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
-    "compass", "compass search (coordinate pattern search), the plugin example", false, {},
-    [](const std::string&, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      return std::make_unique<CompassSearch>(parse_options<CompassOptions>(options, file, path));
-    }}};
+const DesignerRegistration registration{designer_entry<CompassSearch, CompassOptions>(
+    "compass", "compass search (coordinate pattern search), the plugin example")};
 
 }  // namespace
 }  // namespace ismc

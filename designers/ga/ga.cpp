@@ -58,7 +58,12 @@ void visit(V& v, GaOptions& o) {
 
 class GeneticAlgorithm : public Designer {
  public:
-  explicit GeneticAlgorithm(const GaOptions& o) : o_(o) {}
+  GeneticAlgorithm(const GaOptions& o, const DesignerArgs& args) : o_(o) {
+    if (o.elite > o.population)
+      throw InputError(args.file + ": key '" + args.path + "elite' has value '" +
+                       std::to_string(o.elite) + "'; allowed: an integer <= population (" +
+                       std::to_string(o.population) + ")");
+  }
 
  private:
   void run(DesignContext& ctx) override {
@@ -151,17 +156,8 @@ class GeneticAlgorithm : public Designer {
   GaOptions o_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
-    "ga", "genetic algorithm as MATLAB R2010 ga with the paper's settings (20 x 20, 420 evaluations)",
-    false, {},
-    [](const std::string&, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      GaOptions o = parse_options<GaOptions>(options, file, path);
-      if (o.elite > o.population)
-        throw InputError(file + ": key '" + path + "elite' has value '" + std::to_string(o.elite) +
-                         "'; allowed: an integer <= population (" + std::to_string(o.population) + ")");
-      return std::make_unique<GeneticAlgorithm>(o);
-    }}};
+const DesignerRegistration registration{designer_entry<GeneticAlgorithm, GaOptions>(
+    "ga", "genetic algorithm as MATLAB R2010 ga with the paper's settings (20 x 20, 420 evaluations)")};
 
 }  // namespace
 }  // namespace ismc

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/design/evaluation.hpp"
-#include "core/rng.hpp"
+#include "core/util/rng.hpp"
 
 namespace ismc::ga {
 

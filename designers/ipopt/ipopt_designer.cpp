@@ -209,7 +209,10 @@ class Nlp : public Ipopt::TNLP {
 
 class IpoptDesigner : public Designer {
  public:
-  explicit IpoptDesigner(IpoptOptions o) : o_(std::move(o)) {}
+  IpoptDesigner(const IpoptOptions& o, const DesignerArgs& args) : o_(o) {
+    o_.file = args.file;
+    o_.path = args.path;
+  }
   bool uses_seed() const override { return false; }  // deterministic from its start point
 
  private:
@@ -270,18 +273,10 @@ class IpoptDesigner : public Designer {
   IpoptOptions o_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
+const DesignerRegistration registration{designer_entry<IpoptDesigner, IpoptOptions>(
     "ipopt",
     "Ipopt interior point on -ln f in the box, L-BFGS Hessian, finite-difference gradient as one "
-    "parallel batch",
-    false, {},
-    [](const std::string&, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      IpoptOptions o = parse_options<IpoptOptions>(options, file, path);
-      o.file = file;
-      o.path = path;
-      return std::make_unique<IpoptDesigner>(std::move(o));
-    }}};
+    "parallel batch")};
 
 }  // namespace
 }  // namespace ismc

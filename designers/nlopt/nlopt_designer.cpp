@@ -126,9 +126,22 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   return kNegLogFitnessCap;
 }
 
+// The algorithm of `nlopt:NAME`; InputError listing the known ones.
+const AlgorithmEntry& find(const std::string& name) {
+  for (const auto& a : algorithms())
+    if (a.name == name) return a;
+  std::string list;
+  for (const auto& n : algorithm_names()) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("unknown NLopt algorithm '" + name + "' in designer 'nlopt:" + name +
+                   "'; known: " + list);
+}
+
 class NloptDesigner : public Designer {
  public:
-  NloptDesigner(const AlgorithmEntry& a, NloptOptions o) : a_(a), o_(std::move(o)) {}
+  NloptDesigner(const NloptOptions& o, const DesignerArgs& args) : a_(find(args.algorithm)), o_(o) {
+    o_.file = args.file;
+    o_.path = args.path;
+  }
   // local algorithms start at a fixed point and draw no random numbers; global ones do
   bool uses_seed() const override { return a_.global; }
 
@@ -221,25 +234,11 @@ class NloptDesigner : public Designer {
   NloptOptions o_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
+const DesignerRegistration registration{designer_entry<NloptDesigner, NloptOptions>(
     "nlopt",
     "NLopt bound-constrained algorithms on -ln f: local LN_* from the box centre, global GN_* "
     "and G_MLSL_LDS over the box",
-    true, algorithm_names(),
-    [](const std::string& algorithm, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      for (const auto& a : algorithms())
-        if (algorithm == a.name) {
-          NloptOptions o = parse_options<NloptOptions>(options, file, path);
-          o.file = file;
-          o.path = path;
-          return std::make_unique<NloptDesigner>(a, std::move(o));
-        }
-      std::string list;
-      for (const auto& n : algorithm_names()) list += (list.empty() ? "" : ", ") + n;
-      throw InputError("unknown NLopt algorithm '" + algorithm + "' in designer 'nlopt:" +
-                       algorithm + "'; known: " + list);
-    }}};
+    algorithm_names())};
 
 }  // namespace
 }  // namespace ismc

@@ -220,9 +220,16 @@ class ReplayOracle : public pagmo_bridge::Oracle {
 
 class PagmoDesigner : public Designer {
  public:
-  PagmoDesigner(std::string algorithm, PagmoOptions o, std::string file, std::string path)
-      : algorithm_(std::move(algorithm)), o_(std::move(o)), file_(std::move(file)),
-        path_(std::move(path)) {}
+  PagmoDesigner(const PagmoOptions& o, const DesignerArgs& args)
+      : algorithm_(args.algorithm), o_(o), file_(args.file), path_(args.path) {
+    const auto names = pagmo_bridge::algorithm_names();
+    if (std::find(names.begin(), names.end(), algorithm_) == names.end()) {
+      std::string list;
+      for (const auto& a : names) list += (list.empty() ? "" : ", ") + a;
+      throw InputError("unknown pagmo algorithm '" + algorithm_ + "' in designer 'pagmo:" +
+                       algorithm_ + "'; known: " + list);
+    }
+  }
 
  private:
   void run(DesignContext& ctx) override {
@@ -330,22 +337,10 @@ class PagmoDesigner : public Designer {
   std::string file_, path_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
+const DesignerRegistration registration{designer_entry<PagmoDesigner, PagmoOptions>(
     "pagmo",
     "pagmo2 population-based algorithms on -ln f in the box, each generation one parallel batch",
-    true, pagmo_bridge::algorithm_names(),
-    [](const std::string& algorithm, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      const auto names = pagmo_bridge::algorithm_names();
-      if (std::find(names.begin(), names.end(), algorithm) == names.end()) {
-        std::string list;
-        for (const auto& a : names) list += (list.empty() ? "" : ", ") + a;
-        throw InputError("unknown pagmo algorithm '" + algorithm + "' in designer 'pagmo:" +
-                         algorithm + "'; known: " + list);
-      }
-      return std::make_unique<PagmoDesigner>(
-          algorithm, parse_options<PagmoOptions>(options, file, path), file, path);
-    }}};
+    pagmo_bridge::algorithm_names())};
 
 }  // namespace
 }  // namespace ismc

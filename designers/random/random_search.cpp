@@ -35,12 +35,8 @@ class RandomSearch : public Designer {
   RandomOptions o_;
 };
 
-const DesignerRegistration registration{DesignerInfo{
-    "random", "uniform random search in the bounds (baseline)", false, {},
-    [](const std::string&, const YAML::Node& options, const std::string& file,
-       const std::string& path) -> std::unique_ptr<Designer> {
-      return std::make_unique<RandomSearch>(parse_options<RandomOptions>(options, file, path));
-    }}};
+const DesignerRegistration registration{designer_entry<RandomSearch, RandomOptions>(
+    "random", "uniform random search in the bounds (baseline)")};
 
 }  // namespace
 }  // namespace ismc

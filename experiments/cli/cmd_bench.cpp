@@ -1,6 +1,7 @@
 // `ismc bench micro | scaling | suite`.
 #include <iostream>
 
+#include "core/io/scenario.hpp"
 #include "benchmarks/harness/micro.hpp"
 #include "benchmarks/harness/scaling.hpp"
 #include "benchmarks/harness/suite.hpp"

@@ -1,8 +1,10 @@
 // `ismc design` and `ismc designers`.
 #include <iostream>
 
+#include "core/io/scenario.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
+#include "core/io/plugins.hpp"
 #include "core/sim/outputs.hpp"
 #include "experiments/cli/commands.hpp"
 
@@ -15,11 +17,12 @@ struct DesignArgs {
   long long seed = 1;
   int threads = 1;
   double wall = 0;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, plugins;
   bool quiet = false;
 };
 
 int run_design_cmd(const DesignArgs& a) {
+  load_plugins(a.plugins);
   if (a.seed < 0)
     throw InputError("--seed has value '" + std::to_string(a.seed) + "'; allowed: an integer >= 0");
   const Scenario s = load_scenario(a.scenario, a.sets);
@@ -48,7 +51,8 @@ int run_design_cmd(const DesignArgs& a) {
   return 0;
 }
 
-int run_designers() {
+int run_designers(const std::vector<std::string>& plugins) {
+  load_plugins(plugins);
   for (const auto& d : DesignerRegistry::instance().list()) {
     std::cout << d.name << (d.takes_algorithm ? ":ALG" : "") << "  " << d.description << "\n";
     if (!d.algorithms.empty()) {
@@ -77,12 +81,16 @@ Runner add_design(CLI::App& app) {
   sub->add_option("--set", a->sets, "override a scenario key: key.path=value");
   sub->add_option("--out", a->out, "output directory")->required();
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->add_option("--plugin", a->plugins, "designer plugin (shared library) to load; repeatable");
   return [a] { return run_design_cmd(*a); };
 }
 
 Runner add_designers(CLI::App& app) {
-  app.add_subcommand("designers", "List the designers with a one-line description each");
-  return [] { return run_designers(); };
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  CLI::App* sub =
+      app.add_subcommand("designers", "List the designers with a one-line description each");
+  sub->add_option("--plugin", *plugins, "designer plugin (shared library) to load; repeatable");
+  return [plugins] { return run_designers(*plugins); };
 }
 
 }  // namespace ismc::cli

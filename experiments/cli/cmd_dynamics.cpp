@@ -4,6 +4,7 @@
 
 #include "core/io/scenario.hpp"
 #include "core/model/stewart_model.hpp"
+#include "core/util/format.hpp"
 #include "experiments/cli/commands.hpp"
 
 namespace ismc::cli {
@@ -39,6 +40,31 @@ Vec6 to_vec6(const std::vector<double>& v, const char* flag) {
   return out;
 }
 
+std::string pose_text(const Vec6& X) {
+  std::string t;
+  for (int i = 0; i < 6; ++i) t += (i ? " " : "") + format_number(X[i], 6);
+  return t;
+}
+
+// A pose the model cannot serve is refused: leg lengths outside the scenario's stroke
+// (simulation.leg_length_min/max) or J_X near-singular (condition number above
+// simulation.max_jacobian_condition), where the leg forces are undefined.
+void check_pose(const Vec6& X, const PoseKinematics& k, const SimulationParams& p) {
+  for (int i = 0; i < kLegs; ++i)
+    if (!(k.q[i] >= p.leg_length_min && k.q[i] <= p.leg_length_max))
+      throw InputError("flag --pose has value '" + pose_text(X) + "': leg " +
+                       std::to_string(i + 1) + " length " + format_number(k.q[i], 6) +
+                       " m; allowed: every leg length in [" + format_number(p.leg_length_min, 6) +
+                       ", " + format_number(p.leg_length_max, 6) +
+                       "] m (simulation.leg_length_min, simulation.leg_length_max)");
+  const double rc = Eigen::PartialPivLU<Mat6>(k.JX).rcond();
+  if (!(rc > 1.0 / p.max_jacobian_condition))
+    throw InputError("flag --pose has value '" + pose_text(X) + "': J_X condition number " +
+                     format_number(1.0 / rc, 6) + "; allowed: at most " +
+                     format_number(p.max_jacobian_condition, 6) +
+                     " (simulation.max_jacobian_condition)");
+}
+
 int run(const DynamicsArgs& a) {
   Scenario s = a.scenario.empty() ? default_scenario(a.sets) : load_scenario(a.scenario, a.sets);
   if (a.massless) s.model.massless_legs = true;
@@ -47,6 +73,7 @@ int run(const DynamicsArgs& a) {
              Xdd = to_vec6(a.acc, "--acc");
   PoseKinematics k;
   model.kinematics(X, k);
+  check_pose(X, k, s.simulation);
   nlohmann::json out;
   out["pose"] = vec(X);
   out["leg_lengths"] = vec(k.q);

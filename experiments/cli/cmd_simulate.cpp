@@ -3,9 +3,10 @@
 #include <fstream>
 #include <iostream>
 
+#include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/sim/outputs.hpp"
-#include "core/version.hpp"
+#include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
 
 namespace ismc::cli {

@@ -2,8 +2,8 @@
 #include <iostream>
 #include <map>
 
-#include "core/io/errors.hpp"
-#include "core/version.hpp"
+#include "core/util/errors.hpp"
+#include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
 
 int main(int argc, char** argv) {

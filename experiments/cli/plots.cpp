@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/io/errors.hpp"
+#include "core/util/errors.hpp"
 
 namespace ismc::cli {
 

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/io/format.hpp"
+#include "core/util/format.hpp"
 #include "core/control/gains.hpp"
 #include "experiments/reproduction/reproduction.hpp"
 

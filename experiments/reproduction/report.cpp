@@ -3,11 +3,12 @@
 #include <ctime>
 #include <sstream>
 
-#include "core/io/format.hpp"
+#include "core/io/scenario.hpp"
+#include "core/util/format.hpp"
 #include "core/control/gains.hpp"
 #include "core/model/stewart_model.hpp"
 #include "core/sim/outputs.hpp"
-#include "core/version.hpp"
+#include "core/util/version.hpp"
 #include "experiments/reproduction/reproduction.hpp"
 
 namespace ismc::repro {

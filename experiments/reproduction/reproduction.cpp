@@ -1,3 +1,4 @@
+#include "core/io/scenario.hpp"
 #include "experiments/reproduction/reproduction.hpp"
 
 #include <chrono>

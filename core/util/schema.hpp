@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/io/errors.hpp"
-#include "core/model/types.hpp"
+#include "core/util/errors.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc {
 

@@ -1,4 +1,4 @@
-#include "core/io/schema.hpp"
+#include "core/util/schema.hpp"
 
 #include <limits>
 

@@ -1,0 +1,97 @@
+#pragma once
+// Typed design binding (docs/design.md, Design variables). A controller's parameters are parsed
+// once into their struct; each design variable is bound, at construction, to one double inside
+// that struct (`phi`, or element k of a vector parameter as `K_3`). An evaluation copies the
+// struct and writes the candidate's doubles: no YAML on the evaluation path.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/control/controller.hpp"
+#include "core/util/format.hpp"
+#include "core/util/schema.hpp"
+
+namespace ismc {
+
+// One bindable double: where it sits in the parameter struct and what values it allows.
+struct ParameterSlot {
+  std::string name;         // design-variable name: "phi", "K_3"
+  std::ptrdiff_t offset;    // bytes from the start of the struct
+  Range range;
+};
+
+// Walks a parameter struct's visit() and records every double (vector elements one by one).
+class SlotCollector {
+ public:
+  explicit SlotCollector(const void* base) : base_(static_cast<const char*>(base)) {}
+  void field(const char* key, double& v, Range r) { add(key, &v, r); }
+  void field(const char*, int&, Range) {}
+  void field(const char*, bool&) {}
+  void field(const char*, std::string&, const std::vector<std::string>&) {}
+  void field(const char*, std::uint64_t&) {}
+  template <int N>
+  void field(const char* key, Eigen::Matrix<double, N, 1>& v, Range r) {
+    for (int i = 0; i < N; ++i) add(std::string(key) + "_" + std::to_string(i + 1), &v[i], r);
+  }
+  void vector_field(const char*, std::vector<double>&, int, Range) {}  // not bindable: heap
+  template <class T>
+  void section(const char*, T&) {}  // nested sections are not design variables
+  void raw(const char*, YAML::Node&) {}
+  std::vector<ParameterSlot> slots;
+
+ private:
+  void add(const std::string& name, const double* p, Range r) {
+    slots.push_back({name, reinterpret_cast<const char*>(p) - base_, r});
+  }
+  const char* base_;
+};
+
+// A controller's parsed parameters with bound design variables; builds controllers from
+// candidate values. Immutable after construction, safe to use from many threads.
+class ControllerPrototype {
+ public:
+  virtual ~ControllerPrototype() = default;
+  // Every bindable name, in schema order.
+  virtual const std::vector<ParameterSlot>& slots() const = 0;
+  // The controller with slot `bound[i]` set to `values[i]`; nullptr and `error` set if a value
+  // is outside its parameter's range.
+  virtual std::unique_ptr<Controller> make(const std::vector<int>& bound, const double* values,
+                                           const StewartModel& nominal, const ControlContext& ctx,
+                                           std::string* error) const = 0;
+};
+
+template <class P, class C>
+class TypedPrototype final : public ControllerPrototype {
+ public:
+  TypedPrototype(P base, std::string path) : base_(std::move(base)), path_(std::move(path)) {
+    SlotCollector c(&base_);
+    visit(c, base_);
+    slots_ = std::move(c.slots);
+  }
+  const std::vector<ParameterSlot>& slots() const override { return slots_; }
+  std::unique_ptr<Controller> make(const std::vector<int>& bound, const double* values,
+                                   const StewartModel& nominal, const ControlContext& ctx,
+                                   std::string* error) const override {
+    P p = base_;
+    char* raw = reinterpret_cast<char*>(&p);
+    for (std::size_t i = 0; i < bound.size(); ++i) {
+      const ParameterSlot& s = slots_[bound[i]];
+      if (!s.range.contains(values[i])) {
+        if (error)
+          *error = "key '" + path_ + s.name + "' has value '" + format_number(values[i], 10) +
+                   "'; allowed: " + s.range.describe();
+        return nullptr;
+      }
+      *reinterpret_cast<double*>(raw + s.offset) = values[i];
+    }
+    return std::make_unique<C>(p, nominal, ctx);
+  }
+
+ private:
+  P base_;
+  std::string path_;
+  std::vector<ParameterSlot> slots_;
+};
+
+}  // namespace ismc
