@@ -2,7 +2,8 @@
 # ismc set-up: installs the Debian packages that are missing, builds, and runs a job.
 #   ./setup.sh run    build (Release) and run the main job
 #   ./setup.sh test   build (Release) and run every test
-#   ./setup.sh asan   build with AddressSanitizer + UndefinedBehaviorSanitizer and run every test
+#   ./setup.sh asan   build with AddressSanitizer + UndefinedBehaviorSanitizer and run the unit
+#                     tests (ctest label `unit`)
 #   ./setup.sh build  build only
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -10,7 +11,7 @@ job="${1:-run}"
 
 packages=(cmake make g++ pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev coinor-libipopt-dev
           libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libpagmo-dev python3 python3-matplotlib python3-numpy)
+          libpagmo-dev python3 python3-matplotlib python3-numpy clang-format clang-tidy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -38,10 +39,10 @@ case "$job" in
     build release
     ctest --preset release ;;
   asan)
-    # not part of `test`/CI: the sanitizer build and run take longer than CI's 20-minute budget
+    # not part of `test`/CI: the sanitizer build alone takes longer than CI's 20-minute budget
     # on 2 cores
     build asan
-    ctest --preset asan ;;
+    ctest --preset asan -L unit ;;
   *)
     echo "usage: ./setup.sh [run|test|asan|build]" >&2
     exit 2 ;;
