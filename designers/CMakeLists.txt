@@ -1,6 +1,8 @@
 # Every sub-folder with a CMakeLists.txt is a designer family; adding a folder adds a family.
 # (designers/common/ is the shared helper library of the optional families, not a family.)
-file(GLOB family_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+# CONFIGURE_DEPENDS: a new family folder in an already configured build is picked up by the next
+# build (CMake re-runs the glob), no manual re-configure needed.
+file(GLOB family_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT family_dirs)
 foreach(dir ${family_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

@@ -10,6 +10,7 @@ add_executable(ismc
   cli/cmd_bench.cpp
   cli/plots.cpp
   cli/cmd_reproduce.cpp
+  cli/interrupt.cpp
   reproduction/reproduction.cpp
   reproduction/claims.cpp
   reproduction/report.cpp

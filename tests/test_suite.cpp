@@ -11,14 +11,17 @@
 namespace ismc {
 namespace {
 
-const char* kSuite = R"(name: resume-test
+// (scenario paths in a suite file are relative to it: the temporary suite files name the
+// repository's quick scenario by absolute path)
+const std::string kSuite = R"(name: resume-test
 budget: 24
 seeds: [1, 2, 3]
 threads: 1
 designers: [ga, random, compass]
 problems:
-  - {name: quick, scenario: experiments/scenarios/quick.yaml, set: ["design.ga.population=6"]}
-  - {name: quick-chattering, scenario: experiments/scenarios/quick.yaml,
+  - {name: quick, scenario: )" + test::repo_file("experiments/scenarios/quick.yaml") + R"(,
+     set: ["design.ga.population=6"]}
+  - {name: quick-chattering, scenario: )" + test::repo_file("experiments/scenarios/quick.yaml") + R"(,
      set: ["design.ga.population=6", "fitness.factors=[c_s, unmatched, chattering]"]}
 )";
 
@@ -134,17 +137,17 @@ void expect_refused(const std::string& text, const std::vector<std::string>& nee
 
 TEST(Suite, UnknownDesignerRefusedBeforeAnyRun) {
   expect_refused("budget: 10\nseeds: [1]\ndesigners: [ga, annealing]\n"
-                 "problems: [{name: q, scenario: experiments/scenarios/quick.yaml}]\n",
+                 "problems: [{name: q, scenario: " + test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
                  {"designers[1]", "annealing", "known designers"});
 }
 TEST(Suite, NegativeBudgetRefused) {
   expect_refused("budget: -5\nseeds: [1]\ndesigners: [ga]\n"
-                 "problems: [{name: q, scenario: experiments/scenarios/quick.yaml}]\n",
+                 "problems: [{name: q, scenario: " + test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
                  {"budget", "-5", ">= 1"});
 }
 TEST(Suite, NoSeedsRefused) {
   expect_refused("budget: 10\nseeds: []\ndesigners: [ga]\n"
-                 "problems: [{name: q, scenario: experiments/scenarios/quick.yaml}]\n",
+                 "problems: [{name: q, scenario: " + test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
                  {"seeds", "non-empty"});
 }
 

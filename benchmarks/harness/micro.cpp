@@ -17,15 +17,17 @@ nlohmann::json run_micro(int repetitions, const std::string& filter) {
     if (!std::filesystem::exists(exe))
       throw RuntimeFailure(exe + " not found: configure with -DISMC_BUILD_BENCHMARKS=ON and build");
     const std::string json = (std::filesystem::temp_directory_path() / (std::string(bin) + "-ismc.json")).string();
+    // one repetition has no aggregates: its single value is reported as the median
     std::string cmd = "'" + exe + "' --benchmark_repetitions=" + std::to_string(repetitions) +
-                      " --benchmark_report_aggregates_only=true --benchmark_out_format=json"
-                      " --benchmark_out='" + json + "' >/dev/null";
+                      (repetitions > 1 ? " --benchmark_report_aggregates_only=true" : "") +
+                      " --benchmark_out_format=json --benchmark_out='" + json + "' >/dev/null";
     if (!filter.empty()) cmd += " --benchmark_filter='" + filter + "'";
     if (std::system(cmd.c_str()) != 0) throw RuntimeFailure("benchmark " + exe + " failed");
     std::ifstream in(json);
     const nlohmann::json j = nlohmann::json::parse(in);
     for (const auto& b : j["benchmarks"])
-      if (b.value("aggregate_name", "") == "median")
+      if (repetitions > 1 ? b.value("aggregate_name", "") == "median"
+                          : b.value("run_type", "") == "iteration")
         out.push_back({{"binary", bin},
                        {"name", b["run_name"]},
                        {"median_real_time", b["real_time"]},

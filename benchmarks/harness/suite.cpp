@@ -1,11 +1,11 @@
 #include "core/io/scenario.hpp"
-#include "core/io/plugins.hpp"
 #include "core/util/format.hpp"
 #include "benchmarks/harness/suite.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "benchmarks/harness/fingerprint.hpp"
 #include "benchmarks/harness/stats.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
@@ -75,79 +76,6 @@ std::vector<double> best_so_far(const std::string& history) {
 
 }  // namespace
 
-SuiteSpec load_suite(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": cannot read suite file: " + e.what());
-  }
-  SuiteSpec s;
-  s.file = path;
-  SchemaReader r(root, path, "");
-  r.field("name", s.name, {});
-  double budget = static_cast<double>(s.budget);
-  r.field("budget", budget, at_least(1));
-  s.budget = static_cast<long>(budget);
-  r.field("threads", s.threads, closed(1, 1024));
-  std::vector<double> seeds;
-  r.vector_field("seeds", seeds, -1, nonnegative());
-  YAML::Node designers, problems, plugins;
-  r.raw("designers", designers);
-  r.raw("problems", problems);
-  r.raw("plugins", plugins);
-  r.finish();
-  // designer plugins (paths relative to the suite file), loaded before the designers are checked
-  if (plugins.IsDefined() && !plugins.IsNull()) {
-    if (!plugins.IsSequence())
-      r.fail("plugins", to_yaml(plugins), "a list of shared-library paths");
-    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    for (std::size_t i = 0; i < plugins.size(); ++i) {
-      const std::filesystem::path p(plugins[i].as<std::string>());
-      s.plugins.push_back((p.is_absolute() ? p : dir / p).lexically_normal().string());
-    }
-    load_plugins(s.plugins);
-  }
-  if (seeds.empty()) r.fail("seeds", to_yaml(root["seeds"]), "a non-empty list of seeds");
-  for (double x : seeds) s.seeds.push_back(static_cast<std::uint64_t>(x));
-  if (!designers.IsSequence() || designers.size() == 0)
-    r.fail("designers", designers.IsDefined() ? to_yaml(designers) : "(missing)",
-           "a non-empty list of designer names");
-  for (std::size_t i = 0; i < designers.size(); ++i) {
-    const std::string d = designers[i].as<std::string>();
-    try {
-      s.uses_seed.push_back(DesignerRegistry::instance().make(d, YAML::Node(), path)->uses_seed());
-    } catch (const InputError& e) {
-      throw InputError(path + ": key 'designers[" + std::to_string(i) + "]' has value '" + d +
-                       "': " + e.what());
-    }
-    s.designers.push_back(d);
-  }
-  if (!problems.IsSequence() || problems.size() == 0)
-    r.fail("problems", problems.IsDefined() ? to_yaml(problems) : "(missing)",
-           "a non-empty list of {name, scenario, set}");
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    SuiteProblem p;
-    SchemaReader pr(problems[i], path, "problems[" + std::to_string(i) + "].");
-    pr.field("name", p.name, {});
-    pr.field("scenario", p.scenario, {});
-    std::vector<std::string> sets;
-    YAML::Node set_node;
-    pr.raw("set", set_node);
-    pr.finish();
-    if (p.name.empty() || p.scenario.empty())
-      pr.fail("name", p.name, "every problem needs a name and a scenario file");
-    if (set_node.IsSequence())
-      for (const auto& x : set_node) p.sets.push_back(x.as<std::string>());
-    // validate the scenario with its overrides now, before any run
-    const Scenario sc = load_scenario(p.scenario, p.sets);
-    validate_design_section(sc);
-    fitness_config_from(sc);
-    s.problems.push_back(p);
-  }
-  return s;
-}
-
 SuiteShard parse_shard(const std::string& text, const std::string& what) {
   SuiteShard s;
   char slash = 0;
@@ -159,38 +87,100 @@ SuiteShard parse_shard(const std::string& text, const std::string& what) {
 }
 
 int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs,
-              SuiteShard shard) {
-  ensure_directory(out);
-  int done_now = 0;
-  const std::size_t total = spec.problems.size() * spec.designers.size() * spec.seeds.size();
+              SuiteShard shard, bool force) {
+  // Every run of the suite, in suite order (seeds outermost: a suite run in parts covers every
+  // designer on the first seeds), with its fingerprint.
+  struct Run {
+    std::size_t k, problem, designer;
+    std::uint64_t seed;
+    std::string dir;
+    Fingerprint fingerprint;
+  };
+  std::vector<Scenario> scenarios;
+  std::vector<Run> runs;
   std::size_t k = 0;
-  for (const auto& p : spec.problems) {
-    const Scenario sc = load_scenario(p.scenario, p.sets);
-    // seeds outermost: a suite run in parts covers every designer on the first seeds
+  for (std::size_t pi = 0; pi < spec.problems.size(); ++pi) {
+    const SuiteProblem& p = spec.problems[pi];
+    scenarios.push_back(load_scenario(p.scenario_file, p.sets));
     for (std::uint64_t seed : spec.seeds)
       for (std::size_t di = 0; di < spec.designers.size(); ++di) {
-        const std::string& d = spec.designers[di];
         ++k;
-        if (static_cast<int>((k - 1) % shard.count) != shard.index - 1) continue;  // another shard's
         if (!has_own_run(spec, di, seed)) continue;  // the first seed's run stands for it
-        const std::string dir = run_dir(out, p, d, seed);
-        if (fs::exists(dir + "/result.json")) continue;  // finished earlier
-        if (max_runs >= 0 && done_now >= max_runs) continue;
-        ensure_directory(dir);
         DesignRequest req;
-        req.designer = d;
+        req.designer = spec.designers[di];
         req.budget = {spec.budget, 0};
         req.seed = seed;
-        req.threads = spec.threads;
-        const DesignOutcome o = run_design(sc, req);
-        write_file_atomic(dir + "/history.csv", o.history_csv);
-        write_file_atomic(dir + "/result.json", o.result_json.dump(2) + "\n");  // marks it done
-        ++done_now;
-        if (progress)
-          std::cerr << "suite: run " << k << "/" << total << " " << p.name << " " << d << " seed "
-                    << seed << ": best fitness " << o.result.best.fitness << " ("
-                    << o.result.wall_time << " s)\n";
+        runs.push_back({k, pi, di, seed, run_dir(out, p, spec.designers[di], seed),
+                        design_fingerprint(scenarios.back(), req)});
       }
+  }
+  const std::size_t total = k;
+
+  // Before any run: the folders of other runs (every shard's) are refused or moved aside.
+  std::vector<std::pair<const Run*, std::string>> stale;
+  for (const Run& r : runs) {
+    const std::string why = run_folder_conflict(r.dir, r.fingerprint);
+    if (!why.empty()) stale.emplace_back(&r, why);
+  }
+  if (!stale.empty() && !force) {
+    std::string list;
+    for (std::size_t i = 0; i < stale.size() && i < 3; ++i)
+      list += "\n  " + stale[i].first->dir + ": " + stale[i].second;
+    if (stale.size() > 3) list += "\n  and " + std::to_string(stale.size() - 3) + " more";
+    throw InputError("--out has value '" + out + "', which holds " + std::to_string(stale.size()) +
+                     " run(s) made with something else than this suite file says:" + list +
+                     "\nallowed: the same suite, another --out, or --force to move the stale runs "
+                     "aside (to " + out + "/stale-N/, nothing is deleted)");
+  }
+  if (!stale.empty()) {
+    const std::string aside = free_stale_name(out + "/stale");
+    for (const auto& [r, why] : stale)
+      move_aside(r->dir, aside + "/" + fs::relative(r->dir, out).string());
+    std::cerr << "suite: moved " << stale.size() << " stale run(s) aside to " << aside << "\n";
+  }
+
+  ensure_directory(out);
+  std::size_t finished = 0;
+  for (const Run& r : runs) finished += fs::exists(r.dir + "/result.json");
+  int done_now = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const Run& r : runs) {
+    if (static_cast<int>((r.k - 1) % shard.count) != shard.index - 1) continue;  // another shard's
+    if (fs::exists(r.dir + "/result.json")) continue;  // finished earlier, same fingerprint
+    if (max_runs >= 0 && done_now >= max_runs) continue;
+    const SuiteProblem& p = spec.problems[r.problem];
+    const std::string& d = spec.designers[r.designer];
+    std::ostringstream label;
+    label << "suite: run " << r.k << "/" << total << " " << p.name << " " << d << " seed "
+          << r.seed;
+    ensure_directory(r.dir);
+    write_fingerprint(r.dir, r.fingerprint);
+    DesignRequest req;
+    req.designer = d;
+    req.budget = {spec.budget, 0};
+    req.seed = r.seed;
+    req.threads = spec.threads;
+    req.progress = progress;
+    req.progress_label = label.str();
+    req.history_path = r.dir + "/history.csv";
+    const DesignOutcome o = run_design(scenarios[r.problem], req);
+    write_file_atomic(r.dir + "/history.csv", o.history_csv);
+    write_file_atomic(r.dir + "/result.json", o.result_json.dump(2) + "\n");  // marks it done
+    ++done_now;
+    ++finished;
+    if (progress) {
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::size_t left = 0;
+      for (const Run& q : runs)
+        left += static_cast<int>((q.k - 1) % shard.count) == shard.index - 1 &&
+                !fs::exists(q.dir + "/result.json");
+      if (max_runs >= 0) left = std::min<std::size_t>(left, max_runs - done_now);
+      std::cerr << label.str() << ": best fitness " << o.result.best.fitness << " ("
+                << o.result.wall_time << " s); " << finished << " of " << runs.size()
+                << " runs finished, the summary will use them; this process: " << left
+                << " to go, ETA " << format_number(wall / done_now * left, 3) << " s\n";
+    }
   }
   summarise_suite(spec, out);
   return done_now;

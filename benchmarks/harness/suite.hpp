@@ -13,7 +13,8 @@ namespace ismc::bench {
 
 struct SuiteProblem {
   std::string name;
-  std::string scenario;            // path
+  std::string scenario;            // path as the suite file gives it (relative to that file)
+  std::string scenario_file;       // the path to open
   std::vector<std::string> sets;   // overrides
 };
 
@@ -31,7 +32,7 @@ struct SuiteSpec {
   std::vector<std::string> plugins;  // designer plugins, resolved against the suite file's folder
 };
 
-// Parse and validate everything before any run (unknown designer, budget, seeds, scenarios).
+// Parse and validate the whole suite file before any run (benchmarks/harness/suite_file.cpp).
 SuiteSpec load_suite(const std::string& path);
 // Which runs one process takes: run k (1-based, in suite order) belongs to shard
 // ((k - 1) mod count) + 1, so `count` processes (or machines) sharing one output folder split a
@@ -44,9 +45,12 @@ struct SuiteShard {
 SuiteShard parse_shard(const std::string& text, const std::string& what);
 
 // Run what is not done yet (at most max_runs new runs if >= 0: a suite may be run in parts),
-// then write the summary of every finished run. Returns the number of runs done now.
+// then write the summary of every finished run. Returns the number of runs done now. Before any
+// run, every run folder already in `out` is checked against its fingerprint: a folder of another
+// run (other budget, scenario, `set` list, designer options) is refused with InputError naming it
+// and what differs, or with `force` moved aside to out/stale-N/ (never deleted).
 int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs = -1,
-              SuiteShard shard = {});
+              SuiteShard shard = {}, bool force = false);
 // Summarise the run files (also called by run_suite).
 void summarise_suite(const SuiteSpec& spec, const std::string& out);
 

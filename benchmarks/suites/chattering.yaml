@@ -12,5 +12,5 @@ designers: [ga, random, analytic, compass,
             "pagmo:sga", "pagmo:de", "pagmo:sade", "pagmo:cmaes", "pagmo:xnes", "pagmo:pso",
             "pagmo:bee_colony"]
 problems:
-  - {name: paper-chattering, scenario: experiments/scenarios/paper.yaml,
+  - {name: paper-chattering, scenario: ../../experiments/scenarios/paper.yaml,
      set: ["fitness.factors=[c_s, unmatched, chattering]"]}

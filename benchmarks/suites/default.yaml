@@ -14,4 +14,4 @@ designers: [ga, random, analytic, compass,
             "pagmo:sga", "pagmo:de", "pagmo:sade", "pagmo:cmaes", "pagmo:xnes", "pagmo:pso",
             "pagmo:bee_colony"]
 problems:
-  - {name: paper, scenario: experiments/scenarios/paper.yaml}
+  - {name: paper, scenario: ../../experiments/scenarios/paper.yaml}

@@ -14,6 +14,6 @@ designers: [ga, random, analytic, compass,
             "pagmo:sga", "pagmo:de", "pagmo:sade", "pagmo:cmaes", "pagmo:xnes", "pagmo:pso",
             "pagmo:bee_colony"]
 problems:
-  - {name: quick, scenario: experiments/scenarios/quick.yaml}
-  - {name: quick-chattering, scenario: experiments/scenarios/quick.yaml,
+  - {name: quick, scenario: ../../experiments/scenarios/quick.yaml}
+  - {name: quick-chattering, scenario: ../../experiments/scenarios/quick.yaml,
      set: ["fitness.factors=[c_s, unmatched, chattering]"]}

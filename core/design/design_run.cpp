@@ -1,37 +1,125 @@
 #include "core/design/design_run.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "core/design/designer_registry.hpp"
+#include "core/util/format.hpp"
 #include "core/util/version.hpp"
 
 namespace ismc {
 
+DesignLog::~DesignLog() {
+  if (file_) std::fclose(file_);
+}
+
+void DesignLog::stream_to(const std::string& path, const std::vector<std::string>& vars,
+                          const std::vector<std::string>& terms, std::size_t skip) {
+  if (file_) std::fclose(file_);
+  file_ = std::fopen(path.c_str(), skip == 0 ? "w" : "a");
+  if (!file_) throw RuntimeFailure("cannot write " + path);
+  if (skip == 0) std::fputs(history_csv_header(vars, terms).c_str(), file_);
+  std::fflush(file_);
+  vars_ = vars;
+  terms_ = terms;
+  skip_ = skip;
+}
+
+void DesignLog::on_evaluation(const EvaluationRecord& r) {
+  records.push_back(r);
+  if (!file_ || records.size() <= skip_) return;
+  // one row, formatted as history_csv does (header-less)
+  const std::string text = history_csv({r}, vars_, terms_);
+  const std::string row = text.substr(text.find('\n') + 1);
+  std::fputs(row.c_str(), file_);
+}
+
+void DesignLog::on_batch() {
+  if (file_) std::fflush(file_);
+}
+
 void DesignLog::on_iteration(int iteration, long used, long budget, double best, double elapsed) {
   if (!progress_) return;
+  if (last_print_ >= 0 && elapsed - last_print_ < 1.0 && used < budget) return;
+  last_print_ = elapsed;
   const double eta = used > 0 ? elapsed * (budget - used) / used : 0.0;
   std::ostringstream os;
-  os << "design: iteration " << iteration << "  evaluations " << used << "/" << budget
+  os << label_ << ": iteration " << iteration << "  evaluations " << used << "/" << budget
      << "  best fitness " << std::setprecision(6) << best << "  elapsed " << std::fixed
      << std::setprecision(1) << elapsed << " s  ETA " << eta << " s\n";
   std::cerr << os.str();
 }
 
+namespace {
+
+// The DesignerRegistry name used to check a family's options when that family is not the one
+// run: a sub-algorithm is needed to build it, the options do not depend on which.
+std::string family_probe(const DesignerInfo& d) {
+  return d.takes_algorithm && !d.algorithms.empty() ? d.name + ":" + d.algorithms.front() : d.name;
+}
+
+const char* const kRunKeys[] = {"designer", "budget", "seed", "wall_time"};
+
+}  // namespace
+
 void validate_design_section(const Scenario& s) {
   if (!s.design.IsMap()) return;
+  const auto& registry = DesignerRegistry::instance();
   for (const auto& kv : s.design) {
     const std::string k = kv.first.as<std::string>();
     if (k == "controller" || k == "space") continue;
+    if (std::find(std::begin(kRunKeys), std::end(kRunKeys), k) != std::end(kRunKeys)) continue;
     bool known = false;
-    for (const auto& d : DesignerRegistry::instance().list()) known = known || d.name == k;
-    for (const auto& u : DesignerRegistry::instance().unavailable()) known = known || k == u.family;
+    for (const auto& d : registry.list())
+      if (d.name == k) {
+        known = true;
+        registry.make(family_probe(d), kv.second, s.source);  // its options, selected or not
+      }
+    for (const auto& u : registry.unavailable()) known = known || k == u.family;
     if (!known)
       throw InputError(s.source + ": unknown key 'design." + k +
-                       "'; allowed keys in 'design': controller, space, " +
-                       DesignerRegistry::instance().names_list());
+                       "'; allowed keys in 'design': controller, space, designer, budget, seed, "
+                       "wall_time, " + registry.names_list());
   }
+  const DesignRequest req = design_request_from(s);  // checks designer, budget, seed, wall_time
+  const std::string family = req.designer.substr(0, req.designer.find(':'));
+  try {
+    registry.make(req.designer, s.design[family], s.source);
+  } catch (const InputError& e) {
+    if (!s.design["designer"].IsDefined()) throw;
+    throw InputError(s.source + ": key 'design.designer' has value '" + req.designer + "': " +
+                     e.what());
+  }
+}
+
+DesignRequest design_request_from(const Scenario& s) {
+  DesignRequest req;
+  if (!s.design.IsMap()) return req;
+  SchemaReader r(s.design, s.source, "design.");
+  double budget = static_cast<double>(req.budget.evaluations);
+  r.field("designer", req.designer, {});
+  r.field("budget", budget, at_least(1));
+  r.field("seed", req.seed);
+  r.field("wall_time", req.budget.wall_seconds, nonnegative());
+  // (the other keys of `design` are checked by validate_design_section; no finish() here)
+  if (budget != std::floor(budget) || budget > 1e15)
+    r.fail("budget", format_number(budget), "an integer >= 1");
+  req.budget.evaluations = static_cast<long>(budget);
+  return req;
+}
+
+
+std::string history_csv_header(const std::vector<std::string>& vars,
+                               const std::vector<std::string>& terms) {
+  std::string head = "index,iteration";
+  for (const auto& v : vars) head += "," + v;
+  head += ",fitness";
+  for (const auto& t : terms) head += "," + t;
+  return head + ",reason,wall_time\n";
 }
 
 std::string history_csv(const std::vector<EvaluationRecord>& h,
@@ -39,16 +127,14 @@ std::string history_csv(const std::vector<EvaluationRecord>& h,
                         const std::vector<std::string>& terms) {
   std::ostringstream os;
   os.precision(17);
-  os << "index,iteration";
-  for (const auto& v : vars) os << "," << v;
-  os << ",fitness";
-  for (const auto& t : terms) os << "," << t;
-  os << ",reason,wall_time\n";
+  os << history_csv_header(vars, terms);
   for (const auto& r : h) {
     os << r.index << "," << r.iteration;
     for (double x : r.x) os << "," << x;
     os << "," << r.eval.fitness;
-    for (std::size_t i = 0; i < terms.size(); ++i)
+    // every term the evaluation has (the header's count when given)
+    const std::size_t n = terms.empty() ? r.eval.terms.size() : terms.size();
+    for (std::size_t i = 0; i < n; ++i)
       os << "," << (i < r.eval.terms.size() ? r.eval.terms[i] : 0.0);
     std::string reason = r.eval.reason;
     for (char& c : reason)
@@ -58,7 +144,102 @@ std::string history_csv(const std::vector<EvaluationRecord>& h,
   return os.str();
 }
 
+std::vector<EvaluationRecord> parse_history_csv(const std::string& text, const std::string& file,
+                                                const std::vector<std::string>& vars,
+                                                const std::vector<std::string>& terms) {
+  const std::string header = history_csv_header(vars, terms);
+  if (text.compare(0, header.size(), header) != 0)
+    throw InputError(file + ": the header is not the one of this design's variables and terms; "
+                            "expected '" + header.substr(0, header.size() - 1) + "'");
+  std::vector<EvaluationRecord> out;
+  std::size_t pos = header.size();
+  for (long line = 2;; ++line) {
+    const std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) break;  // an unfinished last line is dropped
+    const std::string row = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    const auto bad = [&](const std::string& what) {
+      return InputError(file + ": line " + std::to_string(line) + " '" + row + "': " + what);
+    };
+    // numbers up to the quoted reason, then the wall time
+    const std::size_t q1 = row.find(",\""), q2 = row.rfind("\",");
+    if (q1 == std::string::npos || q2 == std::string::npos || q2 <= q1)
+      throw bad("expected index, iteration, variables, fitness, terms, \"reason\", wall_time");
+    std::vector<double> num;
+    std::istringstream in(row.substr(0, q1));
+    for (std::string c; std::getline(in, c, ',');) {
+      char* end = nullptr;
+      num.push_back(std::strtod(c.c_str(), &end));  // (stod throws on subnormals)
+      if (c.empty() || *end != '\0') throw bad("'" + c + "' is not a number");
+    }
+    if (num.size() != 3 + vars.size() + terms.size())
+      throw bad(std::to_string(num.size()) + " numbers before the reason, expected " +
+                std::to_string(3 + vars.size() + terms.size()));
+    EvaluationRecord r;
+    r.index = static_cast<long>(num[0]);
+    r.iteration = static_cast<int>(num[1]);
+    if (r.index != static_cast<long>(out.size()))
+      throw bad("index " + std::to_string(r.index) + ", expected " + std::to_string(out.size()));
+    r.x.assign(num.begin() + 2, num.begin() + 2 + static_cast<long>(vars.size()));
+    r.eval.fitness = num[2 + vars.size()];
+    r.eval.terms.assign(num.begin() + 3 + static_cast<long>(vars.size()), num.end());
+    r.eval.reason = row.substr(q1 + 2, q2 - q1 - 2);
+    r.eval.wall_time = std::strtod(row.c_str() + q2 + 2, nullptr);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 namespace {
+
+// Resume: the logged evaluations stand in for the first points the designer asks for again, as
+// long as they are the same points in the same order.
+class ReplayObjective : public Objective {
+ public:
+  ReplayObjective(const Objective& inner, const std::vector<EvaluationRecord>& log,
+                  const std::string& designer)
+      : inner_(inner), log_(log), designer_(designer) {}
+  int dimension() const override { return inner_.dimension(); }
+  const std::vector<std::string>& variable_names() const override {
+    return inner_.variable_names();
+  }
+  const std::vector<double>& lower() const override { return inner_.lower(); }
+  const std::vector<double>& upper() const override { return inner_.upper(); }
+  const std::vector<std::string>& term_names() const override { return inner_.term_names(); }
+  int residual_count() const override { return inner_.residual_count(); }
+  int threads() const override { return inner_.threads(); }
+  const FitnessEvaluator* fitness_evaluator() const override {
+    return inner_.fitness_evaluator();
+  }
+  std::vector<Evaluation> evaluate_batch(const std::vector<Point>& points) const override {
+    std::vector<Evaluation> out(points.size());
+    std::vector<Point> fresh;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (next_ >= log_.size()) {
+        fresh.push_back(points[i]);
+        continue;
+      }
+      if (points[i] != log_[next_].x)
+        throw RuntimeFailure("designer '" + designer_ + "' cannot be resumed: it asked for "
+                             "another point than evaluation " + std::to_string(next_) +
+                             " of its log (it does not replay its run); rerun the design instead");
+      out[i] = log_[next_++].eval;
+    }
+    if (!fresh.empty()) {
+      const std::vector<Evaluation> e = inner_.evaluate_batch(fresh);
+      std::copy(e.begin(), e.end(), out.end() - static_cast<long>(fresh.size()));
+    }
+    return out;
+  }
+  std::size_t replayed() const { return next_; }
+
+ private:
+  const Objective& inner_;
+  const std::vector<EvaluationRecord>& log_;
+  std::string designer_;
+  mutable std::size_t next_ = 0;
+};
+
 nlohmann::json named(const std::vector<std::string>& names, const std::vector<double>& v) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t i = 0; i < names.size() && i < v.size(); ++i) j[names[i]] = v[i];
@@ -84,9 +265,32 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   const FitnessEvaluator fitness(s, space);
   const BatchEvaluator batch(fitness, req.threads);
 
-  DesignLog log(req.progress);
+  // a replayed evaluation gets the residuals the evaluator gives its terms (they are not logged)
+  std::vector<EvaluationRecord> replay = req.replay;
+  const auto& names = fitness_term_names();
+  for (auto& r : replay) {
+    if (r.eval.terms.size() != names.size())
+      throw InputError("the logged evaluation " + std::to_string(r.index) + " has " +
+                       std::to_string(r.eval.terms.size()) + " terms, expected " +
+                       std::to_string(names.size()));
+    r.eval.residuals.assign(fitness.weights().size(), 0.0);
+    if (!r.eval.reason.empty()) continue;
+    for (std::size_t j = 0; j < fitness.weights().size(); ++j) {
+      const auto k = std::find(names.begin(), names.end(), fitness.config().factors[j]) - names.begin();
+      r.eval.residuals[j] = r.eval.terms[k] / fitness.weights()[j];
+    }
+  }
+  const ReplayObjective objective(batch, replay, req.designer);
+
+  DesignLog log(req.progress, req.progress_label);
+  if (!req.history_path.empty())
+    log.stream_to(req.history_path, space.names(), names, replay.size());
   DesignOutcome out;
-  out.result = designer->design(batch, req.budget, req.seed, &log);
+  out.result = designer->design(objective, req.budget, req.seed, &log);
+  if (objective.replayed() < replay.size())
+    throw RuntimeFailure("designer '" + req.designer + "' cannot be resumed: it ended after " +
+                         std::to_string(objective.replayed()) + " of the " +
+                         std::to_string(replay.size()) + " logged evaluations");
   out.history = std::move(log.records);
   out.reference = fitness.evaluate_reference();
 

@@ -19,6 +19,7 @@ std::vector<Evaluation> DesignContext::evaluate(const std::vector<Point>& points
   if (remaining() <= 0) throw BudgetExhausted{"budget"};
   if (budget_.wall_seconds > 0 && elapsed() >= budget_.wall_seconds)
     throw BudgetExhausted{"wall_time"};
+  if (budget_.stop && budget_.stop->load()) throw BudgetExhausted{"interrupted"};
   const std::size_t n = std::min<std::size_t>(points.size(), static_cast<std::size_t>(remaining()));
   std::vector<Point> batch(points.begin(), points.begin() + static_cast<long>(n));
   // the wrapper checks dimensions; bounds and finiteness are the evaluator's (f = 0, a reason)
@@ -36,6 +37,7 @@ std::vector<Evaluation> DesignContext::evaluate(const std::vector<Point>& points
     ++used_;
     if (observer_) observer_->on_evaluation(rec);
   }
+  if (observer_) observer_->on_batch();
   return out;
 }
 
@@ -80,7 +82,9 @@ DesignResult Designer::design(const Objective& objective, Budget budget, std::ui
   } catch (const BudgetExhausted& b) {
     ctx.termination = b.why;
     if (ctx.message.empty())
-      ctx.message = b.why == "wall_time" ? "wall-time budget spent" : "evaluation budget spent";
+      ctx.message = b.why == "wall_time"     ? "wall-time budget spent"
+                    : b.why == "interrupted" ? "interrupted before the budget was spent"
+                                             : "evaluation budget spent";
   }
   DesignResult r;
   r.best_x = ctx.best_x();

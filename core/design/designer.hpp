@@ -6,6 +6,7 @@
 // DesignContext for evaluations.
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,9 @@ struct Budget {
   // Ceres-style validation in one place: false and `why` (naming the key, its value and what is
   // allowed) if the budget cannot be run.
   bool is_valid(std::string* why) const;
+  // Set asynchronously (SIGINT, SIGTERM) to stop the design after the batch being evaluated;
+  // the design then ends with termination "interrupted" and the best point so far.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct EvaluationRecord {
@@ -36,6 +40,8 @@ class DesignObserver {
  public:
   virtual ~DesignObserver() = default;
   virtual void on_evaluation(const EvaluationRecord&) {}
+  // After the records of one batch (a point to flush logs).
+  virtual void on_batch() {}
   // After each designer iteration: evaluations used so far and the best fitness.
   virtual void on_iteration(int iteration, long used, long budget, double best, double elapsed) {}
 };
@@ -70,7 +76,8 @@ class DesignContext {
 
   // Evaluate a batch (in parallel through the objective). If the budget cannot cover the whole
   // batch, only the first `remaining()` points are evaluated and returned, and the next call
-  // throws BudgetExhausted. Throws BudgetExhausted at once if nothing is left or time is up.
+  // throws BudgetExhausted. Throws BudgetExhausted at once if nothing is left, time is up or a
+  // stop was requested (why: "interrupted").
   std::vector<Evaluation> evaluate(const std::vector<Point>& points, int iteration);
   Evaluation evaluate_one(const Point& x, int iteration);
 

@@ -16,7 +16,7 @@ struct BenchArgs {
   std::string out, scenario = "experiments/scenarios/paper.yaml", suite, filter, shard = "1/1";
   std::vector<std::string> sets;
   int repetitions = 5, max_threads = 2, batch = 8, repeats = 3, max_runs = -1, threads = 0;
-  bool quiet = false, no_plots = false;
+  bool quiet = false, no_plots = false, force = false;
 };
 
 }  // namespace
@@ -46,6 +46,9 @@ Runner add_bench(CLI::App& app) {
                     "split the suite (results do not depend on it)");
   suite->add_option("--threads", a->threads, "threads per run, overriding the suite file's")
       ->check(CLI::Range(1, 1024));
+  suite->add_flag("--force", a->force,
+                  "move runs made with another budget, scenario, set list or designer options "
+                  "aside (to OUT/stale-N/) instead of refusing them");
   suite->add_flag("--quiet", a->quiet, "no progress on stderr");
   suite->add_flag("--no-plots", a->no_plots, "skip the matplotlib figures");
 
@@ -72,7 +75,7 @@ Runner add_bench(CLI::App& app) {
       bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
       const bench::SuiteShard shard = bench::parse_shard(a->shard, "option '--shard'");
       if (a->threads > 0) spec.threads = a->threads;
-      bench::run_suite(spec, a->out, !a->quiet, a->max_runs, shard);
+      bench::run_suite(spec, a->out, !a->quiet, a->max_runs, shard, a->force);
       if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
       std::cout << "suite summary: " << a->out << "/summary.md\n";
     }

@@ -1,54 +1,132 @@
 // `ismc design` and `ismc designers`.
+// A design folder holds fingerprint.json (what made it), scenario.yaml (the resolved scenario with
+// the designer, budget and seed in its `design` section: `ismc design --scenario DIR/scenario.yaml`
+// reruns it), history.csv (appended as evaluations finish) and result.json. SIGINT or SIGTERM
+// ends the design after the batch being evaluated, with result.json saying `termination:
+// interrupted`; `ismc design --resume DIR` continues it to the result of an uninterrupted run.
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
-#include "core/io/scenario.hpp"
+#include "benchmarks/harness/fingerprint.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/io/plugins.hpp"
+#include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/interrupt.hpp"
 
 namespace ismc::cli {
+namespace fs = std::filesystem;
 namespace {
 
 struct DesignArgs {
-  std::string scenario, designer = "ga", out;
+  std::string scenario, designer = "ga", out, resume;
   long budget = 420;
   long long seed = 1;
   int threads = 1;
   double wall = 0;
   std::vector<std::string> sets, plugins;
-  bool quiet = false;
+  bool quiet = false, force = false;
+  // which of designer, budget, seed, wall time were given (else the scenario's `design` section)
+  bool has_designer = false, has_budget = false, has_seed = false, has_wall = false;
 };
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Run (or resume) the design into `dir` and write its outputs; 128 + signal if interrupted.
+int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bool quiet) {
+  req.history_path = dir + "/history.csv";
+  DesignOutcome o;
+  InterruptGuard interrupt;
+  req.budget.stop = interrupt.flag();
+  o = run_design(s, req);
+  write_file_atomic(dir + "/history.csv", o.history_csv);
+  write_file_atomic(dir + "/result.json", o.result_json.dump(2) + "\n");
+  if (o.result.termination == "interrupted") {
+    std::cerr << "design: interrupted by signal " << interrupt.signal() << " after "
+              << o.result.evaluations << " of " << req.budget.evaluations
+              << " evaluations; best fitness so far " << o.result.best.fitness << "; " << dir
+              << "/result.json says termination: interrupted. Continue with: ismc design "
+                 "--resume " << dir << "\n";
+    return interrupt.exit_code();
+  }
+  if (!quiet)
+    std::cerr << "design: " << req.designer << " best fitness " << o.result.best.fitness
+              << " after " << o.result.evaluations << " evaluations (" << o.result.termination
+              << "), " << o.result.wall_time << " s; results in " << dir << "\n";
+  return 0;
+}
 
 int run_design_cmd(const DesignArgs& a) {
   load_plugins(a.plugins);
   if (a.seed < 0)
     throw InputError("--seed has value '" + std::to_string(a.seed) + "'; allowed: an integer >= 0");
-  const Scenario s = load_scenario(a.scenario, a.sets);
-  DesignRequest req;
-  req.designer = a.designer;
-  req.budget = {a.budget, a.wall};
-  req.seed = static_cast<std::uint64_t>(a.seed);
-  req.threads = a.threads;
-  req.progress = !a.quiet;
   if (a.threads < 1)
     throw InputError("--threads has value '" + std::to_string(a.threads) + "'; allowed: an integer >= 1");
   if (a.budget < 1)
     throw InputError("--budget has value '" + std::to_string(a.budget) + "'; allowed: an integer >= 1");
-  // validate the designer name before any work
-  const std::string family = a.designer.substr(0, a.designer.find(':'));
-  DesignerRegistry::instance().make(a.designer, s.design[family], s.source);
-  ensure_directory(a.out);
-  const DesignOutcome o = run_design(s, req);
-  write_file_atomic(a.out + "/history.csv", o.history_csv);
-  write_file_atomic(a.out + "/scenario.yaml", to_yaml(resolved_yaml(s)) + "\n");
-  write_file_atomic(a.out + "/result.json", o.result_json.dump(2) + "\n");
+  if (a.wall < 0)
+    throw InputError("--wall-time has value '" + std::to_string(a.wall) + "'; allowed: a number >= 0");
+  const Scenario s = load_scenario(a.scenario, a.sets);
+  validate_design_section(s);
+  DesignRequest req = design_request_from(s);  // the scenario's, unless given on the command line
+  if (a.has_designer) req.designer = a.designer;
+  if (a.has_budget) req.budget.evaluations = a.budget;
+  if (a.has_seed) req.seed = static_cast<std::uint64_t>(a.seed);
+  if (a.has_wall) req.budget.wall_seconds = a.wall;
+  req.threads = a.threads;
+  req.progress = !a.quiet;
+  // validate the designer and its options before any work
+  const std::string family = req.designer.substr(0, req.designer.find(':'));
+  DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
+  bench::claim_run_folder(a.out, bench::design_fingerprint(s, req), a.force, "--out");
+  fs::remove(a.out + "/result.json");  // the folder's earlier run of the same design is redone
+  write_file_atomic(a.out + "/scenario.yaml", to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
+  return design_into(s, req, a.out, a.quiet);
+}
+
+int resume_design_cmd(const DesignArgs& a) {
+  load_plugins(a.plugins);
+  const std::string& dir = a.resume;
+  if (!fs::exists(dir + "/fingerprint.json") || !fs::exists(dir + "/scenario.yaml"))
+    throw InputError("--resume has value '" + dir + "': not a design folder (no fingerprint.json "
+                     "and scenario.yaml); allowed: the --out folder of an `ismc design`");
+  const Scenario s = load_scenario(dir + "/scenario.yaml");
+  validate_design_section(s);
+  DesignRequest req = design_request_from(s);
+  req.threads = a.threads;
+  req.progress = !a.quiet;
+  const std::string why = bench::run_folder_conflict(dir, bench::design_fingerprint(s, req));
+  if (!why.empty())
+    throw InputError("--resume has value '" + dir + "': its scenario.yaml is not the design its "
+                     "fingerprint.json records (" + why + "); allowed: an unmodified design folder");
+  if (fs::exists(dir + "/result.json")) {
+    const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
+    if (j.value("termination", "") != "interrupted") {
+      std::cerr << "design: " << dir << " is finished (termination: "
+                << j.value("termination", "?") << "); nothing to resume\n";
+      return 0;
+    }
+  }
+  const DesignSpace space = design_space_from(s.design, s.controller, s.source);
+  req.replay = parse_history_csv(fs::exists(dir + "/history.csv") ? slurp(dir + "/history.csv")
+                                                                  : history_csv_header(space.names(), fitness_term_names()),
+                                 dir + "/history.csv", space.names(), fitness_term_names());
+  // the log as read (an unfinished last line dropped), before new rows are appended to it
+  write_file_atomic(dir + "/history.csv",
+                    history_csv(req.replay, space.names(), fitness_term_names()));
   if (!a.quiet)
-    std::cerr << "design: " << a.designer << " best fitness " << o.result.best.fitness << " after "
-              << o.result.evaluations << " evaluations (" << o.result.termination << "), "
-              << o.result.wall_time << " s; results in " << a.out << "\n";
-  return 0;
+    std::cerr << "design: resuming " << req.designer << " in " << dir << " after "
+              << req.replay.size() << " logged evaluations\n";
+  return design_into(s, req, dir, a.quiet);
 }
 
 int run_designers(const std::vector<std::string>& plugins) {
@@ -72,17 +150,38 @@ int run_designers(const std::vector<std::string>& plugins) {
 Runner add_design(CLI::App& app) {
   auto a = std::make_shared<DesignArgs>();
   CLI::App* sub = app.add_subcommand("design", "Design the sliding surface with a designer");
-  sub->add_option("--scenario", a->scenario, "scenario YAML file")->required();
-  sub->add_option("--designer", a->designer, "designer name (see `ismc designers`)");
-  sub->add_option("--budget", a->budget, "fitness evaluations, finite differences included");
-  sub->add_option("--wall-time", a->wall, "wall-time budget, s (0: none)");
-  sub->add_option("--seed", a->seed, "random seed");
-  sub->add_option("--threads", a->threads, "OpenMP threads for batch evaluation");
-  sub->add_option("--set", a->sets, "override a scenario key: key.path=value");
-  sub->add_option("--out", a->out, "output directory")->required();
+  auto* scenario = sub->add_option("--scenario", a->scenario, "scenario YAML file");
+  auto* designer = sub->add_option("--designer", a->designer,
+                                   "designer name (see `ismc designers`; default: the scenario's "
+                                   "design.designer, else ga)");
+  auto* budget = sub->add_option("--budget", a->budget,
+                                 "fitness evaluations, finite differences included (default: "
+                                 "design.budget, else 420)");
+  auto* wall = sub->add_option("--wall-time", a->wall,
+                               "wall-time budget, s, 0 for none (default: design.wall_time, else 0)");
+  auto* seed = sub->add_option("--seed", a->seed, "random seed (default: design.seed, else 1)");
+  sub->add_option("--threads", a->threads, "OpenMP threads for batch evaluation (results do not "
+                                           "depend on it)")->capture_default_str();
+  auto* sets = sub->add_option("--set", a->sets, "override a scenario key: key.path=value");
+  auto* out = sub->add_option("--out", a->out, "output directory");
+  auto* resume = sub->add_option("--resume", a->resume,
+                                 "continue the interrupted design in this folder (to the result "
+                                 "of an uninterrupted run)");
+  sub->add_flag("--force", a->force,
+                "move an --out folder holding a different run aside (to OUT.stale-N)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->add_option("--plugin", a->plugins, "designer plugin (shared library) to load; repeatable");
-  return [a] { return run_design_cmd(*a); };
+  for (auto* o : {scenario, designer, budget, wall, seed, sets, out}) resume->excludes(o);
+  return [a, scenario, out, designer, budget, seed, wall] {
+    if (!a->resume.empty()) return resume_design_cmd(*a);
+    if (scenario->count() == 0 || out->count() == 0)
+      throw InputError("ismc design needs --scenario and --out (or --resume DIR)");
+    a->has_designer = designer->count() > 0;
+    a->has_budget = budget->count() > 0;
+    a->has_seed = seed->count() > 0;
+    a->has_wall = wall->count() > 0;
+    return run_design_cmd(*a);
+  };
 }
 
 Runner add_designers(CLI::App& app) {

@@ -1,10 +1,17 @@
-// `ismc simulate`: one closed-loop run; writes timeseries.csv, metrics.json, scenario.yaml.
+// `ismc simulate`: one closed-loop run; writes timeseries.csv, metrics.json, scenario.yaml and
+// fingerprint.json. The gains may come from a design (`--design DIR`, or `--gains result.json`):
+// its best point, through the design space its result.json records; metrics.json then also holds
+// the fitness of that point on this scenario.
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
+#include "benchmarks/harness/fingerprint.hpp"
 #include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
+#include "core/design/fitness.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
@@ -13,17 +20,87 @@ namespace ismc::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string scenario, controller, gains, out;
+  std::string scenario, controller, gains, design, out;
   std::vector<std::string> sets;
   double duration = -1;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
+
+// A design's best point: its controller and design space, as its result.json records them.
+struct DesignPoint {
+  std::string file;
+  DesignSpace space;
+  Point x;
+  nlohmann::json result;
+};
+
+bool is_design_result(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+  return !j.is_discarded() && j.is_object() && j.contains("best") && j.contains("space") &&
+         j.contains("designer");
+}
+
+DesignPoint read_design_point(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open design result");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  DesignPoint d;
+  d.file = path;
+  try {
+    d.result = nlohmann::json::parse(ss.str());
+    d.space.controller = d.result.at("controller").get<std::string>();
+    for (const auto& v : d.result.at("space")) {
+      const std::string name = v.at("name").get<std::string>();
+      d.space.variables.push_back(
+          parse_variable(name, v.at("lower").get<double>(), v.at("upper").get<double>()));
+      if (!d.result.at("best").contains(name))
+        throw InputError(path + ": key 'best' has no value for design variable '" + name +
+                         "' (the design found no point)");
+      d.x.push_back(d.result.at("best").at(name).get<double>());
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not a design result.json (" + e.what() +
+                     "); allowed: the result.json of `ismc design`");
+  }
+  return d;
+}
 
 int run(const SimulateArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (!a.controller.empty()) sets.insert(sets.begin(), "controller=" + a.controller);
-  Scenario s = load_scenario(a.scenario, sets);
-  if (!a.gains.empty()) {
+  const bool from_design = !a.design.empty() || (!a.gains.empty() && is_design_result(a.gains));
+  if (a.scenario.empty() && a.design.empty())
+    throw InputError("ismc simulate needs --scenario (or --design DIR, whose scenario.yaml it uses)");
+  Scenario s = load_scenario(a.scenario.empty() ? a.design + "/scenario.yaml" : a.scenario, sets);
+  nlohmann::json design_fitness;
+  if (from_design) {
+    const DesignPoint d =
+        read_design_point(a.design.empty() ? a.gains : a.design + "/result.json");
+    try {
+      ControllerRegistry::instance().get(d.space.controller);
+    } catch (const InputError& e) {
+      throw InputError(d.file + ": key 'controller': " + e.what());
+    }
+    // the fitness of the point on this scenario, weights normalised at the scenario's own gains
+    const FitnessEvaluator fitness(s, d.space);
+    const Evaluation e = fitness.evaluate(d.x);
+    design_fitness["result"] = d.file;
+    design_fitness["fitness"] = e.fitness;
+    design_fitness["reason"] = e.reason;
+    for (std::size_t i = 0; i < e.terms.size(); ++i)
+      design_fitness["terms"][fitness_term_names()[i]] = e.terms[i];
+    // the controller with the design's gains
+    s.controller = d.space.controller;
+    YAML::Node section = s.controllers[s.controller];
+    if (!section.IsMap()) section = YAML::Node(YAML::NodeType::Map);
+    d.space.apply(d.x, section);
+    s.controllers[s.controller] = section;
+    validate_controllers(s);
+  } else if (!a.gains.empty()) {
     // a gains file is a mapping of the controller's parameters
     YAML::Node g;
     try {
@@ -42,7 +119,8 @@ int run(const SimulateArgs& a) {
     s.source = file;
   }
   if (a.duration > 0) s.trajectory.duration = a.duration;
-  ensure_directory(a.out);
+  const YAML::Node resolved = resolved_yaml(s);
+  bench::claim_run_folder(a.out, bench::simulate_fingerprint(resolved), a.force, "--out");
 
   const ClosedLoop loop(s);
   auto controller = make_controller(s, loop.nominal());
@@ -61,8 +139,9 @@ int run(const SimulateArgs& a) {
   j["measurement_seed"] = s.measurement.seed;
   j["version"] = kVersion;
   j["wall_time_s"] = wall;
+  if (from_design) j["design"] = design_fitness;
   write_file_atomic(a.out + "/timeseries.csv", timeseries_csv(r.series));
-  write_file_atomic(a.out + "/scenario.yaml", to_yaml(resolved_yaml(s)) + "\n");
+  write_file_atomic(a.out + "/scenario.yaml", to_yaml(resolved) + "\n");
   write_file_atomic(a.out + "/metrics.json", j.dump(2) + "\n");
   if (!a.quiet) {
     std::cerr << "simulate: " << s.controller << " on '" << s.name << "', " << r.t_end << " s in "
@@ -76,9 +155,17 @@ int run(const SimulateArgs& a) {
 Runner add_simulate(CLI::App& app) {
   auto a = std::make_shared<SimulateArgs>();
   CLI::App* sub = app.add_subcommand("simulate", "Run one controller in closed loop on a scenario");
-  sub->add_option("--scenario", a->scenario, "scenario YAML file")->required();
+  sub->add_option("--scenario", a->scenario,
+                  "scenario YAML file (default with --design: DIR/scenario.yaml)");
   sub->add_option("--controller", a->controller, "controller name (default: the scenario's)");
-  sub->add_option("--gains", a->gains, "YAML file with the controller's parameters");
+  auto* gains = sub->add_option("--gains", a->gains,
+                                "YAML file with the controller's parameters, or a design's "
+                                "result.json (its best point)");
+  sub->add_option("--design", a->design,
+                  "a design folder: its best point as the gains, its scenario.yaml as the "
+                  "scenario unless --scenario is given")->excludes(gains);
+  sub->add_flag("--force", a->force,
+                "move an --out folder holding a different run aside (to OUT.stale-N)");
   sub->add_option("--set", a->sets, "override a scenario key: key.path=value");
   sub->add_option("--duration", a->duration, "simulated time, s (default: the scenario's)")
       ->check(CLI::PositiveNumber);

@@ -8,6 +8,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"ismc: integral sliding surface design on a Stewart platform"};
+  app.option_defaults()->always_capture_default();  // --help shows every default
   app.set_version_flag("--version", std::string(ismc::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, ismc::cli::Runner> runners;

@@ -64,6 +64,7 @@ Reproduction run(const Options& o) {
   req.seed = o.seed;
   req.threads = o.threads;
   req.progress = o.progress;
+  req.progress_label = "reproduce: GA design";
   Scenario ds = s;
   ds.design["controller"] = "task-ismc";
   ds.design["space"] = "paper";
@@ -108,7 +109,7 @@ Reproduction run(const Options& o) {
     Scenario su = st;
     su.fitness["factors"] = YAML::Load(std::string("[c_s, ") + um + "]");
     DesignRequest rq = req;
-    rq.progress = false;
+    rq.progress_label = std::string("reproduce: u_m study, factors c_s and ") + um;
     const DesignOutcome d = run_design(su, rq);
     r.study.push_back({um, d.result.best_x, d.result.best.fitness, d.result.best.terms});
   }
@@ -130,6 +131,8 @@ Reproduction run(const Options& o) {
     }
     for (const auto& e : batch.evaluate_batch(pts)) sl.fitness.push_back(e.fitness);
     r.slices.push_back(sl);
+    say(o, "slice " + std::to_string(v + 1) + "/" + std::to_string(space.dimension()) + " (" +
+               sl.variable + ") done");
   }
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

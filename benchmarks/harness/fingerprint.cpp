@@ -1,0 +1,175 @@
+#include "benchmarks/harness/fingerprint.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/util/format.hpp"
+#include "core/sim/outputs.hpp"
+#include "core/util/version.hpp"
+
+namespace ismc::bench {
+namespace fs = std::filesystem;
+namespace {
+
+void flatten(const YAML::Node& n, const std::string& path,
+             std::map<std::string, std::string>& out) {
+  if (n.IsMap()) {
+    if (n.size() == 0) out[path] = "{}";
+    for (const auto& kv : n)
+      flatten(kv.second, path.empty() ? kv.first.as<std::string>()
+                                      : path + "." + kv.first.as<std::string>(), out);
+  } else if (n.IsSequence()) {
+    if (n.size() == 0) out[path] = "[]";
+    for (std::size_t i = 0; i < n.size(); ++i)
+      flatten(n[i], path + "[" + std::to_string(i) + "]", out);
+  } else {
+    out[path] = n.IsScalar() ? n.Scalar() : "~";
+  }
+}
+
+Fingerprint from_yaml(const std::string& kind, const YAML::Node& scenario) {
+  Fingerprint f;
+  f.kind = kind;
+  flatten(scenario, "", f.values);
+  return f;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Files only a run writes: a folder holding one of them without a fingerprint holds a run of
+// unknown origin.
+const char* const kRunFiles[] = {"result.json", "history.csv", "metrics.json", "timeseries.csv"};
+
+// A value for a message: numbers at 15 significant digits (the YAML text has 17: 0.2 is
+// written 0.20000000000000001), anything else as it is.
+std::string shown(const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  return !v.empty() && *end == '\0' ? format_number(x, 15) : v;
+}
+
+}  // namespace
+
+YAML::Node design_scenario_yaml(const Scenario& s, const DesignRequest& req) {
+  YAML::Node out = resolved_yaml(s);
+  YAML::Node design = YAML::Clone(s.design.IsMap() ? s.design : YAML::Node(YAML::NodeType::Map));
+  design["designer"] = req.designer;
+  design["budget"] = req.budget.evaluations;
+  design["seed"] = req.seed;
+  design["wall_time"] = req.budget.wall_seconds;
+  out["design"] = design;
+  return out;
+}
+
+Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req) {
+  return from_yaml("design", design_scenario_yaml(s, req));
+}
+
+Fingerprint simulate_fingerprint(const YAML::Node& resolved) {
+  return from_yaml("simulate", resolved);
+}
+
+std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& now,
+                                    std::size_t max_items) {
+  std::vector<std::string> items;
+  if (run.kind != now.kind)
+    items.push_back("a " + run.kind + " run, not a " + now.kind + " run");
+  auto a = run.values.begin(), b = now.values.begin();
+  std::size_t total = items.size();
+  auto add = [&](const std::string& text) {
+    if (++total <= max_items) items.push_back(text);
+  };
+  while (a != run.values.end() || b != now.values.end()) {
+    if (b == now.values.end() || (a != run.values.end() && a->first < b->first)) {
+      add(a->first + ": " + shown(a->second) + " in the run, not set now");
+      ++a;
+    } else if (a == run.values.end() || b->first < a->first) {
+      add(b->first + ": not set in the run, " + shown(b->second) + " now");
+      ++b;
+    } else {
+      if (a->second != b->second)
+        add(a->first + ": " + shown(a->second) + " in the run, " + shown(b->second) + " now");
+      ++a;
+      ++b;
+    }
+  }
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : "; ") + i;
+  if (total > items.size()) out += "; and " + std::to_string(total - items.size()) + " more";
+  return out;
+}
+
+std::string run_folder_conflict(const std::string& dir, const Fingerprint& fp) {
+  if (!fs::exists(dir)) return "";
+  const std::string file = dir + "/fingerprint.json";
+  if (fs::exists(file)) {
+    Fingerprint run;
+    try {
+      const auto j = nlohmann::json::parse(slurp(file));
+      if (j.at("format").get<int>() != kFingerprintFormat)
+        return "its fingerprint.json has format " + j.at("format").dump() + ", this ismc writes " +
+               std::to_string(kFingerprintFormat);
+      run.kind = j.at("kind").get<std::string>();
+      run.values = j.at("values").get<std::map<std::string, std::string>>();
+    } catch (const nlohmann::json::exception& e) {
+      return "its fingerprint.json cannot be read (" + std::string(e.what()) + ")";
+    }
+    return fingerprint_differences(run, fp);
+  }
+  for (const char* f : kRunFiles)
+    if (fs::exists(dir + "/" + f))
+      return std::string("it holds a run (") + f + ") without fingerprint.json, made by an older "
+             "ismc or another tool";
+  return "";
+}
+
+void write_fingerprint(const std::string& dir, const Fingerprint& fp) {
+  nlohmann::json j;
+  j["format"] = kFingerprintFormat;
+  j["kind"] = fp.kind;
+  j["version"] = kVersion;  // for the record; not compared
+  j["values"] = fp.values;
+  write_file_atomic(dir + "/fingerprint.json", j.dump(2) + "\n");
+}
+
+std::string free_stale_name(const std::string& base) {
+  for (int n = 1;; ++n) {
+    const std::string name = base + "-" + std::to_string(n);
+    if (!fs::exists(name)) return name;
+  }
+}
+
+void move_aside(const std::string& from, const std::string& to) {
+  std::error_code ec;
+  fs::create_directories(fs::path(to).parent_path(), ec);
+  fs::rename(from, to, ec);
+  if (ec) throw RuntimeFailure("cannot move " + from + " aside to " + to + ": " + ec.message());
+}
+
+void claim_run_folder(const std::string& dir, const Fingerprint& fp, bool force,
+                      const std::string& option) {
+  const std::string why = run_folder_conflict(dir, fp);
+  if (!why.empty()) {
+    if (!force)
+      throw InputError(option + " has value '" + dir + "', a folder that holds a different run: " +
+                       why + "; allowed: a new folder, the same run's folder, or --force to move "
+                       "this one aside");
+    fs::path p = fs::path(dir).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();  // a trailing slash
+    const std::string aside = free_stale_name(p.string() + ".stale");
+    move_aside(dir, aside);
+    std::cerr << "moved the different run in " << dir << " aside to " << aside << "\n";
+  }
+  ensure_directory(dir);
+  write_fingerprint(dir, fp);
+}
+
+}  // namespace ismc::bench

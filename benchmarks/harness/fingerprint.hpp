@@ -1,0 +1,50 @@
+#pragma once
+// Run fingerprints: what made a run folder (the resolved scenario with its `set` overrides, the
+// designer and its options, the budget, the seed, the format), kept in its fingerprint.json. A
+// folder is reused only for the same fingerprint; a folder holding another run is refused (exit
+// 2, naming what differs) or, when asked, moved aside, never deleted or mixed.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/design/design_run.hpp"
+#include "core/io/scenario.hpp"
+
+namespace ismc::bench {
+
+constexpr int kFingerprintFormat = 1;
+
+struct Fingerprint {
+  std::string kind;                           // "design" | "simulate"
+  std::map<std::string, std::string> values;  // key path (e.g. design.budget) -> YAML text
+  bool operator==(const Fingerprint& o) const { return kind == o.kind && values == o.values; }
+};
+
+// The resolved scenario with the request written into its `design` section (designer, budget,
+// seed, wall_time): the scenario.yaml beside a design, on which `ismc design` reruns it.
+YAML::Node design_scenario_yaml(const Scenario& s, const DesignRequest& req);
+// A design: the scenario as design_scenario_yaml writes it.
+Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req);
+// A simulation: its resolved scenario (controller, gains and duration included).
+Fingerprint simulate_fingerprint(const YAML::Node& resolved);
+
+// The differences of `now` against the fingerprint of a run folder, as
+// "key: A in the run, B now; ..." (at most `max_items`); empty if they are equal.
+std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& now,
+                                    std::size_t max_items = 4);
+
+// Whether `dir` is free for a run with fingerprint `fp`: "" if it is (missing, empty, holding no
+// run, or the same run), else why not.
+std::string run_folder_conflict(const std::string& dir, const Fingerprint& fp);
+// Make `dir` the folder of a run with fingerprint `fp` and write its fingerprint.json. A folder
+// holding another run is refused (InputError naming `option`, the folder and what differs), or with
+// `force` moved aside to `dir`.stale-N first (the path is reported on stderr).
+void claim_run_folder(const std::string& dir, const Fingerprint& fp, bool force,
+                      const std::string& option);
+void write_fingerprint(const std::string& dir, const Fingerprint& fp);
+// Move `from` to `to` (parents created); RuntimeFailure if it cannot.
+void move_aside(const std::string& from, const std::string& to);
+// The first `base`-N (N = 1, 2, ...) that does not exist.
+std::string free_stale_name(const std::string& base);
+
+}  // namespace ismc::bench

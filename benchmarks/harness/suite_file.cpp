@@ -1,0 +1,150 @@
+// Reading a suite file: the whole file is validated before any run, so a defect never shows up
+// (or mixes runs) half-way through a suite. Problem names, designers and seeds are unique (each
+// names a run folder or a table row); scenario paths are relative to the suite file; every
+// scenario loads with its `set` list, and every designer is built with that scenario's options.
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+#include "benchmarks/harness/suite.hpp"
+#include "core/design/design_run.hpp"
+#include "core/design/designer_registry.hpp"
+#include "core/design/fitness.hpp"
+#include "core/io/plugins.hpp"
+#include "core/io/scenario.hpp"
+#include "core/util/format.hpp"
+
+namespace ismc::bench {
+namespace fs = std::filesystem;
+namespace {
+
+// "key 'designers[2]' has value 'ga'" for messages
+std::string entry(const std::string& key, const std::string& value) {
+  return "key '" + key + "' has value '" + value + "'";
+}
+
+}  // namespace
+
+SuiteSpec load_suite(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": cannot read suite file: " + e.what());
+  }
+  if (!root.IsMap()) throw InputError(path + ": a suite file must be a mapping of keys");
+  SuiteSpec s;
+  s.file = path;
+  SchemaReader r(root, path, "");
+  r.field("name", s.name, {});
+  double budget = static_cast<double>(s.budget);
+  r.field("budget", budget, at_least(1));
+  s.budget = static_cast<long>(budget);
+  r.field("threads", s.threads, closed(1, 1024));
+  std::vector<double> seeds;
+  r.vector_field("seeds", seeds, -1, nonnegative());
+  YAML::Node designers, problems, plugins;
+  r.raw("designers", designers);
+  r.raw("problems", problems);
+  r.raw("plugins", plugins);
+  r.finish();
+  // designer plugins (paths relative to the suite file), loaded before the designers are checked
+  if (plugins.IsDefined() && !plugins.IsNull()) {
+    if (!plugins.IsSequence())
+      r.fail("plugins", to_yaml(plugins), "a list of shared-library paths");
+    const fs::path dir = fs::path(path).parent_path();
+    for (std::size_t i = 0; i < plugins.size(); ++i) {
+      const fs::path p(plugins[i].as<std::string>());
+      s.plugins.push_back((p.is_absolute() ? p : dir / p).lexically_normal().string());
+    }
+    load_plugins(s.plugins);
+  }
+  if (budget != std::floor(budget)) r.fail("budget", format_number(budget), "an integer >= 1");
+  if (seeds.empty()) r.fail("seeds", to_yaml(root["seeds"]), "a non-empty list of seeds");
+  std::set<std::uint64_t> seen_seeds;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const double x = seeds[i];
+    const std::string key = "seeds[" + std::to_string(i) + "]";
+    if (x != std::floor(x) || x > 9007199254740992.0)
+      throw InputError(path + ": " + entry(key, format_number(x)) + "; allowed: an integer >= 0");
+    const auto seed = static_cast<std::uint64_t>(x);
+    if (!seen_seeds.insert(seed).second)
+      throw InputError(path + ": " + entry(key, format_number(x)) +
+                       ", a seed listed twice; allowed: distinct seeds (each is one run)");
+    s.seeds.push_back(seed);
+  }
+
+  if (!designers.IsSequence() || designers.size() == 0)
+    r.fail("designers", designers.IsDefined() ? to_yaml(designers) : "(missing)",
+           "a non-empty list of designer names");
+  for (std::size_t i = 0; i < designers.size(); ++i) {
+    const std::string key = "designers[" + std::to_string(i) + "]";
+    if (!designers[i].IsScalar())
+      throw InputError(path + ": " + entry(key, to_yaml(designers[i])) + "; allowed: a designer name");
+    const std::string d = designers[i].as<std::string>();
+    if (std::find(s.designers.begin(), s.designers.end(), d) != s.designers.end())
+      throw InputError(path + ": " + entry(key, d) +
+                       ", a designer listed twice; allowed: distinct designers");
+    try {
+      s.uses_seed.push_back(DesignerRegistry::instance().make(d, YAML::Node(), path)->uses_seed());
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + entry(key, d) + ": " + e.what());
+    }
+    s.designers.push_back(d);
+  }
+
+  if (!problems.IsSequence() || problems.size() == 0)
+    r.fail("problems", problems.IsDefined() ? to_yaml(problems) : "(missing)",
+           "a non-empty list of {name, scenario, set}");
+  const fs::path base = fs::path(path).parent_path();
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const std::string at = "problems[" + std::to_string(i) + "]";
+    SuiteProblem p;
+    SchemaReader pr(problems[i], path, at + ".");
+    pr.field("name", p.name, {});
+    pr.field("scenario", p.scenario, {});
+    YAML::Node set_node;
+    pr.raw("set", set_node);
+    pr.finish();
+    if (p.name.empty()) pr.fail("name", p.name, "a non-empty problem name");
+    if (p.scenario.empty()) pr.fail("scenario", p.scenario, "a scenario file");
+    if (p.name.find_first_of("/\\") != std::string::npos || p.name == "." || p.name == "..")
+      pr.fail("name", p.name, "a name without '/' (it names the folder runs/<name>/)");
+    for (const auto& q : s.problems)
+      if (q.name == p.name)
+        pr.fail("name", p.name, "distinct problem names (each names its folder runs/<name>/)");
+    if (set_node.IsDefined() && !set_node.IsNull() && !set_node.IsSequence())
+      pr.fail("set", to_yaml(set_node), "a list of key.path=value overrides");
+    if (set_node.IsSequence())
+      for (const auto& x : set_node) p.sets.push_back(x.as<std::string>());
+    // relative to the suite file, so a suite runs the same from any working directory
+    p.scenario_file = fs::path(p.scenario).is_absolute() ? p.scenario
+                                                         : (base / p.scenario).lexically_normal().string();
+    // the scenario with its overrides, the design section and every designer's options, now
+    try {
+      if (!fs::exists(p.scenario_file))
+        throw InputError(p.scenario_file + ": no such scenario file (scenario paths are relative "
+                         "to the suite file)");
+      const Scenario sc = load_scenario(p.scenario_file, p.sets);
+      validate_design_section(sc);
+      fitness_config_from(sc);
+      design_space_from(sc.design, sc.controller, sc.source);
+      for (const auto& d : s.designers) {
+        const std::string family = d.substr(0, d.find(':'));
+        try {
+          DesignerRegistry::instance().make(d, sc.design[family], sc.source);
+        } catch (const InputError& e) {
+          throw InputError("designer '" + d + "': " + e.what());
+        }
+      }
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + at + " (problem '" + p.name + "', scenario '" + p.scenario +
+                       "'): " + e.what());
+    }
+    s.problems.push_back(p);
+  }
+  return s;
+}
+
+}  // namespace ismc::bench

@@ -1,0 +1,197 @@
+// Run fingerprints and whole-suite validation (issue 15 acceptance 1 and 2): a suite, `design` or
+// `simulate` never reuses or mixes a folder made with something else (exit 2 naming the
+// difference; --force moves it aside), and every suite-file defect is refused before any run,
+// with nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/cli_support.hpp"
+
+namespace ismc {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kQuick = test::repo_file("experiments/scenarios/quick.yaml");
+
+// A small suite on the quick scenario: 2 designers x 2 seeds, `extra` appended to the problem's
+// set list, another budget or scenario when asked.
+std::string suite_text(long budget = 12, const std::string& scenario = kQuick,
+                       const std::string& extra = "") {
+  return "name: fp\nbudget: " + std::to_string(budget) +
+         "\nseeds: [1, 2]\nthreads: 1\ndesigners: [random, ga]\nproblems:\n"
+         "  - {name: quick, scenario: " + scenario +
+         ", set: [\"design.ga.population=4\", \"design.random.batch=4\"" + extra + "]}\n";
+}
+
+test::CliResult suite(const std::string& file, const std::string& out, const std::string& flags = "") {
+  return test::run_cli("bench suite --quiet --no-plots " + flags + " --suite " + file + " --out " + out);
+}
+
+const char* kTables[] = {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv",
+                         "summary.md"};
+
+TEST(RunFolders, SuiteResumeRefusesRunsOfAnotherBudgetScenarioSetListOrOptionAndForceMovesThemAside) {
+  test::TempDir dir;
+  const std::string out = dir.file("out");
+  ASSERT_EQ(suite(dir.write("s.yaml", suite_text()), out).code, 0);
+  const std::string first = test::slurp(out + "/runs/quick/ga/seed-1/result.json");
+  ASSERT_FALSE(first.empty());
+  // a longer scenario file
+  const std::string longer = dir.write("longer.yaml", test::slurp(kQuick) +
+                                                          "\n# longer\nfitness: {s0_limit: 1.0e-5}\n");
+  struct Case {
+    std::string name, text, needle;
+  };
+  const std::vector<Case> cases{
+      {"budget", suite_text(16), "design.budget: 12 in the run, 16 now"},
+      {"scenario", suite_text(12, longer), "fitness.s0_limit: not set in the run, 1.0e-5 now"},
+      {"set list", suite_text(12, kQuick, ", \"simulation.log_every=2\""),
+       "simulation.log_every: 1 in the run, 2 now"},
+      {"designer option", suite_text(12, kQuick, ", \"design.ga.mutation_rate=0.5\""),
+       "design.ga.mutation_rate: not set in the run, 0.5 now"}};
+  for (const auto& c : cases) {
+    const auto r = suite(dir.write("changed.yaml", c.text), out);
+    EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find("runs/quick/"), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find("--force"), std::string::npos) << c.name << ": " << r.err;
+    // nothing touched
+    EXPECT_EQ(test::slurp(out + "/runs/quick/ga/seed-1/result.json"), first) << c.name;
+    EXPECT_FALSE(fs::exists(out + "/stale-1")) << c.name;
+  }
+  // --force: the stale runs are moved aside, and the tables are those of a clean run
+  const std::string s16 = dir.write("s16.yaml", suite_text(16));
+  const auto forced = suite(s16, out, "--force");
+  ASSERT_EQ(forced.code, 0) << forced.err;
+  EXPECT_EQ(test::slurp(out + "/stale-1/runs/quick/ga/seed-1/result.json"), first);
+  ASSERT_EQ(suite(s16, dir.file("clean")).code, 0);
+  for (const char* f : kTables)
+    EXPECT_EQ(test::slurp(out + "/" + f), test::slurp(dir.file("clean/") + f)) << f;
+  EXPECT_NE(test::slurp(out + "/summary.md").find("Budget 16"), std::string::npos);
+  // and the same suite again reuses every run
+  const auto again = suite(s16, out);
+  EXPECT_EQ(again.code, 0) << again.err;
+}
+
+TEST(RunFolders, SuiteRefusesARunFolderWithoutFingerprint) {
+  test::TempDir dir;
+  const std::string out = dir.file("out");
+  fs::create_directories(out + "/runs/quick/random/seed-2");
+  dir.write("out/runs/quick/random/seed-2/result.json", "{}");
+  const auto r = suite(dir.write("s.yaml", suite_text()), out);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("runs/quick/random/seed-2: it holds a run (result.json) without "
+                       "fingerprint.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out + "/runs/quick/ga"));  // refused before any run
+}
+
+TEST(RunFolders, DesignOutHoldingAnotherRunIsRefusedAndForceMovesItAside) {
+  test::TempDir dir;
+  const std::string out = dir.file("d");
+  const std::string base = "design --quiet --scenario " + kQuick + " --designer random --seed 2 ";
+  ASSERT_EQ(test::run_cli(base + "--budget 6 --out " + out).code, 0);
+  const std::string result = test::slurp(out + "/result.json");
+  auto r = test::run_cli(base + "--budget 8 --out " + out);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("design.budget: 6 in the run, 8 now"), std::string::npos) << r.err;
+  EXPECT_EQ(test::slurp(out + "/result.json"), result);
+  r = test::run_cli(base + "--budget 6 --set design.random.batch=3 --out " + out);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("design.random.batch: not set in the run, 3 now"), std::string::npos)
+      << r.err;
+  // the same design again may reuse its folder
+  r = test::run_cli(base + "--budget 6 --out " + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string rerun = test::slurp(out + "/result.json");
+  // --force: moved aside, not deleted
+  r = test::run_cli(base + "--budget 8 --force --out " + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::slurp(dir.file("d.stale-1/result.json")), rerun);
+  EXPECT_NE(test::slurp(out + "/result.json").find("\"budget\": 8"), std::string::npos);
+}
+
+TEST(RunFolders, SimulateOutHoldingAnotherRunIsRefused) {
+  test::TempDir dir;
+  const std::string base = "simulate --quiet --scenario " + kQuick + " --duration 0.2 --out ";
+  ASSERT_EQ(test::run_cli("design --quiet --scenario " + kQuick +
+                          " --designer random --budget 2 --out " + dir.file("d")).code, 0);
+  auto r = test::run_cli(base + dir.file("d"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("a design run, not a simulate run"), std::string::npos) << r.err;
+  ASSERT_EQ(test::run_cli(base + dir.file("s")).code, 0);
+  const std::string metrics = test::slurp(dir.file("s/metrics.json"));
+  r = test::run_cli("simulate --quiet --scenario " + kQuick + " --duration 0.3 --out " + dir.file("s"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("trajectory.duration: 0.2 in the run, 0.3 now"), std::string::npos) << r.err;
+  EXPECT_EQ(test::slurp(dir.file("s/metrics.json")), metrics);
+}
+
+// ---- acceptance 2: suite-file defects, refused before any run, nothing written ----
+
+void expect_refused(const std::string& name, const std::string& text,
+                    const std::vector<std::string>& needles) {
+  test::TempDir dir;
+  const std::string file = dir.write("suite.yaml", text);
+  const auto r = suite(file, dir.file("o"));
+  EXPECT_EQ(r.code, 2) << name << ": " << r.err;
+  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << name << ": " << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("o"))) << name << ": something was written";
+}
+
+std::string problems(const std::string& list) {
+  return "budget: 8\nseeds: [1, 2]\ndesigners: [random, ga]\nproblems:\n" + list;
+}
+std::string problem(const std::string& name, const std::string& scenario,
+                    const std::string& sets = "") {
+  return "  - {name: " + name + ", scenario: " + scenario + ", set: [" + sets + "]}\n";
+}
+
+TEST(RunFolders, SuiteFileDefectsAreRefusedBeforeAnyRunNamingTheEntry) {
+  expect_refused("duplicate problem", problems(problem("q", kQuick) + problem("q", kQuick)),
+                 {"problems[1].name", "'q'", "distinct problem names"});
+  expect_refused("duplicate designer",
+                 "budget: 8\nseeds: [1]\ndesigners: [ga, random, ga]\nproblems:\n" +
+                     problem("q", kQuick),
+                 {"designers[2]", "'ga'", "listed twice"});
+  expect_refused("duplicate seed",
+                 "budget: 8\nseeds: [1, 2, 1]\ndesigners: [ga]\nproblems:\n" + problem("q", kQuick),
+                 {"seeds[2]", "'1'", "listed twice"});
+  expect_refused("missing scenario", problems(problem("q", kQuick) + problem("gone", "nowhere.yaml")),
+                 {"problems[1]", "'gone'", "nowhere.yaml", "relative to the suite file"});
+  expect_refused("invalid scenario",
+                 problems(problem("q", kQuick, "\"simulation.step=-1\"")),
+                 {"problems[0]", "simulation.step", "-1"});
+  expect_refused("invalid option of a designer run",
+                 problems(problem("q", kQuick, "\"design.ga.population=-3\"")),
+                 {"problems[0]", "design.ga.population", "-3"});
+  expect_refused("unknown option of a designer not run",
+                 problems(problem("q", kQuick, "\"design.compass.initial_stp=0.1\"")),
+                 {"problems[0]", "design.compass", "initial_stp"});
+}
+
+TEST(RunFolders, SuiteScenarioPathsAreRelativeToTheSuiteFile) {
+  test::TempDir dir;
+  fs::create_directories(dir.path / "suites" / "scenarios");
+  dir.write("suites/scenarios/q.yaml", test::slurp(kQuick));
+  const std::string file = dir.write("suites/s.yaml", "budget: 2\nseeds: [1]\ndesigners: [random]\n"
+                                                      "problems:\n" + problem("q", "scenarios/q.yaml"));
+  const auto r = suite(file, dir.file("o"));  // run from the repository root, not suites/
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.file("o/runs/q/random/seed-1/result.json")));
+}
+
+// A design's options are checked for every designer section, not only the selected one.
+TEST(RunFolders, DesignRefusesATypoInTheOptionsOfADesignerNotSelected) {
+  test::TempDir dir;
+  const auto r = test::run_cli("design --quiet --scenario " + kQuick +
+                               " --designer random --budget 2 --set design.compass.initial_stp=0.1"
+                               " --out " + dir.file("d"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("initial_stp"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("d")));
+}
+
+}  // namespace
+}  // namespace ismc
