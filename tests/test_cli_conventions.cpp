@@ -13,10 +13,11 @@ namespace {
 TEST(CliConventions, HelpShowsTheDefaults) {
   const auto r = test::run_cli("bench scaling --help");
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("[experiments/scenarios/paper.yaml]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("[2]"), std::string::npos) << r.out;  // --max-threads
+  EXPECT_NE(r.out.find("--scenario TEXT=experiments/scenarios/paper.yaml"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("--max-threads INT:POSITIVE=2"), std::string::npos) << r.out;
   const auto d = test::run_cli("design --help");
-  EXPECT_NE(d.out.find("[420]"), std::string::npos) << d.out;  // --budget
+  EXPECT_NE(d.out.find("--budget INT=420"), std::string::npos) << d.out;
 }
 
 TEST(CliConventions, MicroBenchmarkWithOneRepetitionReportsItsValue) {

@@ -151,5 +151,30 @@ TEST(Suite, NoSeedsRefused) {
                  {"seeds", "non-empty"});
 }
 
+// Issue 15 acceptance 5: a suite shows each run's progress (iteration, evaluations, best, ETA)
+// from its first tenth on, and the overall count the summary will use.
+TEST(Suite, ProgressLinesWithinTheFirstTenthOfEveryRun) {
+  test::TempDir dir;
+  const std::string suite = dir.write("suite.yaml", "budget: 60\nseeds: [1]\ndesigners: [random, ga]\n"
+                                      "problems:\n  - {name: quick, scenario: " +
+                                      test::repo_file("experiments/scenarios/quick.yaml") +
+                                      ", set: [design.random.batch=5, design.ga.population=5]}\n");
+  const auto r = test::run_cli("bench suite --no-plots --suite " + suite + " --out " + dir.file("o"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const std::string run : {"suite: run 1/2 quick random seed 1", "suite: run 2/2 quick ga seed 1"}) {
+    const auto at = r.err.find(run + ": iteration ");
+    ASSERT_NE(at, std::string::npos) << run << "\n" << r.err;
+    const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
+    long used = 0, budget = 0;
+    ASSERT_EQ(std::sscanf(line.c_str() + line.find("evaluations "), "evaluations %ld/%ld", &used,
+                          &budget), 2) << line;
+    EXPECT_EQ(budget, 60) << line;
+    EXPECT_LE(used, 6) << "first progress line after more than 10 % of the run: " << line;
+    for (const char* part : {"best fitness", "ETA"}) EXPECT_NE(line.find(part), std::string::npos) << line;
+  }
+  EXPECT_NE(r.err.find("1 of 2 runs finished, the summary will use them"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 of 2 runs finished, the summary will use them"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace ismc
