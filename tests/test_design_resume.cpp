@@ -80,9 +80,13 @@ TEST(DesignResume, SigintAfterTheSecondBatchKeepsHistoryAndResumeGivesTheUninter
     EXPECT_GT(j["fitness"].get<double>(), 0.0);
 
     // resumed: the history of the uninterrupted run, and its result
+    const std::string logged = test::slurp(part + "/history.csv");
     const auto r = test::run_cli("design --quiet --threads 1 --resume " + part);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(comparable_history(part + "/history.csv"), expected);
+    // the logged evaluations were replayed, not evaluated again: their rows, wall times included,
+    // are unchanged
+    EXPECT_EQ(test::slurp(part + "/history.csv").substr(0, logged.size()), logged);
     const auto a = json_file(part + "/result.json"), b = json_file(dir.file("full/result.json"));
     EXPECT_EQ(a["termination"], b["termination"]);
     EXPECT_EQ(a["best"], b["best"]);
