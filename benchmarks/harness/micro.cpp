@@ -24,7 +24,9 @@ nlohmann::json run_micro(int repetitions, const std::string& filter) {
     if (!filter.empty()) cmd += " --benchmark_filter='" + filter + "'";
     if (std::system(cmd.c_str()) != 0) throw RuntimeFailure("benchmark " + exe + " failed");
     std::ifstream in(json);
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    std::filesystem::remove(json);
+    if (j.is_discarded()) continue;  // --filter matched none of this binary's benchmarks
     for (const auto& b : j["benchmarks"])
       if (repetitions > 1 ? b.value("aggregate_name", "") == "median"
                           : b.value("run_type", "") == "iteration")
@@ -34,8 +36,10 @@ nlohmann::json run_micro(int repetitions, const std::string& filter) {
                        {"median_cpu_time", b["cpu_time"]},
                        {"unit", b["time_unit"]},
                        {"repetitions", repetitions}});
-    std::filesystem::remove(json);
   }
+  if (out.empty())
+    throw InputError("--filter has value '" + filter + "', which matches no benchmark; allowed: a "
+                     "regex matching some of the names `bench_model --benchmark_list_tests` lists");
   return out;
 }
 
