@@ -128,6 +128,29 @@ TEST(RunFolders, SimulateOutHoldingAnotherRunIsRefused) {
   EXPECT_EQ(test::slurp(dir.file("s/metrics.json")), metrics);
 }
 
+// A suite run stopped half-way (killed: no result.json, an unfinished last history line) goes on
+// from its logged evaluations instead of starting again, to the tables of an uninterrupted suite.
+TEST(RunFolders, SuiteRunStoppedHalfWayContinuesFromItsHistory) {
+  test::TempDir dir;
+  const std::string file = dir.write("s.yaml", suite_text(24));
+  ASSERT_EQ(suite(file, dir.file("full")).code, 0);
+  const std::string part = dir.file("part");
+  std::filesystem::copy(dir.file("full"), part, fs::copy_options::recursive);
+  const std::string run = part + "/runs/quick/ga/seed-2";
+  fs::remove(run + "/result.json");
+  const std::string history = test::slurp(run + "/history.csv");
+  std::size_t cut = 0;
+  for (int line = 0; line < 1 + 8; ++line) cut = history.find('\n', cut) + 1;  // header, 2 batches
+  const std::string kept = history.substr(0, cut);
+  dir.write("part/runs/quick/ga/seed-2/history.csv", kept + history.substr(cut, 20));  // + half a row
+  const auto r = suite(file, part);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string resumed = test::slurp(run + "/history.csv");
+  EXPECT_EQ(resumed.substr(0, kept.size()), kept);  // replayed, wall times included, not redone
+  for (const char* f : kTables)
+    EXPECT_EQ(test::slurp(part + "/" + f), test::slurp(dir.file("full/") + f)) << f;
+}
+
 // ---- acceptance 2: suite-file defects, refused before any run, nothing written ----
 
 void expect_refused(const std::string& name, const std::string& text,

@@ -74,6 +74,15 @@ std::vector<double> best_so_far(const std::string& history) {
   return out;
 }
 
+// The evaluations an interrupted run logged, the file rewritten to exactly them (an unfinished
+// last line dropped) so that the resumed run appends after them.
+std::vector<EvaluationRecord> logged_evaluations(const Scenario& s, const std::string& history) {
+  const DesignSpace space = design_space_from(s.design, s.controller, s.source);
+  auto log = parse_history_csv(slurp(history), history, space.names(), fitness_term_names());
+  write_file_atomic(history, history_csv(log, space.names(), fitness_term_names()));
+  return log;
+}
+
 }  // namespace
 
 SuiteShard parse_shard(const std::string& text, const std::string& what) {
@@ -153,6 +162,8 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     std::ostringstream label;
     label << "suite: run " << r.k << "/" << total << " " << p.name << " " << d << " seed "
           << r.seed;
+    // a run stopped half-way (same fingerprint, no result.json) continues from its history
+    const bool partial = fs::exists(r.dir + "/history.csv");
     ensure_directory(r.dir);
     write_fingerprint(r.dir, r.fingerprint);
     DesignRequest req;
@@ -163,7 +174,16 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     req.progress = progress;
     req.progress_label = label.str();
     req.history_path = r.dir + "/history.csv";
-    const DesignOutcome o = run_design(scenarios[r.problem], req);
+    DesignOutcome o;
+    try {
+      if (partial) req.replay = logged_evaluations(scenarios[r.problem], req.history_path);
+      o = run_design(scenarios[r.problem], req);
+    } catch (const std::exception& e) {
+      if (!partial) throw;
+      // an unreadable log, or a designer that does not replay: the run is done again
+      req.replay.clear();
+      o = run_design(scenarios[r.problem], req);
+    }
     write_file_atomic(r.dir + "/history.csv", o.history_csv);
     write_file_atomic(r.dir + "/result.json", o.result_json.dump(2) + "\n");  // marks it done
     ++done_now;
