@@ -87,10 +87,16 @@ int run_design_cmd(const DesignArgs& a) {
   // validate the designer and its options before any work
   const std::string family = req.designer.substr(0, req.designer.find(':'));
   DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
+  const bool fresh = !fs::exists(a.out);
   bench::claim_run_folder(a.out, bench::design_fingerprint(s, req), a.force, "--out");
   fs::remove(a.out + "/result.json");  // the folder's earlier run of the same design is redone
   write_file_atomic(a.out + "/scenario.yaml", to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
-  return design_into(s, req, a.out, a.quiet);
+  try {
+    return design_into(s, req, a.out, a.quiet);
+  } catch (const InputError&) {
+    if (fresh) fs::remove_all(a.out);  // bad input found while setting up: nothing left behind
+    throw;
+  }
 }
 
 int resume_design_cmd(const DesignArgs& a) {

@@ -69,6 +69,9 @@ DesignPoint read_design_point(const std::string& path) {
   return d;
 }
 
+int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateArgs& a,
+                  const nlohmann::json& design_fitness);
+
 int run(const SimulateArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (!a.controller.empty()) sets.insert(sets.begin(), "controller=" + a.controller);
@@ -120,7 +123,19 @@ int run(const SimulateArgs& a) {
   }
   if (a.duration > 0) s.trajectory.duration = a.duration;
   const YAML::Node resolved = resolved_yaml(s);
+  const bool fresh = !std::filesystem::exists(a.out);
   bench::claim_run_folder(a.out, bench::simulate_fingerprint(resolved), a.force, "--out");
+  try {
+    return simulate_into(s, resolved, a, design_fitness);
+  } catch (const InputError&) {
+    if (fresh) std::filesystem::remove_all(a.out);  // bad input found while setting up
+    throw;
+  }
+}
+
+int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateArgs& a,
+                  const nlohmann::json& design_fitness) {
+  const bool from_design = !design_fitness.is_null();
 
   const ClosedLoop loop(s);
   auto controller = make_controller(s, loop.nominal());
