@@ -1,14 +1,16 @@
 #pragma once
 // Shared checks for the library-backed designer families (tests/test_nlopt.cpp, test_ipopt.cpp,
 // test_ceres.cpp, test_pagmo.cpp; issue 5): running a designer on a test function with an
-// evaluation log, the budget and bounds checks, the median best over fixed seeds against
-// `random`, and the 1-thread / 2-thread comparison of the full evaluation sequence.
+// evaluation log, the budget and bounds checks, the rank-sum comparison with `random` over
+// fixed seeds, and the 1-thread / 2-thread comparison of the full evaluation sequence.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <iostream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/design/design_run.hpp"
@@ -52,47 +54,74 @@ inline void expect_budget_and_bounds(const Run& r, const Objective& f, long budg
   EXPECT_EQ(outside, 0) << name << ": coordinates outside the bounds";
 }
 
+// Seeds per designer in the comparison with random search.
+constexpr int kComparisonSeeds = 20;
+
 inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return 0.5 * (v[(v.size() - 1) / 2] + v[v.size() / 2]);
 }
 
-// Median over seeds 1..15 of the best -ln f found at `budget`; checks budget and bounds of every
-// run on the way.
-inline double median_best(const std::string& name, const TestFunction& f, long budget,
-                          const std::string& options = "", int seeds = 15) {
+// Best -ln f over seeds 1..seeds at `budget`; checks budget and bounds of every run on the way.
+inline std::vector<double> best_over_seeds(const std::string& name, const TestFunction& f,
+                                           long budget, const std::string& options = "",
+                                           int seeds = kComparisonSeeds) {
   std::vector<double> best;
   for (int seed = 1; seed <= seeds; ++seed) {
     const Run r = run_designer(name, f, budget, static_cast<std::uint64_t>(seed), options);
     expect_budget_and_bounds(r, f, budget, name + " seed " + std::to_string(seed));
     best.push_back(r.result.best_x.empty() ? INFINITY : f.value(r.result.best_x));
   }
-  return median(best);
+  return best;
 }
 
 // `random` at the same budget, computed once per (function, budget).
-inline double random_median_best(const std::string& fname, const TestFunction& f, long budget) {
-  static std::map<std::pair<std::string, long>, double> cache;
+inline const std::vector<double>& random_best(const std::string& fname, const TestFunction& f,
+                                              long budget) {
+  static std::map<std::pair<std::string, long>, std::vector<double>> cache;
   const auto key = std::make_pair(fname, budget);
   const auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  return cache[key] = median_best("random", f, budget);
+  return cache[key] = best_over_seeds("random", f, budget);
 }
 
-// The designer beats random search in the median over 15 seeds on the shifted sphere and on the
-// shifted Rastrigin at equal budget.
-inline void expect_beats_random(const std::string& name, long budget,
-                                const std::string& options = "") {
+// One-sided Mann-Whitney rank-sum test that `a` is stochastically smaller than `b`: the normal
+// approximation's z of U = #{(i, j): a_i < b_j} + #ties / 2 (large when a is smaller), written
+// here and not taken from the benchmark harness so that the check does not depend on the code the
+// suites use. Ties are rare (continuous values) and left uncorrected, which only lowers z.
+inline double rank_sum_z(const std::vector<double>& a, const std::vector<double>& b) {
+  double u = 0;
+  for (double x : a)
+    for (double y : b) u += x < y ? 1.0 : (x == y ? 0.5 : 0.0);
+  const double n = static_cast<double>(a.size()), m = static_cast<double>(b.size());
+  return (u - n * m / 2) / std::sqrt(n * m * (n + m + 1) / 12);
+}
+
+// z above this: a beats b at the one-sided 1 % level.
+constexpr double kOnePercentZ = 2.326;
+
+// Compared with random search at equal budget on the shifted sphere and on the shifted Rastrigin
+// over kComparisonSeeds seeds each. `expect` says, per function, whether the designer must beat
+// random (rank-sum, one-sided 1 %) or, where it is not expected to, at least must not be beaten by
+// it at that level. Random search's median best has a seed-to-seed spread (about 2 on the sphere,
+// 4 on Rastrigin at 420 evaluations), so a bare comparison of medians proves nothing.
+enum class Versus { beats, no_worse };
+inline void expect_versus_random(const std::string& name, long budget, Versus on_sphere,
+                                 Versus on_rastrigin, const std::string& options = "") {
   const auto sphere = shifted_sphere();
   const auto rastrigin = shifted_rastrigin();
-  const double s = median_best(name, sphere, budget, options);
-  const double s_rnd = random_median_best("sphere", sphere, budget);
-  const double r = median_best(name, rastrigin, budget, options);
-  const double r_rnd = random_median_best("rastrigin", rastrigin, budget);
-  std::cout << name << " @" << budget << ": sphere median best " << s << " (random " << s_rnd
-            << "), rastrigin " << r << " (random " << r_rnd << ")\n";
-  EXPECT_LT(s, s_rnd) << name << " on the shifted sphere";
-  EXPECT_LT(r, r_rnd) << name << " on the shifted Rastrigin";
+  for (const auto& [fname, f, expect] : {std::tuple{"sphere", &sphere, on_sphere},
+                                         std::tuple{"rastrigin", &rastrigin, on_rastrigin}}) {
+    const std::vector<double> d = best_over_seeds(name, *f, budget, options);
+    const std::vector<double>& rnd = random_best(fname, *f, budget);
+    const double z = rank_sum_z(d, rnd);
+    std::cout << name << " @" << budget << " on the shifted " << fname << ": median best "
+              << median(d) << " (random " << median(rnd) << "), rank-sum z = " << z << "\n";
+    if (expect == Versus::beats)
+      EXPECT_GT(z, kOnePercentZ) << name << " does not beat random on the shifted " << fname;
+    else
+      EXPECT_GT(z, -kOnePercentZ) << name << " is beaten by random on the shifted " << fname;
+  }
 }
 
 // A local or gradient-based designer reaches -ln f <= 1e-6 on the 12-D shifted sphere within

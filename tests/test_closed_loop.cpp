@@ -3,9 +3,13 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <tuple>
 
 #include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
+#include "core/control/gains.hpp"
+#include "core/control/sliding_surface.hpp"
 #include "core/sim/simulation.hpp"
 #include "tests/cli_support.hpp"
 
@@ -42,26 +46,53 @@ TEST(ClosedLoop, NominalExactTaskIsmcStaysOnSurfaceAndEqualsCtc) {
   EXPECT_LT(max_norm(ismc.series.s), 1e-6);
   std::cout << "max |s| = " << max_norm(ismc.series.s) << "\n";
   ASSERT_EQ(ismc.series.X.size(), ctc.series.X.size());
-  // pose trajectories agree to 1e-9 relative to the pose (|X| ~ 1.5)
-  double diff = 0, scale = 0;
+  // The two runs differ only by the switching wrench w1 = K s/(|s| + phi), the acceleration
+  // da = M^-1 w1 it adds. The computed-torque loop makes every axis e'' + Kd e' + Kp e = -da_i,
+  // critically damped (Kd^2 = 4 Kp), whose impulse response t exp(-sqrt(Kp) t) is positive with
+  // integral 1/Kp: so |X_task-ismc,i - X_ctc,i| <= max_t |da_i| / Kp_i on every axis. Here w1 is
+  // nearly constant, so the difference comes within 1 % of the bound (the step response has no
+  // overshoot); the 2 % allowance covers what the continuous, linear picture leaves out (the
+  // 1e-4 s sampling, omega dt = 0.02, and M varying along the path).
+  const IsmcGains g;
+  const StewartModel& model = ClosedLoop(s).nominal();
+  Vec6 diff = Vec6::Zero(), bound = Vec6::Zero();
   for (std::size_t i = 0; i < ismc.series.X.size(); ++i) {
-    diff = std::max(diff, (ismc.series.X[i] - ctc.series.X[i]).cwiseAbs().maxCoeff());
-    scale = std::max(scale, ctc.series.X[i].cwiseAbs().maxCoeff());
+    diff = diff.cwiseMax((ismc.series.X[i] - ctc.series.X[i]).cwiseAbs());
+    PoseKinematics k;
+    model.kinematics(ismc.series.X[i], k);
+    const Vec6 w1 = g.K.cwiseProduct(switching(ismc.series.s[i], g.phi));
+    bound = bound.cwiseMax(model.mass_matrix(k).ldlt().solve(w1).cwiseAbs().cwiseQuotient(g.pd.Kp));
   }
-  std::cout << "max |X_task-ismc - X_ctc| = " << diff << "\n";
-  EXPECT_LT(diff, 1e-9 * scale);
+  std::cout << "max |X_task-ismc - X_ctc| per axis = " << diff.transpose()
+            << "\nbound max |M^-1 w1| / Kp per axis  = " << bound.transpose() << "\n";
+  EXPECT_GT(diff.maxCoeff(), 0.0);  // the switching part acts, however little
+  for (int a = 0; a < 6; ++a) EXPECT_LE(diff[a], 1.02 * bound[a]) << "axis " << kAxisNames[a];
 }
 
 // Paper scenario (perturbed plant, quantised legs, 2-iteration FK): the switching part must buy
 // something over the nominal controller in every axis. Shorter horizon than the paper's 10 s.
+// Every run must reach the end (a run that fails early reports metrics of the part it ran, and a
+// controller that blows up at once would "win" with a tiny RMSE). Measured RMSE ratios over 2 s:
+// ctc / task-ismc 19-222 (y smallest), pid / hybrid-ismc 6.4-10 (z smallest); checked: a factor
+// of 10 and 3 in every axis, about half the smallest measured, which a real loss of the
+// switching part's benefit breaks.
 TEST(ClosedLoop, PaperScenarioIsmcBeatsItsBaselinesInEveryAxis) {
   Scenario s = load_scenario("experiments/scenarios/paper.yaml", {"trajectory.duration=2"});
-  const Metrics ti = simulate(s, "task-ismc").metrics, ct = simulate(s, "ctc").metrics;
-  const Metrics hy = simulate(s, "hybrid-ismc").metrics, pid = simulate(s, "pid").metrics;
-  for (int a = 0; a < 6; ++a) {
-    EXPECT_LT(ti.rmse[a], ct.rmse[a]) << "task-ismc vs ctc, axis " << kAxisNames[a];
-    EXPECT_LT(hy.rmse[a], pid.rmse[a]) << "hybrid-ismc vs pid, axis " << kAxisNames[a];
+  std::map<std::string, Metrics> m;
+  for (const char* c : {"task-ismc", "ctc", "hybrid-ismc", "pid"}) {
+    const SimulationResult r = simulate(s, c);
+    ASSERT_TRUE(r.ok) << c << ": " << r.reason;
+    ASSERT_NEAR(r.t_end, 2.0, 1e-9) << c;
+    m[c] = r.metrics;
   }
+  for (const auto& [better, baseline, margin] :
+       {std::tuple{"task-ismc", "ctc", 10.0}, std::tuple{"hybrid-ismc", "pid", 3.0}})
+    for (int a = 0; a < 6; ++a) {
+      const double ratio = m[baseline].rmse[a] / m[better].rmse[a];
+      std::cout << baseline << " / " << better << " RMSE, axis " << kAxisNames[a] << ": " << ratio
+                << "\n";
+      EXPECT_GT(ratio, margin) << better << " vs " << baseline << ", axis " << kAxisNames[a];
+    }
 }
 
 // Started off the trajectory, simple SMC has to reach its surface s = e_dot + Lambda e; the ISM
@@ -138,6 +169,19 @@ TEST(ClosedLoop, LegPastItsLimitEndsRunAndSimulateStillWritesOutputs) {
       << metrics["reason"];
   EXPECT_TRUE(std::filesystem::file_size(dir.file("timeseries.csv")) > 100);
   EXPECT_TRUE(std::filesystem::exists(dir.file("scenario.yaml")));
+}
+
+// A failure while running (here: an output file cannot be written, a directory is in its way) is
+// exit code 1 with a message naming the file; bad input would be 2.
+TEST(ClosedLoop, SimulateThatCannotWriteItsOutputExits1NamingTheFile) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.file("o/timeseries.csv.tmp"));
+  const auto r = test::run_cli("simulate --scenario experiments/scenarios/quick.yaml "
+                               "--controller task-ismc --out " + dir.file("o") + " --quiet");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("failure"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(dir.file("o/timeseries.csv.tmp")), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/metrics.json")));
 }
 
 TEST(ClosedLoop, SimulateWritesMetricsKeyedByAxis) {

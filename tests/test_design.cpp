@@ -4,11 +4,13 @@
 #include <cmath>
 
 #include "core/io/scenario.hpp"
+#include "core/sim/scenario.hpp"
 #include "core/design/batch.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/registry_support.hpp"
+#include "tests/message_checks.hpp"
 #include "tests/test_functions.hpp"
 
 namespace ismc {
@@ -83,18 +85,43 @@ struct QuickFitness : ::testing::Test {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
 };
 
-TEST_F(QuickFitness, PaperGainsScoreExpMinusTwoWithDefaultWeights) {
+// The fitness terms are the closed-loop run's own: c_s is sum dt |s_k| over the logged sliding
+// variable and the unmatched term is the run's metric; the default weights are those two values
+// at the scenario's gains, and explicit weights enter as f = exp(-(c_s/w1)^2 - (u_m/w2)^2).
+TEST_F(QuickFitness, TermsAreTheRunsSlidingVariableSumAndUnmatchedTermWeightedAsStated) {
+  const ClosedLoop loop(s);
+  auto c = make_controller(s, loop.nominal(), "task-ismc");
+  RunOptions opt;
+  opt.log = true;
+  const SimulationResult run = loop.run(*c, opt);
+  ASSERT_TRUE(run.ok) << run.reason;
+  ASSERT_EQ(s.simulation.log_every, 1);
+  const double dt = s.simulation.step * s.simulation.control_every;
+  double c_s = 0;
+  for (const Vec6& sk : run.series.s) c_s += dt * sk.norm();
+  EXPECT_GT(c_s, 0.0);
+  const double u_m = run.metrics.unmatched;
+  EXPECT_GT(u_m, 0.0);
+
   // the extended box: the paper's own C1_3 = 87 lies outside its stated box [100, 400]
   const FitnessEvaluator f(s, extended_box("task-ismc"));
-  const Evaluation ref = f.evaluate_reference();
-  ASSERT_TRUE(ref.ok()) << ref.reason;
-  EXPECT_NEAR(ref.fitness, std::exp(-2.0), 1e-12);
+  ASSERT_EQ(f.weights().size(), 2u);
+  EXPECT_NEAR(f.weights()[0], c_s, 1e-12 * c_s);
+  EXPECT_NEAR(f.weights()[1], u_m, 1e-12 * u_m);
+  const Evaluation e = f.evaluate(paper_point());
+  ASSERT_TRUE(e.ok()) << e.reason;
+  EXPECT_NEAR(e.terms[0], c_s, 1e-12 * c_s);
+  EXPECT_NEAR(e.terms[1], u_m, 1e-12 * u_m);
+  EXPECT_NEAR(e.fitness, std::exp(-2.0), 1e-12);
   EXPECT_NE(FitnessEvaluator(s, paper_box("task-ismc")).evaluate(paper_point()).reason.find(
                 "out of bounds: C1_3 = 87 outside [100, 400]"),
             std::string::npos);
-  // the paper's point gives the same evaluation as the scenario's own (paper) gains
-  const Evaluation e = f.evaluate(paper_point());
-  EXPECT_NEAR(e.fitness, std::exp(-2.0), 1e-12) << e.reason;
+
+  s.fitness = YAML::Load("{weights: [0.02, 0.6]}");
+  const Evaluation w = FitnessEvaluator(s, extended_box("task-ismc")).evaluate(paper_point());
+  const double nll = std::pow(c_s / 0.02, 2) + std::pow(u_m / 0.6, 2);
+  EXPECT_NEAR(w.neg_log_fitness(), nll, 1e-12 * nll);
+  EXPECT_NEAR(w.residuals[0], c_s / 0.02, 1e-12 * c_s / 0.02);
 }
 
 TEST_F(QuickFitness, BadCandidatesScoreZeroWithReasonAndTheBatchGoesOn) {
@@ -131,29 +158,47 @@ TEST_F(QuickFitness, ReachingSurfaceOffsetIsPenalised) {
   EXPECT_NE(e.reason.find("|s(0)|"), std::string::npos) << e.reason;
 }
 
-TEST_F(QuickFitness, WorstCaseOverPerturbationsIsNoBetterThanMean) {
-  s.fitness = YAML::Load(
-      "{perturbations: [{platform_mass_factor: 1.0}, {platform_mass_factor: 1.5}], "
-      "aggregate: mean, weights: [0.02, 0.6]}");
-  const FitnessEvaluator mean(s, extended_box("task-ismc"));
-  s.fitness["aggregate"] = "worst";
-  const FitnessEvaluator worst(s, extended_box("task-ismc"));
+// Each listed perturbation is a plant of its own: a heavier platform changes the terms, the mean
+// over two is the mean of their terms and the worst case their maximum.
+TEST_F(QuickFitness, PerturbationListChangesTheTermsMeanAndWorstAggregateThem) {
   const Point x = paper_point();
-  EXPECT_LE(worst.evaluate(x).fitness, mean.evaluate(x).fitness);
-  EXPECT_GT(mean.evaluate(x).fitness, 0.0);
+  auto terms = [&](const std::string& perturbations, const std::string& aggregate) {
+    s.fitness = YAML::Load("{perturbations: " + perturbations + ", aggregate: " + aggregate +
+                           ", weights: [0.02, 0.6]}");
+    const Evaluation e = FitnessEvaluator(s, extended_box("task-ismc")).evaluate(x);
+    EXPECT_TRUE(e.ok()) << perturbations << ": " << e.reason;
+    return e.terms;
+  };
+  const auto light = terms("[{platform_mass_factor: 1.0}]", "mean");
+  const auto heavy = terms("[{platform_mass_factor: 1.5}]", "mean");
+  const auto mean = terms("[{platform_mass_factor: 1.0}, {platform_mass_factor: 1.5}]", "mean");
+  const auto worst = terms("[{platform_mass_factor: 1.0}, {platform_mass_factor: 1.5}]", "worst");
+  ASSERT_EQ(light.size(), fitness_term_names().size());
+  // the heavier platform is a different plant: c_s changes by more than 1 % (the unmatched term,
+  // set mostly by the measurement chain, changes by 0.2 %)
+  EXPECT_GT(std::abs(heavy[0] - light[0]), 0.01 * light[0]);
+  EXPECT_NE(heavy[1], light[1]);
+  for (std::size_t j = 0; j < light.size(); ++j) {
+    const double scale = std::max(std::abs(light[j]), std::abs(heavy[j]));
+    EXPECT_NEAR(mean[j], 0.5 * (light[j] + heavy[j]), 1e-12 * scale) << fitness_term_names()[j];
+    EXPECT_NEAR(worst[j], std::max(light[j], heavy[j]), 1e-12 * scale) << fitness_term_names()[j];
+  }
 }
 
-void expect_exit2(const std::string& args, const std::vector<std::string>& needles) {
+std::string expect_exit2(const std::string& args, const std::vector<std::string>& needles) {
   test::TempDir dir;
   const auto r = test::run_cli(args + " --out " + dir.file("o") + " --quiet");
   EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
   for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("o/result.json")));
+  return r.err;
 }
 
 TEST(DesignCli, UnknownDesignerListsKnownOnes) {
-  expect_exit2("design --scenario experiments/scenarios/quick.yaml --designer simplex",
-               {"'simplex'", "ga", "random", "analytic"});
+  const std::string err = expect_exit2(
+      "design --scenario experiments/scenarios/quick.yaml --designer simplex", {"'simplex'"});
+  for (const char* d : {"ga", "random", "analytic", "compass"})
+    EXPECT_TRUE(test::contains_token(test::without(err, "simplex"), d)) << d << ": " << err;
 }
 TEST(DesignCli, NonPositiveBudgetRefused) {
   expect_exit2("design --scenario experiments/scenarios/quick.yaml --budget 0",
@@ -173,8 +218,13 @@ TEST(DesignCli, InvertedBoxRefused) {
                {"quick.yaml", "design.space[0].lower", "9000", "<= design.space[0].upper"});
 }
 TEST(DesignCli, UnknownDesignSectionKeyRefused) {
-  expect_exit2("design --scenario experiments/scenarios/quick.yaml --set design.gaa.population=3",
-               {"design.gaa", "ga"});
+  const std::string err =
+      expect_exit2("design --scenario experiments/scenarios/quick.yaml --set design.gaa.population=3",
+                   {"quick.yaml", "design.gaa", "allowed keys in 'design'"});
+  // the value and the known section `ga` named by themselves, not only inside the key
+  const std::string rest = test::without(err, "design.gaa");
+  EXPECT_TRUE(test::contains_token(rest, "population: 3")) << err;
+  EXPECT_TRUE(test::contains_token(rest, "ga")) << err;
 }
 TEST(DesignCli, DesignersListsEveryDesignerWithDescription) {
   const auto r = test::run_cli("designers");

@@ -132,6 +132,9 @@ TEST(Dynamics, StaticMasslessLegForcesBalancePlatformWeight) {
 
 // ---------------------------------------------------------------- two derivations agree
 
+// Two code paths of the model against each other (eq. 7 restated). The quantities are checked
+// independently elsewhere: M and G by the Lagrangian reference, V X_dot by the Lagrangian
+// Coriolis tests, the static inverse dynamics by the SPEC's leg forces and by statics.
 TEST(Dynamics, GeneralizedForceEqualsMassMatrixTimesAccelerationPlusBias) {
   for (const ModelParams& P : {ModelParams{}, massless()}) {
     const StewartModel model(P);
@@ -274,8 +277,54 @@ TEST(Dynamics, PowerBalanceEnergyChangeEqualsLegWorkUnderConstantForces) {
   }
 }
 
+// With actuator friction on and a constant external generalised force w, the energy of the
+// reference bodies changes by the leg work tau . dq plus w . dX (w is conjugate to X) minus the
+// friction's dissipation, sum_n h f(v_n) . v_n with v_n the mean leg rate over step n from the
+// reference leg lengths and f = c_v v + F_c tanh(v / v_eps) written out here: the friction and
+// the external force inside the forward dynamics are checked against energy, independently of the
+// model's formulas.
+TEST(Dynamics, PowerBalanceWithFrictionEnergyChangeEqualsWorkMinusDissipation) {
+  const ModelParams P = with_friction();
+  const StewartModel model(P);
+  const double cv = 20.0, Fc = 5.0, ve = 1e-3;
+  PoseKinematics k;
+  model.kinematics(kHome, k);
+  const Vec6 tau = 1.02 * model.inverse_dynamics(k, Vec6::Zero(), Vec6::Zero());
+  PlantState s;
+  s.X = kHome;
+  s.Xd << 0.05, -0.03, 0.02, 0.1, -0.05, 0.08;
+  const Vec6 w = (Vec6() << 20, -10, 30, 2, -3, 1).finished();
+  const Disturbance external = [&w](double, const PlantState&) { return w; };
+  const Vec6 X0 = s.X;
+  const double E0 = ref::total_energy(P, s.X, s.Xd);
+  const double h = 1e-4;
+  Vec6 q = ref::leg_lengths(P, s.X);
+  const Vec6 q0 = q;
+  double dissipated = 0;
+  for (int n = 0; n < 10000; ++n) {
+    s = rk4_step(model, s, tau, n * h, h, k, &external);
+    const Vec6 q1 = ref::leg_lengths(P, s.X);
+    for (int i = 0; i < kLegs; ++i) {
+      const double v = (q1[i] - q[i]) / h;
+      dissipated += h * (cv * v + Fc * std::tanh(v / ve)) * v;
+    }
+    q = q1;
+  }
+  ASSERT_TRUE(s.X.allFinite() && s.Xd.allFinite());
+  const double work = tau.dot(q - q0) + w.dot(s.X - X0);
+  const double dE = ref::total_energy(P, s.X, s.Xd) - E0;
+  EXPECT_GT(std::abs(w.dot(s.X - X0)), 0.1);  // the external force does work
+  std::cout << "[ power ] friction: work " << work << " J, dissipated " << dissipated << " J, dE "
+            << dE << " J\n";
+  EXPECT_GT(dissipated, 0.1);  // the friction matters
+  EXPECT_LT(std::abs(dE - (work - dissipated)), 1e-3 * dissipated);
+}
+
 // ---------------------------------------------------------------- friction
 
+// The friction law as SPEC §2 defines it (restated), with hand values: zero at rest, F_c tanh 1
+// at v_eps, saturation at F_c. Its effect on the motion is checked independently by the energy
+// it dissipates (PowerBalanceWithFriction...).
 TEST(Dynamics, FrictionIsViscousPlusCoulombTanhAndOdd) {
   const ModelParams P = with_friction();
   const StewartModel model(P);
@@ -296,6 +345,8 @@ TEST(Dynamics, FrictionIsViscousPlusCoulombTanhAndOdd) {
   EXPECT_EQ(StewartModel(ModelParams{}).friction(qd).cwiseAbs().maxCoeff(), 0.0);
 }
 
+// Restates how friction enters the inverse dynamics; independently covered by the power balance
+// with friction (forward dynamics) and the round trip ForwardDynamicsInvertsInverseDynamics...
 TEST(Dynamics, InverseDynamicsAddsFrictionOfLegRates) {
   const StewartModel with(with_friction()), without{ModelParams{}};
   std::mt19937_64 rng(108);
@@ -330,6 +381,9 @@ TEST(Dynamics, ForwardDynamicsInvertsInverseDynamicsWithFriction) {
   std::cout << "[ fd ] worst |FD(ID(Xdd)) - Xdd|_inf = " << worst << "\n";
 }
 
+// Eq. 7 restated with the model's own M, V X_dot, G (each checked against the Lagrangian
+// reference); the friction and the external force are covered independently by the power balance
+// with friction and a constant external force.
 TEST(Dynamics, ForwardDynamicsSatisfiesEquationOfMotionWithExternalForce) {
   const StewartModel model(with_friction());
   std::mt19937_64 rng(110);

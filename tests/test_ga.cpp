@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <numeric>
 
+#include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "designers/ga/ga_operators.hpp"
 #include "tests/test_functions.hpp"
@@ -147,6 +149,129 @@ TEST(Ga, UnknownOptionAndInvalidValuesAreRefused) {
   }
   EXPECT_THROW(DesignerRegistry::instance().make("ga", YAML::Load("{elite: 30}"), "f.yaml"),
                InputError);
+}
+
+// ---------------------------------------------------------------- one generation, assembled
+
+// MATLAB's ga (stepGA, documented in "How the Genetic Algorithm Works"): the next generation is
+// [elites; crossover children; mutation children]. The EliteCount fittest pass unchanged; then
+// round(CrossoverFraction (N - EliteCount)) children, each from two selected parents, and the rest
+// by mutating one selected parent; 2 x crossover + mutation parents are selected at once (here
+// stochastic uniform on rank scaling). With the paper's settings (N = 20, 2 elites, 0.8): 2
+// elites, 14 crossover children, 4 mutation children, 32 parents. Worked by hand: rank scaling
+// gives rank r the expectation 32 / (sqrt(r) S), S = sum_{r=1..20} r^-1/2 = 7.5953, i.e.
+// 4.213, 2.979, 2.432, 2.107, 1.884, ... 0.942; stochastic uniform selects each individual
+// floor or ceil of that many times (the fittest 4 or 5 times, the last three 0 or 1 times).
+// The children of generation 1 are traced back to their parents in the uniform random initial
+// population gene by gene (scattered crossover takes each gene from one of its two parents;
+// uniform mutation at rate 0.01 changes a gene or two). Later generations share genes between
+// individuals, so a child's parents can no longer be told apart.
+struct Traced {
+  int self_crossed = 0;  // crossover children equal to one parent: taken as a parent paired with itself
+};
+
+bool gene_wise_from(const Point& child, const Point& a, const Point& b) {
+  for (std::size_t i = 0; i < child.size(); ++i)
+    if (child[i] != a[i] && child[i] != b[i]) return false;
+  return true;
+}
+int genes_differing(const Point& a, const Point& b) {
+  int n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+  return n;
+}
+
+// Individuals that are the same point (elites and unmutated children reappear) are one parent
+// group; a group's parent count is bounded by the sums of its members' floors and ceilings.
+Traced trace_generation(const std::vector<EvaluationRecord>& parents,
+                        const std::vector<EvaluationRecord>& children, const std::string& where) {
+  const int n = static_cast<int>(parents.size());
+  Traced t;
+  std::vector<int> order(n);  // by fitness, best first
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return parents[a].eval.fitness > parents[b].eval.fitness;
+  });
+  std::vector<int> reps;  // one index per distinct point
+  std::vector<int> group(n);
+  for (int a = 0; a < n; ++a) {
+    group[a] = -1;
+    for (int r : reps)
+      if (parents[r].x == parents[a].x) group[a] = r;
+    if (group[a] < 0) reps.push_back(group[a] = a);
+  }
+  std::vector<int> uses(n, 0);  // per group representative
+  // elites: the two fittest, best first, unchanged (point and fitness)
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(children[k].x, parents[order[k]].x) << where << ": elite " << k;
+    EXPECT_EQ(children[k].eval.fitness, parents[order[k]].eval.fitness) << where;
+  }
+  // 14 crossover children: every gene from one of two distinct parents, and no other pair
+  for (int k = 2; k < 16; ++k) {
+    const Point& c = children[k].x;
+    std::vector<std::pair<int, int>> pairs;
+    int copy = -1;
+    for (std::size_t i = 0; i < reps.size(); ++i) {
+      if (c == parents[reps[i]].x) copy = reps[i];
+      for (std::size_t j = i + 1; j < reps.size(); ++j)
+        if (gene_wise_from(c, parents[reps[i]].x, parents[reps[j]].x))
+          pairs.emplace_back(reps[i], reps[j]);
+    }
+    // a parent paired with itself (a few per cent per child: the fittest is picked 4 or 5 times
+    // in 32); all 12 genes from one of two different parents would have probability 2^-11
+    if (copy >= 0) {
+      ++t.self_crossed;
+      uses[copy] += 2;
+      continue;
+    }
+    EXPECT_EQ(pairs.size(), 1u) << where << ": child " << k << " is not a crossover of two parents";
+    if (pairs.size() != 1) continue;
+    ++uses[pairs[0].first];
+    ++uses[pairs[0].second];
+  }
+  // 4 mutation children: one parent with at most 3 genes redrawn
+  for (int k = 16; k < 20; ++k) {
+    int best = -1, fewest = 1 << 30;
+    for (int r : reps) {
+      const int d = genes_differing(children[k].x, parents[r].x);
+      if (d < fewest) fewest = d, best = r;
+    }
+    EXPECT_LE(fewest, 3) << where << ": child " << k << " is not a mutation of one parent";
+    ++uses[best];
+  }
+  // selection counts against the hand-worked expectations
+  double S = 0;
+  for (int r = 1; r <= n; ++r) S += 1.0 / std::sqrt(r);
+  std::vector<int> lo(n, 0), hi(n, 0);
+  for (int r = 1; r <= n; ++r) {
+    const double expected = 32.0 / (std::sqrt(r) * S);
+    lo[group[order[r - 1]]] += static_cast<int>(std::floor(expected));
+    hi[group[order[r - 1]]] += static_cast<int>(std::ceil(expected));
+  }
+  for (int r : reps) {
+    EXPECT_LE(uses[r], hi[r]) << where << ": individual " << r;
+    EXPECT_GE(uses[r], lo[r]) << where << ": individual " << r;
+  }
+  return t;
+}
+
+TEST(Ga, GenerationIsElitesThenCrossoverThenMutationChildrenOfSelectedParents) {
+  EXPECT_NEAR(32.0 / 7.5953, 4.213, 1e-3);  // the hand-worked expectation of the fittest
+  const auto f = test::shifted_sphere();
+  int self_crossed = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    auto ga = DesignerRegistry::instance().make("ga", YAML::Node(), "test");
+    DesignLog log(false);
+    ga->design(f, Budget{40, 0}, seed, &log);
+    ASSERT_EQ(log.records.size(), 40u);
+    for (int i = 0; i < 40; ++i) ASSERT_EQ(log.records[i].iteration, i / 20);
+    const std::vector<EvaluationRecord> parents(log.records.begin(), log.records.begin() + 20);
+    const std::vector<EvaluationRecord> children(log.records.begin() + 20, log.records.end());
+    const Traced t = trace_generation(parents, children, "seed " + std::to_string(seed));
+    self_crossed += t.self_crossed;
+  }
+  std::cout << "crossover children of a parent paired with itself: " << self_crossed
+            << " of 140\n";
 }
 
 }  // namespace

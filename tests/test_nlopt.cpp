@@ -33,7 +33,7 @@ INSTANTIATE_TEST_SUITE_P(Nlopt, NloptLocal, ::testing::ValuesIn(kLocal), param_n
 
 class NloptGlobal : public NloptTest {};
 TEST_P(NloptGlobal, BeatsRandomSearchAtEqualBudget) {
-  test::expect_beats_random(name(), kComparisonBudget);
+  test::expect_versus_random(name(), kComparisonBudget, test::Versus::beats, test::Versus::beats);
 }
 TEST_P(NloptGlobal, SameResultWithOneAndTwoThreads) {
   test::expect_thread_independent(name(), true, 200);

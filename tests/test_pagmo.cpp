@@ -24,7 +24,7 @@ class Pagmo : public ::testing::TestWithParam<std::string> {
 std::string param_name(const ::testing::TestParamInfo<std::string>& i) { return i.param; }
 
 TEST_P(Pagmo, BeatsRandomSearchAtEqualBudget) {
-  test::expect_beats_random(name(), kComparisonBudget);
+  test::expect_versus_random(name(), kComparisonBudget, test::Versus::beats, test::Versus::beats);
 }
 
 TEST_P(Pagmo, SameResultWithOneAndTwoThreads) {

@@ -2,7 +2,9 @@
 // tables parse, every figure is a valid non-empty PNG.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
+#include <set>
 
 #include "tests/cli_support.hpp"
 
@@ -88,7 +90,14 @@ TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
   std::set<std::string> controllers;
   for (const auto& row : mse.rows) {
     controllers.insert(row[0]);
-    for (int a = 1; a <= 6; ++a) EXPECT_NO_THROW(std::stod(row[a])) << row[0];
+    for (int a = 1; a <= 6; ++a) {
+      // a number and nothing else, finite and positive (stod alone accepts "nan", "inf", "1x")
+      std::size_t used = 0;
+      double v = NAN;
+      EXPECT_NO_THROW(v = std::stod(row[a], &used)) << row[0];
+      EXPECT_EQ(used, row[a].size()) << row[0] << ": '" << row[a] << "'";
+      EXPECT_TRUE(std::isfinite(v) && v > 0) << row[0] << " axis " << a << ": '" << row[a] << "'";
+    }
   }
   for (const char* c : {"pid", "smc", "task-ismc (paper gains)", "task-ismc (GA gains)",
                         "hybrid-ismc (paper gains)", "ctc"})
@@ -96,8 +105,9 @@ TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
   EXPECT_EQ(t.at("Control effort").at(0).rows.size(), mse.rows.size());
   const auto& claims = t.at("The paper's claims").at(0);
   EXPECT_GE(claims.rows.size(), 6u);
-  for (const auto& row : claims.rows)
-    EXPECT_TRUE(std::regex_search(row[3], std::regex("reproduced|partly|not reproduced"))) << row[1];
+  // the verdict cell is one of the verdict words, in bold, and nothing else
+  const std::set<std::string> verdicts{"**reproduced**", "**partly**", "**not reproduced**"};
+  for (const auto& row : claims.rows) EXPECT_TRUE(verdicts.count(row[3])) << row[1] << ": " << row[3];
   EXPECT_EQ(t.at("What the paper leaves open: the uncertainty term u_m").at(0).rows.size(), 4u);
   EXPECT_EQ(t.at("Landscape: 1-D fitness slices through the GA design").at(0).rows.size(), 12u);
 

@@ -22,6 +22,7 @@
 #include "core/io/scenario.hpp"
 #include "core/model/stewart_model.hpp"
 #include "tests/cli_support.hpp"
+#include "tests/message_checks.hpp"
 
 namespace ismc {
 namespace {
@@ -48,23 +49,6 @@ std::string repo_file(const std::string& rel) {
   EXPECT_TRUE(fs::exists(rel)) << rel << " not found; tests must run from the repository root (cwd "
                                << fs::current_path() << ")";
   return rel;
-}
-
-// `value` occurs in `msg` as a whole token (not as part of a longer number or word).
-bool contains_token(const std::string& msg, const std::string& value) {
-  auto part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_'; };
-  for (std::size_t pos = msg.find(value); pos != std::string::npos; pos = msg.find(value, pos + 1)) {
-    const bool before_ok = pos == 0 || (!part(msg[pos - 1]) && msg[pos - 1] != '-');
-    const std::size_t end = pos + value.size();
-    const bool after_ok = end >= msg.size() || !part(msg[end]);
-    if (before_ok && after_ok) return true;
-  }
-  return false;
-}
-
-std::string without(std::string s, const std::string& what) {
-  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what)) s.erase(p, what.size());
-  return s;
 }
 
 // ---------------------------------------------------------------- bad input cases
@@ -101,19 +85,7 @@ const BadCase kBadCases[] = {
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 void expect_names_everything(const std::string& msg, const std::string& file, const BadCase& c) {
-  EXPECT_NE(msg.find(file), std::string::npos) << "message does not name the file " << file
-                                               << ":\n" << msg;
-  EXPECT_NE(msg.find(c.key), std::string::npos) << "message does not name the key " << c.key
-                                                << ":\n" << msg;
-  // the value must appear by itself, not only inside the file name, the key or the allowed text
-  std::string rest = without(without(msg, file), c.key);
-  for (const auto& a : c.allowed) rest = without(rest, a);
-  bool has_value = false;
-  for (const auto& v : c.values) has_value = has_value || contains_token(rest, v);
-  EXPECT_TRUE(has_value) << "message does not name the value (" << c.values.front() << "):\n" << msg;
-  for (const auto& a : c.allowed)
-    EXPECT_NE(msg.find(a), std::string::npos) << "message lacks '" << a << "' (what is allowed):\n"
-                                              << msg;
+  test::expect_names_file_key_value_allowed(msg, file, c.key, c.values, c.allowed);
 }
 
 class BadInputCli : public ::testing::TestWithParam<BadCase> {};
@@ -369,10 +341,17 @@ TEST(Scenario, DynamicsJsonHasDocumentedFields) {
     // q_dot = J X_dot: at home the z column is n_z = 1.5 / |l_i| (independent of the library)
     EXPECT_NEAR(J[i][2], 1.5 / q[i], 1e-12);
   }
-  // G's force part balances the weight of the platform plus the legs' share of their weight:
-  // at least the platform's weight, at most the weight of everything
-  EXPECT_GT(G[2], 32.0 * 9.81);
-  EXPECT_LT(G[2], (32.0 + 48.0) * 9.81);
+  // G_z = dV/dz of the potential energy, by hand. At home every leg leans by the same angle: base
+  // and platform joints 15 deg apart on radii 0.8 and 0.5 m, horizontal run r^2 = 0.89 - 0.8 cos 15,
+  // rise 1.5 m, q^2 = r^2 + 1.5^2. Centre heights: platform z; lower body c_l z/q; upper body
+  // z - c_u z/q; d(z/q)/dz = r^2/q^3. So G_z = g (m_p + 6 m_u + 6 (m_l c_l - m_u c_u) r^2/q^3)
+  // = 9.81 (32 + 24 + 6 (4 x 0.15 - 4 x 0.75) r^2/q^3) = 544.81 N.
+  const double r2 = 0.89 - 0.8 * std::cos(15.0 * kPi / 180.0);
+  const double qh = std::sqrt(r2 + 2.25);
+  const double Gz = 9.81 * (32.0 + 24.0 + 6.0 * (4.0 * 0.15 - 4.0 * 0.75) * r2 / std::pow(qh, 3));
+  EXPECT_NEAR(Gz, 544.81, 5e-3);
+  EXPECT_NEAR(q[0], qh, 1e-6);
+  EXPECT_NEAR(G[2], Gz, 1e-9 * Gz);
 }
 
 TEST(Scenario, DynamicsRejectsNonFinitePoseFlag) {

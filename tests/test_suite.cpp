@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <csignal>
+#include <map>
+#include <sys/stat.h>
 #include <thread>
 
 #include "tests/cli_support.hpp"
@@ -33,6 +35,18 @@ int count_results(const std::filesystem::path& dir) {
   return n;
 }
 
+// Every result.json under `dir` with its inode and modification time (ns).
+std::map<std::string, std::pair<ino_t, long long>> result_files(const std::filesystem::path& dir) {
+  std::map<std::string, std::pair<ino_t, long long>> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.path().filename() != "result.json") continue;
+    struct stat st {};
+    if (stat(e.path().c_str(), &st) != 0) continue;
+    out[e.path().string()] = {st.st_ino, st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec};
+  }
+  return out;
+}
+
 TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   test::TempDir dir;
   const std::string suite = dir.write("suite.yaml", kSuite);
@@ -56,8 +70,16 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   const int before = count_results(part + "/runs");
   EXPECT_GE(before, 1);
   EXPECT_LT(before, 14) << "the suite finished before it could be interrupted";
+  const auto kept = result_files(part + "/runs");
   auto resumed = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
+  // the runs finished before the interruption were kept, not run again (a rerun would replace
+  // result.json by rename: a new inode and a new modification time)
+  const auto after = result_files(part + "/runs");
+  for (const auto& [path, id] : kept) {
+    ASSERT_TRUE(after.count(path)) << path;
+    EXPECT_EQ(after.at(path), id) << path << " was written again";
+  }
   // 3 seeds x 2 problems for ga and random; compass does not use the seed: one run per problem
   EXPECT_EQ(count_results(part + "/runs"), 14);
   const std::string md = test::slurp(part + "/summary.md");
@@ -131,6 +153,7 @@ void expect_refused(const std::string& text, const std::vector<std::string>& nee
   const std::string suite = dir.write("suite.yaml", text);
   const auto r = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("o"));
   EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(suite), std::string::npos) << "the message does not name the file:\n" << r.err;
   for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("o/runs")));  // refused before any run
 }

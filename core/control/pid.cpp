@@ -34,7 +34,7 @@ class JointPid : public Controller {
     joint_reference(model_, ref, jr_);
     sig_.e = jr_.q - m.q;
     sig_.ed = jr_.qd - m.qd;
-    if (!first_) integral_ += 0.5 * dt_ * (prev_e_ + sig_.e);  // trapezoid, as the surfaces
+    if (!first_) integral_ += 0.5 * dt_ * (prev_e_ + sig_.e);  // trapezoidal rule
     first_ = false;
     prev_e_ = sig_.e;
     const Vec6 gravity_ff = jr_.k.JX.transpose().partialPivLu().solve(model_.gravity(jr_.k));

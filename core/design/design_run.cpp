@@ -81,9 +81,9 @@ void validate_design_section(const Scenario& s) {
       }
     for (const auto& u : registry.unavailable()) known = known || k == u.family;
     if (!known)
-      throw InputError(s.source + ": unknown key 'design." + k +
-                       "'; allowed keys in 'design': controller, space, designer, budget, seed, "
-                       "wall_time, " + registry.names_list());
+      throw InputError(s.source + ": unknown key 'design." + k + "' (value '" +
+                       to_yaml(kv.second) + "'); allowed keys in 'design': controller, space, "
+                       "designer, budget, seed, wall_time, " + registry.names_list());
   }
   const DesignRequest req = design_request_from(s);  // checks designer, budget, seed, wall_time
   const std::string family = req.designer.substr(0, req.designer.find(':'));

@@ -89,8 +89,9 @@ YAML::Node validate_controllers(const Scenario& s) {
   for (const auto& kv : s.controllers) {
     const std::string n = kv.first.as<std::string>();
     if (std::find(names.begin(), names.end(), n) == names.end())
-      throw InputError(s.source + ": unknown key 'controllers." + n +
-                       "'; allowed keys in 'controllers': " + reg.names_list());
+      throw InputError(s.source + ": unknown key 'controllers." + n + "' (value '" +
+                       to_yaml(kv.second) + "'); allowed keys in 'controllers': " +
+                       reg.names_list());
     if (!kv.second.IsMap() && !kv.second.IsNull())
       throw InputError(s.source + ": key 'controllers." + n + "' has value '" +
                        to_yaml(kv.second) + "'; allowed: a mapping of parameters");
