@@ -10,6 +10,7 @@
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "designers/ga/ga_operators.hpp"
+#include "tests/designer_checks.hpp"
 #include "tests/test_functions.hpp"
 
 namespace ismc {
@@ -108,33 +109,11 @@ TEST(Ga, PaperSettingsUseExactly420Evaluations) {
   EXPECT_EQ(r.termination, "max_generations");
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return 0.5 * (v[(v.size() - 1) / 2] + v[v.size() / 2]);
-}
-
-// Median best -ln f over 15 fixed seeds at the GA's budget of 420 evaluations.
-double median_best(const std::string& designer, const test::TestFunction& f) {
-  std::vector<double> best;
-  for (std::uint64_t seed = 1; seed <= 15; ++seed) {
-    auto d = DesignerRegistry::instance().make(designer, YAML::Node(), "test");
-    best.push_back(f.value(d->design(f, Budget{420, 0}, seed).best_x));
-  }
-  return median(best);
-}
-
-TEST(Ga, BeatsRandomSearchOnShiftedSphereAtEqualBudget) {
-  const auto f = test::shifted_sphere();
-  const double ga = median_best("ga", f), rnd = median_best("random", f);
-  std::cout << "sphere median best: ga " << ga << ", random " << rnd << "\n";
-  EXPECT_LT(ga, rnd);
-}
-
-TEST(Ga, BeatsRandomSearchOnShiftedRastriginAtEqualBudget) {
-  const auto f = test::shifted_rastrigin();
-  const double ga = median_best("ga", f), rnd = median_best("random", f);
-  std::cout << "rastrigin median best: ga " << ga << ", random " << rnd << "\n";
-  EXPECT_LT(ga, rnd);
+// Against random search at the GA's budget of 420 evaluations over 20 fixed seeds: a one-sided
+// rank-sum test at the 1 % level (tests/designer_checks.hpp), since random search's median best
+// itself varies from seed set to seed set.
+TEST(Ga, BeatsRandomSearchOnShiftedSphereAndRastriginAtEqualBudget) {
+  test::expect_versus_random("ga", 420, test::Versus::beats, test::Versus::beats);
 }
 
 TEST(Ga, UnknownOptionAndInvalidValuesAreRefused) {
