@@ -74,8 +74,8 @@ TEST(ClosedLoop, NominalExactTaskIsmcStaysOnSurfaceAndEqualsCtc) {
 // Every run must reach the end (a run that fails early reports metrics of the part it ran, and a
 // controller that blows up at once would "win" with a tiny RMSE). Measured RMSE ratios over 2 s:
 // ctc / task-ismc 19-222 (y smallest), pid / hybrid-ismc 6.4-10 (z smallest); checked: a factor
-// of 10 and 3 in every axis, about half the smallest measured, which a real loss of the
-// switching part's benefit breaks.
+// of 10 and 5 in every axis. A hybrid switching gain cut to a fifth leaves a ratio of 3.6 (z):
+// below the margin, as a real loss of the switching part's benefit must be.
 TEST(ClosedLoop, PaperScenarioIsmcBeatsItsBaselinesInEveryAxis) {
   Scenario s = load_scenario("experiments/scenarios/paper.yaml", {"trajectory.duration=2"});
   std::map<std::string, Metrics> m;
@@ -86,7 +86,7 @@ TEST(ClosedLoop, PaperScenarioIsmcBeatsItsBaselinesInEveryAxis) {
     m[c] = r.metrics;
   }
   for (const auto& [better, baseline, margin] :
-       {std::tuple{"task-ismc", "ctc", 10.0}, std::tuple{"hybrid-ismc", "pid", 3.0}})
+       {std::tuple{"task-ismc", "ctc", 10.0}, std::tuple{"hybrid-ismc", "pid", 5.0}})
     for (int a = 0; a < 6; ++a) {
       const double ratio = m[baseline].rmse[a] / m[better].rmse[a];
       std::cout << baseline << " / " << better << " RMSE, axis " << kAxisNames[a] << ": " << ratio
