@@ -54,7 +54,8 @@ TEST(ClosedLoop, NominalExactTaskIsmcStaysOnSurfaceAndEqualsCtc) {
   // overshoot); the 2 % allowance covers what the continuous, linear picture leaves out (the
   // 1e-4 s sampling, omega dt = 0.02, and M varying along the path).
   const IsmcGains g;
-  const StewartModel& model = ClosedLoop(s).nominal();
+  const ClosedLoop nominal_loop(s);
+  const StewartModel& model = nominal_loop.nominal();
   Vec6 diff = Vec6::Zero(), bound = Vec6::Zero();
   for (std::size_t i = 0; i < ismc.series.X.size(); ++i) {
     diff = diff.cwiseMax((ismc.series.X[i] - ctc.series.X[i]).cwiseAbs());

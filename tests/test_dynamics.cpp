@@ -134,7 +134,7 @@ TEST(Dynamics, StaticMasslessLegForcesBalancePlatformWeight) {
 
 // Two code paths of the model against each other (eq. 7 restated). The quantities are checked
 // independently elsewhere: M and G by the Lagrangian reference, V X_dot by the Lagrangian
-// Coriolis tests, the static inverse dynamics by the SPEC's leg forces and by statics.
+// Coriolis tests, the static inverse dynamics by the documented leg forces and by statics.
 TEST(Dynamics, GeneralizedForceEqualsMassMatrixTimesAccelerationPlusBias) {
   for (const ModelParams& P : {ModelParams{}, massless()}) {
     const StewartModel model(P);
@@ -322,7 +322,7 @@ TEST(Dynamics, PowerBalanceWithFrictionEnergyChangeEqualsWorkMinusDissipation) {
 
 // ---------------------------------------------------------------- friction
 
-// The friction law as SPEC §2 defines it (restated), with hand values: zero at rest, F_c tanh 1
+// The friction law as docs/model.md#friction defines it (restated), with hand values: zero at rest, F_c tanh 1
 // at v_eps, saturation at F_c. Its effect on the motion is checked independently by the energy
 // it dissipates (PowerBalanceWithFriction...).
 TEST(Dynamics, FrictionIsViscousPlusCoulombTanhAndOdd) {

@@ -9,6 +9,7 @@
 
 #include "core/control/measurement.hpp"
 #include "core/design/batch.hpp"
+#include "core/io/scenario.hpp"
 #include "core/model/stewart_model.hpp"
 #include "tests/test_support.hpp"
 

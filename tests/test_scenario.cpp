@@ -204,8 +204,9 @@ TEST(Scenario, SetOverrideChangesStaticLegForces) {
   // a bad --set value is refused like a bad file value
   const CliResult bad = run_ismc(std::string(kHomeArgs) + " --set model.platform.mass=-1");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("model.platform.mass"), std::string::npos) << bad.err;
-  EXPECT_NE(bad.err.find("-1"), std::string::npos) << bad.err;
+  // no --scenario: the built-in defaults are the "file"
+  test::expect_names_file_key_value_allowed(bad.err, "<defaults>", "model.platform.mass", {"-1"},
+                                            {"a number > 0"});
 }
 
 void expect_same(const Scenario& a, const Scenario& b) {
