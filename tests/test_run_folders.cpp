@@ -45,7 +45,7 @@ TEST(RunFolders, SuiteResumeRefusesRunsOfAnotherBudgetScenarioSetListOrOptionAnd
   };
   const std::vector<Case> cases{
       {"budget", suite_text(16), "design.budget: 12 in the run, 16 now"},
-      {"scenario", suite_text(12, longer), "fitness.s0_limit: not set in the run, 1.0e-5 now"},
+      {"scenario", suite_text(12, longer), "fitness.s0_limit: not set in the run, 1e-05 now"},
       {"set list", suite_text(12, kQuick, ", \"simulation.log_every=2\""),
        "simulation.log_every: 1 in the run, 2 now"},
       {"designer option", suite_text(12, kQuick, ", \"design.ga.mutation_rate=0.5\""),

@@ -87,12 +87,19 @@ std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& n
   auto add = [&](const std::string& text) {
     if (++total <= max_items) items.push_back(text);
   };
+  // an empty section on one side whose keys the other side lists is not a difference of its own
+  const auto emptied = [](const std::pair<const std::string, std::string>& kv,
+                          const std::map<std::string, std::string>& other) {
+    if (kv.second != "{}" && kv.second != "[]") return false;
+    const auto it = other.upper_bound(kv.first);
+    return it != other.end() && it->first.compare(0, kv.first.size(), kv.first) == 0;
+  };
   while (a != run.values.end() || b != now.values.end()) {
     if (b == now.values.end() || (a != run.values.end() && a->first < b->first)) {
-      add(a->first + ": " + shown(a->second) + " in the run, not set now");
+      if (!emptied(*a, now.values)) add(a->first + ": " + shown(a->second) + " in the run, not set now");
       ++a;
     } else if (a == run.values.end() || b->first < a->first) {
-      add(b->first + ": not set in the run, " + shown(b->second) + " now");
+      if (!emptied(*b, run.values)) add(b->first + ": not set in the run, " + shown(b->second) + " now");
       ++b;
     } else {
       if (a->second != b->second)
