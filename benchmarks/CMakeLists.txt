@@ -5,6 +5,10 @@ ismc_target_defaults(ismc_bench_harness)
 target_link_libraries(ismc_bench_harness PUBLIC ismc_core)
 target_compile_definitions(ismc_bench_harness PRIVATE
   ISMC_MICRO_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+if(ISMC_WITH_MPI)  # a suite over MPI ranks (docs/parallel.md)
+  target_sources(ismc_bench_harness PRIVATE harness/suite_mpi.cpp)
+  target_link_libraries(ismc_bench_harness PUBLIC ismc_parallel)
+endif()
 
 if(NOT ISMC_BUILD_BENCHMARKS)
   return()

@@ -17,6 +17,13 @@ add_executable(ismc
 )
 ismc_target_defaults(ismc)
 target_link_libraries(ismc PRIVATE ismc_all ismc_bench_harness CLI11::CLI11)
+# ranks under mpirun (docs/parallel.md); without MPI one process that says so
+if(ISMC_WITH_MPI)
+  target_sources(ismc PRIVATE cli/parallel_mpi.cpp)
+  target_link_libraries(ismc PRIVATE ismc_parallel)
+else()
+  target_sources(ismc PRIVATE cli/parallel_serial.cpp)
+endif()
 target_compile_definitions(ismc PRIVATE ISMC_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
 # exported symbols: designer plugins resolve their references to ismc code against the program
 set_target_properties(ismc PROPERTIES ENABLE_EXPORTS ON)

@@ -29,3 +29,9 @@ set_tests_properties(layers.no_upward_include layers.checker_reports_upward_incl
 add_test(NAME plugin.out_of_tree_design_and_suite
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(plugin.out_of_tree_design_and_suite PROPERTIES LABELS cli TIMEOUT 600)
+
+# Designs and suites over MPI ranks (label `mpi`; only in a build with MPI).
+if(ISMC_WITH_MPI)
+  ismc_add_test(test_mpi_ranks SOURCES mpi/test_mpi_ranks.cpp LABEL mpi)
+  target_compile_definitions(test_mpi_ranks PRIVATE ISMC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

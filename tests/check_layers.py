@@ -12,7 +12,7 @@ import re
 import sys
 import tempfile
 
-LAYERS = ["core/util", "core/model", "core/control", "core/sim", "core/design", "core/io",
+LAYERS = ["core/util", "core/model", "core/control", "core/sim", "core/design", "core/io", "core/parallel",
           "designers", "benchmarks", "experiments", "tests"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 SOURCE_EXT = (".cpp", ".hpp", ".h", ".cc", ".in")

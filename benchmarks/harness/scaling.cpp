@@ -33,7 +33,16 @@ double seconds_of(const std::function<void()>& fn) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The problem every rank measures: the paper box of task-space ISMC on the scenario.
+DesignSpace scaling_space() { return paper_box("task-ismc"); }
+
 }  // namespace
+
+void serve_scaling(const Scenario& s, const ScalingOptions& o,
+                   const std::function<void(const BatchEvaluator&)>& serve) {
+  const FitnessEvaluator f(s, scaling_space());
+  for (int t = 1; t <= o.max_threads; ++t) serve(BatchEvaluator(f, t));
+}
 
 nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
   nlohmann::json out;
@@ -41,31 +50,52 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
   out["version"] = kVersion;
   out["batch"] = o.batch;
   out["repeats"] = o.repeats;
-  const DesignSpace space = paper_box("task-ismc");
+  const DesignSpace space = scaling_space();
   const FitnessEvaluator f(s, space);
   const std::vector<Point> pts = random_points(space, o.batch, 1);
 
-  // evaluations per second for 1..N threads
+  // evaluations per second for 1..N threads, on this process and then on every rank
   std::vector<Evaluation> reference;
   double rate1 = 0;
   bool identical = true;
+  const auto same = [&](const std::vector<Evaluation>& ev) {
+    for (std::size_t i = 0; i < ev.size(); ++i)
+      identical = identical && ev[i].fitness == reference[i].fitness && ev[i].terms == reference[i].terms;
+  };
+  const auto row = [&](int ranks, int t, const std::vector<double>& times) {
+    const double rate = o.batch / median(times);
+    if (ranks == 1 && t == 1) rate1 = rate;
+    nlohmann::json r{{"ranks", ranks},
+                     {"threads", t},
+                     {"median_batch_s", median(times)},
+                     {"evaluations_per_s", rate},
+                     {"speedup", rate / rate1},
+                     {"efficiency", rate / (ranks * t * rate1)}};
+    if (o.progress)
+      std::cerr << "scaling: " << ranks << " rank(s) x " << t << " thread(s): " << rate
+                << " evaluations/s\n";
+    return r;
+  };
   for (int t = 1; t <= o.max_threads; ++t) {
     const BatchEvaluator batch(f, t);
     std::vector<double> times;
     std::vector<Evaluation> ev;
     for (int r = 0; r < o.repeats; ++r) times.push_back(seconds_of([&] { ev = batch.evaluate_batch(pts); }));
     if (t == 1) reference = ev;
-    for (std::size_t i = 0; i < ev.size(); ++i)
-      identical = identical && ev[i].fitness == reference[i].fitness && ev[i].terms == reference[i].terms;
-    const double rate = o.batch / median(times);
-    if (t == 1) rate1 = rate;
-    out["threads"].push_back({{"threads", t},
-                              {"median_batch_s", median(times)},
-                              {"evaluations_per_s", rate},
-                              {"speedup", rate / rate1},
-                              {"efficiency", rate / (t * rate1)}});
-    if (o.progress)
-      std::cerr << "scaling: " << t << " thread(s): " << rate << " evaluations/s\n";
+    same(ev);
+    out["threads"].push_back(row(1, t, times));
+    if (o.ranks > 1) {
+      std::unique_ptr<Objective> spread = o.distribute(batch);
+      times.clear();
+      for (int r = 0; r < o.repeats; ++r) times.push_back(seconds_of([&] { ev = spread->evaluate_batch(pts); }));
+      same(ev);
+      out["ranks"].push_back(row(o.ranks, t, times));
+    }
+  }
+  if (o.ranks > 1 && o.max_threads > 0) {
+    // rows of the ranks x threads table in order: every thread count at 1 rank, then at N
+    for (const auto& r : out["ranks"]) out["threads"].push_back(r);
+    out.erase("ranks");
   }
   out["identical_across_threads"] = identical;
 
@@ -98,12 +128,14 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
 std::string scaling_markdown(const nlohmann::json& j) {
   std::ostringstream os;
   os.precision(4);
-  os << "| threads | median batch (s) | evaluations/s | speed-up | efficiency |\n|---|---|---|---|---|\n";
+  os << "| ranks | threads | median batch (s) | evaluations/s | speed-up | efficiency |\n"
+        "|---|---|---|---|---|---|\n";
   for (const auto& r : j["threads"])
-    os << "| " << r["threads"].get<int>() << " | " << r["median_batch_s"].get<double>() << " | "
-       << r["evaluations_per_s"].get<double>() << " | " << r["speedup"].get<double>() << " | "
-       << 100 * r["efficiency"].get<double>() << " % |\n";
-  os << "\nResults identical at every thread count: "
+    os << "| " << r.value("ranks", 1) << " | " << r["threads"].get<int>() << " | "
+       << r["median_batch_s"].get<double>() << " | " << r["evaluations_per_s"].get<double>()
+       << " | " << r["speedup"].get<double>() << " | " << 100 * r["efficiency"].get<double>()
+       << " % |\n";
+  os << "\nResults identical at every rank and thread count: "
      << (j["identical_across_threads"].get<bool>() ? "yes" : "NO") << "\n\n";
   os << "| trajectory duration (s) | median evaluation (s, 1 thread) |\n|---|---|\n";
   for (const auto& r : j["duration"])

@@ -96,7 +96,7 @@ SuiteShard parse_shard(const std::string& text, const std::string& what) {
 }
 
 int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs,
-              SuiteShard shard, bool force) {
+              SuiteShard shard, bool force, const SuiteScheduler& schedule) {
   // Every run of the suite, in suite order (seeds outermost: a suite run in parts covers every
   // designer on the first seeds), with its fingerprint.
   struct Run {
@@ -151,59 +151,79 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
   ensure_directory(out);
   std::size_t finished = 0;
   for (const Run& r : runs) finished += fs::exists(r.dir + "/result.json");
-  int done_now = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  std::vector<SuiteRun> pending;
   for (const Run& r : runs) {
     if (static_cast<int>((r.k - 1) % shard.count) != shard.index - 1) continue;  // another shard's
     if (fs::exists(r.dir + "/result.json")) continue;  // finished earlier, same fingerprint
-    if (max_runs >= 0 && done_now >= max_runs) continue;
-    const SuiteProblem& p = spec.problems[r.problem];
-    const std::string& d = spec.designers[r.designer];
-    std::ostringstream label;
-    label << "suite: run " << r.k << "/" << total << " " << p.name << " " << d << " seed "
-          << r.seed;
-    // a run stopped half-way (same fingerprint, no result.json) continues from its history
-    const bool partial = fs::exists(r.dir + "/history.csv");
-    ensure_directory(r.dir);
-    write_fingerprint(r.dir, r.fingerprint);
-    DesignRequest req;
-    req.designer = d;
-    req.budget = {spec.budget, 0};
-    req.seed = r.seed;
-    req.threads = spec.threads;
-    req.progress = progress;
-    req.progress_label = label.str();
-    req.history_path = r.dir + "/history.csv";
-    DesignOutcome o;
-    try {
-      if (partial) req.replay = logged_evaluations(scenarios[r.problem], req.history_path);
-      o = run_design(scenarios[r.problem], req);
-    } catch (const std::exception& e) {
-      if (!partial) throw;
-      // an unreadable log, or a designer that does not replay: the run is done again
-      req.replay.clear();
-      o = run_design(scenarios[r.problem], req);
-    }
-    write_file_atomic(r.dir + "/history.csv", o.history_csv);
-    write_file_atomic(r.dir + "/result.json", o.result_json.dump(2) + "\n");  // marks it done
+    if (max_runs >= 0 && static_cast<int>(pending.size()) >= max_runs) continue;
+    pending.push_back({r.problem, r.designer, r.seed, r.k});
+  }
+  int done_now = 0;
+  const RunStore store = [&](const SuiteRun& r, const SuiteRunOutput& o) {
+    store_run(spec, out, r, o);
     ++done_now;
     ++finished;
     if (progress) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::size_t left = 0;
-      for (const Run& q : runs)
-        left += static_cast<int>((q.k - 1) % shard.count) == shard.index - 1 &&
-                !fs::exists(q.dir + "/result.json");
-      if (max_runs >= 0) left = std::min<std::size_t>(left, max_runs - done_now);
-      std::cerr << label.str() << ": best fitness " << o.result.best.fitness << " ("
-                << o.result.wall_time << " s); " << finished << " of " << runs.size()
-                << " runs finished, the summary will use them; this process: " << left
+      const std::size_t left = pending.size() - static_cast<std::size_t>(done_now);
+      std::cerr << "suite: run " << r.k << "/" << total << " " << spec.problems[r.problem].name
+                << " " << spec.designers[r.designer] << " seed " << r.seed << ": best fitness "
+                << o.fitness << " (" << o.wall_time << " s); " << finished << " of "
+                << runs.size() << " runs finished, the summary will use them; this job: " << left
                 << " to go, ETA " << format_number(wall / done_now * left, 3) << " s\n";
     }
-  }
+  };
+  if (schedule)
+    schedule(spec, pending, store);
+  else
+    for (const SuiteRun& r : pending) store(r, execute_run(spec, out, r, progress));
   summarise_suite(spec, out);
   return done_now;
+}
+
+SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& run,
+                           bool progress) {
+  const SuiteProblem& p = spec.problems.at(run.problem);
+  const std::string& d = spec.designers.at(run.designer);
+  const Scenario sc = load_scenario(p.scenario_file, p.sets);
+  const std::string dir = run_dir(out, p, d, run.seed);
+  std::ostringstream label;
+  label << "suite: run " << run.k << " " << p.name << " " << d << " seed " << run.seed;
+  DesignRequest req;
+  req.designer = d;
+  req.budget = {spec.budget, 0};
+  req.seed = run.seed;
+  const Fingerprint fingerprint = design_fingerprint(sc, req);  // as run_suite checked it
+  req.threads = spec.threads;
+  req.progress = progress;
+  req.progress_label = label.str();
+  req.history_path = dir + "/history.csv";
+  // a run stopped half-way (same fingerprint, no result.json) continues from its history
+  const bool partial = fs::exists(req.history_path);
+  ensure_directory(dir);
+  write_fingerprint(dir, fingerprint);
+  DesignOutcome o;
+  try {
+    if (partial) req.replay = logged_evaluations(sc, req.history_path);
+    o = run_design(sc, req);
+  } catch (const std::exception& e) {
+    if (!partial) throw;
+    // an unreadable log, or a designer that does not replay: the run is done again
+    req.replay.clear();
+    o = run_design(sc, req);
+  }
+  return {o.history_csv, o.result_json.dump(2) + "\n", o.result.best.fitness, o.result.wall_time};
+}
+
+void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& run,
+               const SuiteRunOutput& o) {
+  const std::string dir =
+      run_dir(out, spec.problems.at(run.problem), spec.designers.at(run.designer), run.seed);
+  ensure_directory(dir);
+  write_file_atomic(dir + "/history.csv", o.history_csv);
+  write_file_atomic(dir + "/result.json", o.result_json);  // marks it done
 }
 
 void summarise_suite(const SuiteSpec& spec, const std::string& out) {

@@ -4,6 +4,7 @@
 // result.json exists is done, so an interrupted suite resumes without redoing finished runs, and
 // every file is written atomically. The summary (fixed-budget table, COCO-style fixed-target ECDFs,
 // convergence quartiles, pairwise rank-sum tests) is computed from the run files alone.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,39 @@ SuiteShard parse_shard(const std::string& text, const std::string& what);
 // run, every run folder already in `out` is checked against its fingerprint: a folder of another
 // run (other budget, scenario, `set` list, designer options) is refused with InputError naming it
 // and what differs, or with `force` moved aside to out/stale-N/ (never deleted).
+//
+// The pending runs go to `schedule`, which does each somewhere (here, or on other MPI ranks:
+// docs/parallel.md) and hands its output to `store` in this process, in any order, one at a time;
+// an empty scheduler does them one after the other here.
+struct SuiteRun;
+struct SuiteRunOutput;
+using RunStore = std::function<void(const SuiteRun&, const SuiteRunOutput&)>;
+using SuiteScheduler =
+    std::function<void(const SuiteSpec&, const std::vector<SuiteRun>&, const RunStore& store)>;
 int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int max_runs = -1,
-              SuiteShard shard = {}, bool force = false);
+              SuiteShard shard = {}, bool force = false, const SuiteScheduler& schedule = {});
+
+// One run of a suite: problem, designer and seed (indices into the spec), and its place k
+// (1-based) in suite order.
+struct SuiteRun {
+  std::size_t problem = 0, designer = 0;
+  std::uint64_t seed = 0;
+  std::size_t k = 0;
+};
+// What one run produces: the contents of its history.csv and result.json, its best fitness and
+// wall time.
+struct SuiteRunOutput {
+  std::string history_csv, result_json;
+  double fitness = 0, wall_time = 0;
+};
+// Do one run here (spec.threads threads): writes its fingerprint and streams its history into its
+// folder under `out` (continuing a run stopped half-way), and returns its files; store_run writes
+// them.
+SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& run,
+                           bool progress);
+// Write a run's files atomically, result.json last: it marks the run done.
+void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& run,
+               const SuiteRunOutput& o);
 // Summarise the run files (also called by run_suite).
 void summarise_suite(const SuiteSpec& spec, const std::string& out);
 

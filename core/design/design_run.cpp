@@ -255,15 +255,25 @@ bool DesignRequest::is_valid(std::string* why) const {
   return budget.is_valid(why);
 }
 
-DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
+DesignProblem::DesignProblem(const Scenario& s, int threads)
+    : space(design_space_from(s.design, s.controller, s.source)), fitness(s, space),
+      batch(fitness, threads) {}
+
+std::unique_ptr<Designer> check_design_request(const Scenario& s, const DesignRequest& req) {
   validate_design_section(s);
   std::string why;
   if (!req.is_valid(&why)) throw InputError(why);
   const std::string family = req.designer.substr(0, req.designer.find(':'));
-  auto designer = DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
-  const DesignSpace space = design_space_from(s.design, s.controller, s.source);
-  const FitnessEvaluator fitness(s, space);
-  const BatchEvaluator batch(fitness, req.threads);
+  return DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
+}
+
+DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
+  auto designer = check_design_request(s, req);
+  const DesignProblem problem(s, req.threads);
+  const DesignSpace& space = problem.space;
+  const FitnessEvaluator& fitness = problem.fitness;
+  std::unique_ptr<Objective> spread = req.distribute ? req.distribute(problem.batch) : nullptr;
+  const Objective& batch = spread ? *spread : static_cast<const Objective&>(problem.batch);
 
   // a replayed evaluation gets the residuals the evaluator gives its terms (they are not logged)
   std::vector<EvaluationRecord> replay = req.replay;
@@ -287,6 +297,7 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
     log.stream_to(req.history_path, space.names(), names, replay.size());
   DesignOutcome out;
   out.result = designer->design(objective, req.budget, req.seed, &log);
+  spread.reset();  // the other ranks are free now
   if (objective.replayed() < replay.size())
     throw RuntimeFailure("designer '" + req.designer + "' cannot be resumed: it ended after " +
                          std::to_string(objective.replayed()) + " of the " +

@@ -5,6 +5,8 @@
 // request (a signal) with the best point so far, and be resumed by replaying its logged
 // evaluations.
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -32,6 +34,20 @@ struct DesignRequest {
   // returned instead of evaluated (and not appended to history_path again). A designer that asks
   // for another point cannot be resumed: RuntimeFailure.
   std::vector<EvaluationRecord> replay;
+  // Spreads the designer's batches beyond this process (MPI ranks, docs/parallel.md): given the
+  // local batch evaluator, the objective the designer optimises. Empty: the local evaluator.
+  std::function<std::unique_ptr<Objective>(const BatchEvaluator&)> distribute;
+};
+
+// The problem a design run evaluates: the scenario's design space, its fitness and the local
+// batch evaluator. MPI worker ranks build the same one to evaluate their share of each batch.
+struct DesignProblem {
+  DesignProblem(const Scenario& s, int threads);
+  DesignProblem(const DesignProblem&) = delete;
+  DesignProblem& operator=(const DesignProblem&) = delete;
+  DesignSpace space;
+  FitnessEvaluator fitness;
+  BatchEvaluator batch;
 };
 
 // The request a scenario's `design` section states (designer, budget, seed, wall_time); the
@@ -75,6 +91,10 @@ struct DesignOutcome {
 // wall_time, one section per family) and the options of every family section present, whether
 // that designer is the one run or not.
 void validate_design_section(const Scenario& s);
+
+// The checks run_design makes before any evaluation (the design section, the request, the
+// designer name and options); returns the designer.
+std::unique_ptr<Designer> check_design_request(const Scenario& s, const DesignRequest& req);
 
 DesignOutcome run_design(const Scenario& s, const DesignRequest& req);
 

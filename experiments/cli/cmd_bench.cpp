@@ -7,6 +7,7 @@
 #include "benchmarks/harness/suite.hpp"
 #include "core/sim/outputs.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/parallel.hpp"
 #include "experiments/cli/plots.hpp"
 
 namespace ismc::cli {
@@ -29,7 +30,7 @@ Runner add_bench(CLI::App& app) {
   micro->add_option("--repetitions", a->repetitions, "repetitions per benchmark")->check(CLI::PositiveNumber);
   micro->add_option("--filter", a->filter, "benchmark name regex");
   micro->add_option("--out", a->out, "output directory")->required();
-  CLI::App* scaling = bench->add_subcommand("scaling", "OpenMP scaling of the batch evaluator");
+  CLI::App* scaling = bench->add_subcommand("scaling", "Scaling of the batch evaluator over threads (and MPI ranks under mpirun)");
   scaling->add_option("--scenario", a->scenario, "scenario YAML file");
   scaling->add_option("--set", a->sets, "override a scenario key");
   scaling->add_option("--max-threads", a->max_threads, "threads 1..N")->check(CLI::PositiveNumber);
@@ -61,13 +62,15 @@ Runner add_bench(CLI::App& app) {
       std::cout << bench::micro_markdown(j);
     } else if (scaling->parsed()) {
       const Scenario s = load_scenario(a->scenario, a->sets);
-      ensure_directory(a->out);
+      if (world().rank == 0) ensure_directory(a->out);
       bench::ScalingOptions o;
       o.max_threads = a->max_threads;
       o.batch = a->batch;
       o.repeats = a->repeats;
       o.progress = !a->quiet;
-      const auto j = bench::run_scaling(s, o);
+      const std::optional<nlohmann::json> found = run_scaling_on_ranks(s, o);
+      if (!found) return 0;  // another rank: rank 0 writes
+      const nlohmann::json& j = *found;
       write_file_atomic(a->out + "/scaling.json", j.dump(2) + "\n");
       write_file_atomic(a->out + "/scaling.md", bench::scaling_markdown(j));
       std::cout << bench::scaling_markdown(j);
@@ -75,7 +78,7 @@ Runner add_bench(CLI::App& app) {
       bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
       const bench::SuiteShard shard = bench::parse_shard(a->shard, "option '--shard'");
       if (a->threads > 0) spec.threads = a->threads;
-      bench::run_suite(spec, a->out, !a->quiet, a->max_runs, shard, a->force);
+      if (!run_suite_on_ranks(spec, a->out, !a->quiet, a->max_runs, shard, a->force)) return 0;
       if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
       std::cout << "suite summary: " << a->out << "/summary.md\n";
     }

@@ -17,6 +17,7 @@
 #include "core/sim/outputs.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/interrupt.hpp"
+#include "experiments/cli/parallel.hpp"
 
 namespace ismc::cli {
 namespace fs = std::filesystem;
@@ -47,7 +48,10 @@ int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bo
   DesignOutcome o;
   InterruptGuard interrupt;
   req.budget.stop = interrupt.flag();
-  o = run_design(s, req);
+  // under MPI every rank evaluates; rank 0 alone runs the designer and writes the outputs
+  std::optional<DesignOutcome> found = run_design_on_ranks(s, req);
+  if (!found) return 0;
+  o = std::move(*found);
   write_file_atomic(dir + "/history.csv", o.history_csv);
   write_file_atomic(dir + "/result.json", o.result_json.dump(2) + "\n");
   if (o.result.termination == "interrupted") {
@@ -61,7 +65,9 @@ int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bo
   if (!quiet)
     std::cerr << "design: " << req.designer << " best fitness " << o.result.best.fitness
               << " after " << o.result.evaluations << " evaluations (" << o.result.termination
-              << "), " << o.result.wall_time << " s; results in " << dir << "\n";
+              << "), " << o.result.wall_time << " s"
+              << (world().size > 1 ? " on " + std::to_string(world().size) + " MPI ranks" : "")
+              << "; results in " << dir << "\n";
   return 0;
 }
 
@@ -87,14 +93,17 @@ int run_design_cmd(const DesignArgs& a) {
   // validate the designer and its options before any work
   const std::string family = req.designer.substr(0, req.designer.find(':'));
   DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
+  const bool writer = world().rank == 0;  // under MPI, rank 0 alone touches the folder
   const bool fresh = !fs::exists(a.out);
-  bench::claim_run_folder(a.out, bench::design_fingerprint(s, req), a.force, "--out");
-  fs::remove(a.out + "/result.json");  // the folder's earlier run of the same design is redone
-  write_file_atomic(a.out + "/scenario.yaml", to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
+  if (writer) {
+    bench::claim_run_folder(a.out, bench::design_fingerprint(s, req), a.force, "--out");
+    fs::remove(a.out + "/result.json");  // the folder's earlier run of the same design is redone
+    write_file_atomic(a.out + "/scenario.yaml", to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
+  }
   try {
     return design_into(s, req, a.out, a.quiet);
   } catch (const InputError&) {
-    if (fresh) fs::remove_all(a.out);  // bad input found while setting up: nothing left behind
+    if (fresh && writer) fs::remove_all(a.out);  // bad input found while setting up: nothing left
     throw;
   }
 }
@@ -117,8 +126,9 @@ int resume_design_cmd(const DesignArgs& a) {
   if (fs::exists(dir + "/result.json")) {
     const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
     if (j.value("termination", "") != "interrupted") {
-      std::cerr << "design: " << dir << " is finished (termination: "
-                << j.value("termination", "?") << "); nothing to resume\n";
+      if (world().rank == 0)
+        std::cerr << "design: " << dir << " is finished (termination: "
+                  << j.value("termination", "?") << "); nothing to resume\n";
       return 0;
     }
   }
@@ -127,9 +137,10 @@ int resume_design_cmd(const DesignArgs& a) {
                                                                   : history_csv_header(space.names(), fitness_term_names()),
                                  dir + "/history.csv", space.names(), fitness_term_names());
   // the log as read (an unfinished last line dropped), before new rows are appended to it
-  write_file_atomic(dir + "/history.csv",
-                    history_csv(req.replay, space.names(), fitness_term_names()));
-  if (!a.quiet)
+  if (world().rank == 0)
+    write_file_atomic(dir + "/history.csv",
+                      history_csv(req.replay, space.names(), fitness_term_names()));
+  if (!a.quiet && world().rank == 0)
     std::cerr << "design: resuming " << req.designer << " in " << dir << " after "
               << req.replay.size() << " logged evaluations\n";
   return design_into(s, req, dir, a.quiet);

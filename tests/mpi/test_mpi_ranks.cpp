@@ -1,0 +1,171 @@
+// Designs and suites over MPI ranks (issue 12 acceptance 2 and 3, docs/parallel.md): the same
+// command under `mpirun -n 3` gives the same history.csv and result.json as one process (wall
+// times aside), and an MPI suite killed part-way and resumed ends with the tables of an
+// uninterrupted 1-process suite. Built and registered only with ISMC_WITH_MPI (label `mpi`).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <thread>
+
+#include "tests/cli_support.hpp"
+
+extern char** environ;
+
+namespace ismc {
+namespace {
+
+// mpirun refuses to start as root unless told; CI runs as root.
+void allow_root() {
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+}
+
+std::string mpirun(int ranks) {
+  allow_root();
+  return std::string(ISMC_MPIEXEC) + " --oversubscribe -n " + std::to_string(ranks) + " " +
+         std::getenv("ISMC_BIN");
+}
+
+// `ismc ARGS` as one process, or under mpirun with `ranks` ranks
+test::CliResult run(int ranks, const std::string& args) {
+  if (ranks == 1) return test::run_cli(args);
+  test::TempDir tmp;
+  test::CliResult r;
+  const std::string cmd = mpirun(ranks) + " " + args + " >" + tmp.file("out") + " 2>" + tmp.file("err");
+  const int status = std::system(cmd.c_str());
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = test::slurp(tmp.file("out"));
+  r.err = test::slurp(tmp.file("err"));
+  return r;
+}
+
+// history.csv without its last column (wall_time, the only one that may differ)
+std::string without_wall_times(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string out, line;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+nlohmann::json result_without_wall_time(const std::string& path) {
+  nlohmann::json j = nlohmann::json::parse(test::slurp(path));
+  j.erase("wall_time_s");
+  return j;
+}
+
+void expect_same_design_on_three_ranks(const std::string& designer, const std::string& sets) {
+  SCOPED_TRACE(designer);
+  test::TempDir dir;
+  const std::string args = "design --quiet --scenario experiments/scenarios/quick.yaml --budget 18 "
+                           "--seed 3 --designer " + designer + " " + sets + " --out ";
+  const auto one = run(1, args + dir.file("one"));
+  ASSERT_EQ(one.code, 0) << one.err;
+  const auto three = run(3, args + dir.file("three"));
+  ASSERT_EQ(three.code, 0) << three.err;
+  const std::string h1 = test::slurp(dir.file("one/history.csv"));
+  const std::string h3 = test::slurp(dir.file("three/history.csv"));
+  const long evaluations = nlohmann::json::parse(test::slurp(dir.file("one/result.json")))["evaluations"];
+  EXPECT_GE(evaluations, 14);  // two generations at least
+  EXPECT_EQ(std::count(h1.begin(), h1.end(), '\n'), evaluations + 1) << h1;  // and the header
+  EXPECT_EQ(without_wall_times(h1), without_wall_times(h3));
+  EXPECT_EQ(result_without_wall_time(dir.file("one/result.json")),
+            result_without_wall_time(dir.file("three/result.json")));
+  EXPECT_EQ(test::slurp(dir.file("one/scenario.yaml")), test::slurp(dir.file("three/scenario.yaml")));
+}
+
+TEST(MpiDesign, GaOnThreeRanksGivesTheOneProcessHistory) {
+  expect_same_design_on_three_ranks("ga", "--set design.ga.population=7");
+}
+
+TEST(MpiDesign, NloptOnThreeRanksGivesTheOneProcessHistory) {
+  expect_same_design_on_three_ranks("nlopt:GN_CRS2_LM", "--set design.nlopt.population=14");
+}
+
+TEST(MpiDesign, PagmoOnThreeRanksGivesTheOneProcessHistory) {
+  expect_same_design_on_three_ranks("pagmo:sga", "--set design.pagmo.population=7 --threads 2");
+}
+
+TEST(MpiDesign, BadInputOnEveryRankIsReportedOnceWithExitCode2) {
+  test::TempDir dir;
+  const auto r = run(3, "design --quiet --scenario experiments/scenarios/quick.yaml --budget 0 "
+                        "--out " + dir.file("o"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  const std::string needle = "--budget has value '0'";
+  const auto first = r.err.find(needle);
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(needle, first + 1), std::string::npos) << "printed more than once:\n" << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/history.csv")));
+}
+
+// (scenario paths in a suite file are relative to it: the repository's quick scenario by
+// absolute path)
+const std::string kSuite = R"(name: mpi-resume-test
+budget: 20
+seeds: [1, 2, 3, 4, 5]
+threads: 1
+designers: [ga, random, compass]
+problems:
+  - {name: quick, scenario: )" + test::repo_file("experiments/scenarios/quick.yaml") + R"(,
+     set: ["design.ga.population=4"]}
+)";
+
+int count_results(const std::filesystem::path& dir) {
+  int n = 0;
+  if (!std::filesystem::exists(dir)) return 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    n += e.path().filename() == "result.json";
+  return n;
+}
+
+// Start `cmd` (through sh, exec'ed so the pid is mpirun's own).
+pid_t spawn(const std::string& cmd) {
+  const std::string line = "exec " + cmd + " >/dev/null 2>&1";
+  const char* argv[] = {"/bin/sh", "-c", line.c_str(), nullptr};
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  return pid;
+}
+
+TEST(MpiSuite, KilledAndResumedOnThreeRanksGivesTheTablesOfAnUninterruptedProcess) {
+  test::TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kSuite);
+  const std::string args = "bench suite --quiet --no-plots --suite " + suite + " --out ";
+  const auto full = run(1, args + dir.file("full"));
+  ASSERT_EQ(full.code, 0) << full.err;
+  const int total = count_results(dir.file("full/runs"));
+  ASSERT_EQ(total, 11);  // ga and random at 5 seeds, compass once
+
+  // on 3 ranks: killed once some runs are stored, then the same command again
+  const std::string part = dir.file("part");
+  const pid_t pid = spawn(mpirun(3) + " " + args + part);
+  for (int i = 0; i < 6000 && count_results(part + "/runs") < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGTERM);  // mpirun passes it on to every rank
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const int before = count_results(part + "/runs");
+  EXPECT_GE(before, 2);
+  EXPECT_LT(before, total) << "the suite finished before it could be interrupted";
+  const auto resumed = run(3, args + part);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(count_results(part + "/runs"), total);
+  for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
+    EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(part))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  // every run's files too (wall times aside)
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.file("full/runs"))) {
+    if (e.path().filename() != "history.csv") continue;
+    const auto rel = std::filesystem::relative(e.path(), dir.file("full"));
+    EXPECT_EQ(without_wall_times(test::slurp(e.path())),
+              without_wall_times(test::slurp(part + "/" + rel.string())))
+        << rel;
+  }
+}
+
+}  // namespace
+}  // namespace ismc
