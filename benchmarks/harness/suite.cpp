@@ -190,7 +190,9 @@ SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const 
   const Scenario sc = load_scenario(p.scenario_file, p.sets);
   const std::string dir = run_dir(out, p, d, run.seed);
   std::ostringstream label;
-  label << "suite: run " << run.k << " " << p.name << " " << d << " seed " << run.seed;
+  label << "suite: run " << run.k << "/"
+        << spec.problems.size() * spec.seeds.size() * spec.designers.size() << " " << p.name << " "
+        << d << " seed " << run.seed;
   DesignRequest req;
   req.designer = d;
   req.budget = {spec.budget, 0};
