@@ -18,10 +18,12 @@ extern char** environ;
 namespace ismc {
 namespace {
 
-// mpirun refuses to start as root unless told; CI runs as root.
+// mpirun refuses to start as root unless told; CI runs as root. In a container, Open MPI's
+// shared-memory single-copy mode (CMA) may be forbidden: plain copies work everywhere.
 void allow_root() {
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 0);
 }
 
 std::string mpirun(int ranks) {
@@ -121,12 +123,18 @@ int count_results(const std::filesystem::path& dir) {
   return n;
 }
 
-// Start `cmd` (through sh, exec'ed so the pid is mpirun's own).
+// Start `cmd` (through sh, exec'ed so the pid is mpirun's own) in a process group of its own, so
+// that mpirun and its ranks can be killed at once, as a lost job is.
 pid_t spawn(const std::string& cmd) {
   const std::string line = "exec " + cmd + " >/dev/null 2>&1";
   const char* argv[] = {"/bin/sh", "-c", line.c_str(), nullptr};
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, &attr, const_cast<char**>(argv), environ), 0);
+  posix_spawnattr_destroy(&attr);
   return pid;
 }
 
@@ -139,17 +147,22 @@ TEST(MpiSuite, KilledAndResumedOnThreeRanksGivesTheTablesOfAnUninterruptedProces
   const int total = count_results(dir.file("full/runs"));
   ASSERT_EQ(total, 11);  // ga and random at 5 seeds, compass once
 
-  // on 3 ranks: killed once some runs are stored, then the same command again
+  // on 3 ranks: stopped after 3 runs (--max-runs), then killed (mpirun and every rank, SIGKILL)
+  // once more runs are stored, then the same command again
   const std::string part = dir.file("part");
+  const auto first = run(3, args + part + " --max-runs 3");
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_EQ(count_results(part + "/runs"), 3);
   const pid_t pid = spawn(mpirun(3) + " " + args + part);
-  for (int i = 0; i < 6000 && count_results(part + "/runs") < 2; ++i)
+  for (int i = 0; i < 6000 && count_results(part + "/runs") < 5; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(pid, SIGTERM);  // mpirun passes it on to every rank
+  kill(-pid, SIGKILL);  // mpirun and every rank, at once
   int status = 0;
   waitpid(pid, &status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const int before = count_results(part + "/runs");
-  EXPECT_GE(before, 2);
-  EXPECT_LT(before, total) << "the suite finished before it could be interrupted";
+  EXPECT_GE(before, 3);
+  EXPECT_LT(before, total) << "the suite finished before it could be killed";
   const auto resumed = run(3, args + part);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(count_results(part + "/runs"), total);
