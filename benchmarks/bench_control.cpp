@@ -2,8 +2,8 @@
 // each controller, and one 10 s paper-scenario task-ismc run (1e5 RK4 steps at 1e-4 s).
 #include <benchmark/benchmark.h>
 
-#include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
+#include "core/io/scenario.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace ismc {

@@ -31,19 +31,21 @@ struct CandidateSetup {
 
 void BM_CandidateToControllerTyped(benchmark::State& st) {
   CandidateSetup c;
-  const auto proto = c.entry.prototype(c.s.controllers["task-ismc"], c.s.source, "controllers.task-ismc.");
+  const auto proto =
+      c.entry.prototype(c.s.controllers["task-ismc"], c.s.source, "controllers.task-ismc.");
   std::vector<int> bound;
   for (const auto& v : c.space.variables)
     for (std::size_t k = 0; k < proto->slots().size(); ++k)
       if (proto->slots()[k].name == v.name) bound.push_back(static_cast<int>(k));
-  for (auto _ : st) benchmark::DoNotOptimize(proto->make(bound, c.x.data(), c.nominal, c.ctx, nullptr));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(proto->make(bound, c.x.data(), c.nominal, c.ctx, nullptr));
 }
 BENCHMARK(BM_CandidateToControllerTyped)->Unit(benchmark::kNanosecond);
 
 void BM_CandidateToControllerYamlRoundTrip(benchmark::State& st) {
   CandidateSetup c;
-  const std::string text = to_yaml(c.entry.resolve(c.s.controllers["task-ismc"], c.s.source,
-                                                   "controllers.task-ismc."));
+  const std::string text =
+      to_yaml(c.entry.resolve(c.s.controllers["task-ismc"], c.s.source, "controllers.task-ismc."));
   for (auto _ : st) {
     YAML::Node params = YAML::Load(text);
     c.space.apply(c.x, params);

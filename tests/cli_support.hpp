@@ -1,5 +1,7 @@
 #pragma once
 // Running the ismc program from tests: exit code, stdout and stderr.
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -8,8 +10,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 namespace ismc::test {

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <iostream>
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>

@@ -27,7 +27,8 @@ inline bool contains_token(const std::string& msg, const std::string& value) {
 
 inline std::string without(std::string s, const std::string& what) {
   if (what.empty()) return s;
-  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what)) s.erase(p, what.size());
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what))
+    s.erase(p, what.size());
   return s;
 }
 
@@ -37,10 +38,10 @@ inline void expect_names_file_key_value_allowed(const std::string& msg, const st
                                                 const std::string& key,
                                                 const std::vector<std::string>& values,
                                                 const std::vector<std::string>& allowed) {
-  EXPECT_NE(msg.find(file), std::string::npos) << "message does not name the file " << file
-                                               << ":\n" << msg;
-  EXPECT_NE(msg.find(key), std::string::npos) << "message does not name the key " << key
-                                              << ":\n" << msg;
+  EXPECT_NE(msg.find(file), std::string::npos) << "message does not name the file " << file << ":\n"
+                                               << msg;
+  EXPECT_NE(msg.find(key), std::string::npos) << "message does not name the key " << key << ":\n"
+                                              << msg;
   std::string rest = without(without(msg, file), key);
   for (const auto& a : allowed) rest = without(rest, a);
   bool has_value = false;

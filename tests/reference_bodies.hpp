@@ -38,12 +38,12 @@ inline Geometry geometry(const ModelParams& P) {
 
 // Positions and orientations of all 13 bodies at one pose.
 struct Bodies {
-  Vec3 platform_com;                   // = p
-  Mat3 platform_R;                     // = R
-  std::array<Vec3, kLegs> lower_com;   // b_i + c1 n_i
-  std::array<Vec3, kLegs> upper_com;   // A_i - c2 n_i, A_i = p + R a_i
-  std::array<Vec3, kLegs> axis;        // n_i (both leg bodies point along it)
-  std::array<double, kLegs> length;    // |A_i - b_i|
+  Vec3 platform_com;                  // = p
+  Mat3 platform_R;                    // = R
+  std::array<Vec3, kLegs> lower_com;  // b_i + c1 n_i
+  std::array<Vec3, kLegs> upper_com;  // A_i - c2 n_i, A_i = p + R a_i
+  std::array<Vec3, kLegs> axis;       // n_i (both leg bodies point along it)
+  std::array<double, kLegs> length;   // |A_i - b_i|
 };
 
 inline Bodies bodies(const ModelParams& P, const Geometry& g, const Vec6& X) {
@@ -145,8 +145,9 @@ inline Mat6 mass_matrix(const ModelParams& P, const Vec6& X, double h = 1e-6) {
 inline Vec6 gravity(const ModelParams& P, const Vec6& X, double h = 1e-5) {
   Vec6 G;
   for (int i = 0; i < 6; ++i)
-    G[i] = (potential_energy(P, X + h * Vec6::Unit(i)) - potential_energy(P, X - h * Vec6::Unit(i))) /
-           (2.0 * h);
+    G[i] =
+        (potential_energy(P, X + h * Vec6::Unit(i)) - potential_energy(P, X - h * Vec6::Unit(i))) /
+        (2.0 * h);
   return G;
 }
 

@@ -26,9 +26,11 @@ bool has_token(const std::string& msg, const std::string& word) {
 
 // A quick scenario whose design space is one variable named `name`.
 test::CliResult design_with_variable(const test::TempDir& dir, const std::string& name) {
-  const std::string scenario = dir.write(
-      "s.yaml", "name: bad\ntrajectory: {duration: 0.05}\nsimulation: {step: 1.0e-3}\n"
-                "design:\n  space:\n    - {name: " + name + ", lower: 1, upper: 2}\n");
+  const std::string scenario =
+      dir.write("s.yaml",
+                "name: bad\ntrajectory: {duration: 0.05}\nsimulation: {step: 1.0e-3}\n"
+                "design:\n  space:\n    - {name: " +
+                    name + ", lower: 1, upper: 2}\n");
   return test::run_cli("design --scenario " + scenario + " --designer random --budget 4 --quiet " +
                        "--threads 2 --out " + dir.file("out"));
 }
@@ -38,7 +40,7 @@ TEST(BadInput, DesignVariableWithIndexOutOfRangeExits2NamingItAndTheAllowedNames
   const auto r = design_with_variable(dir, "K_7");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(has_token(r.err, "K_7")) << r.err;
-  EXPECT_TRUE(has_token(r.err, "K_6")) << r.err;   // the names that exist are listed
+  EXPECT_TRUE(has_token(r.err, "K_6")) << r.err;  // the names that exist are listed
   EXPECT_TRUE(has_token(r.err, "C1_1")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out/result.json")));
 }

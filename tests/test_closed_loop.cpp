@@ -6,10 +6,10 @@
 #include <map>
 #include <tuple>
 
-#include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/control/gains.hpp"
 #include "core/control/sliding_surface.hpp"
+#include "core/io/scenario.hpp"
 #include "core/sim/simulation.hpp"
 #include "tests/cli_support.hpp"
 
@@ -35,9 +35,9 @@ double max_norm(const std::vector<Vec6>& v) {
 // Nominal plant + exact measurement: every perturbation is absent, so the ISM surface stays at
 // zero and the switching part does nothing: task-ismc tracks exactly like its nominal part (ctc).
 TEST(ClosedLoop, NominalExactTaskIsmcStaysOnSurfaceAndEqualsCtc) {
-  Scenario s = load_scenario("experiments/scenarios/paper.yaml",
-                             {"perturbed_plant=false", "measurement.exact=true",
-                              "simulation.log_every=1"});
+  Scenario s =
+      load_scenario("experiments/scenarios/paper.yaml",
+                    {"perturbed_plant=false", "measurement.exact=true", "simulation.log_every=1"});
   const SimulationResult ismc = simulate(s, "task-ismc", true);
   const SimulationResult ctc = simulate(s, "ctc", true);
   ASSERT_TRUE(ismc.ok) << ismc.reason;
@@ -162,7 +162,8 @@ TEST(ClosedLoop, LegPastItsLimitEndsRunAndSimulateStillWritesOutputs) {
   test::TempDir dir;
   const auto r = test::run_cli(
       "simulate --scenario experiments/scenarios/quick.yaml --controller task-ismc "
-      "--set simulation.leg_length_max=1.6 --out " + dir.path.string() + " --quiet");
+      "--set simulation.leg_length_max=1.6 --out " +
+      dir.path.string() + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto metrics = nlohmann::json::parse(test::slurp(dir.file("metrics.json")));
   EXPECT_EQ(metrics["status"], "failed");
@@ -177,8 +178,10 @@ TEST(ClosedLoop, LegPastItsLimitEndsRunAndSimulateStillWritesOutputs) {
 TEST(ClosedLoop, SimulateThatCannotWriteItsOutputExits1NamingTheFile) {
   test::TempDir dir;
   std::filesystem::create_directories(dir.file("o/timeseries.csv.tmp"));
-  const auto r = test::run_cli("simulate --scenario experiments/scenarios/quick.yaml "
-                               "--controller task-ismc --out " + dir.file("o") + " --quiet");
+  const auto r = test::run_cli(
+      "simulate --scenario experiments/scenarios/quick.yaml "
+      "--controller task-ismc --out " +
+      dir.file("o") + " --quiet");
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("failure"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(dir.file("o/timeseries.csv.tmp")), std::string::npos) << r.err;
@@ -187,16 +190,18 @@ TEST(ClosedLoop, SimulateThatCannotWriteItsOutputExits1NamingTheFile) {
 
 TEST(ClosedLoop, SimulateWritesMetricsKeyedByAxis) {
   test::TempDir dir;
-  const auto r = test::run_cli("simulate --scenario experiments/scenarios/quick.yaml "
-                               "--controller hybrid-ismc --out " + dir.path.string() + " --quiet");
+  const auto r = test::run_cli(
+      "simulate --scenario experiments/scenarios/quick.yaml "
+      "--controller hybrid-ismc --out " +
+      dir.path.string() + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto m = nlohmann::json::parse(test::slurp(dir.file("metrics.json")));
   EXPECT_EQ(m["status"], "ok");
   for (const char* key : {"rmse", "mse", "max_abs_error"})
     for (const char* axis : kAxisNames) EXPECT_TRUE(m[key].contains(axis)) << key << " " << axis;
   // the resolved scenario can be run again as it is
-  const auto again = test::run_cli("simulate --scenario " + dir.file("scenario.yaml") +
-                                   " --out " + dir.file("again") + " --quiet");
+  const auto again = test::run_cli("simulate --scenario " + dir.file("scenario.yaml") + " --out " +
+                                   dir.file("again") + " --quiet");
   ASSERT_EQ(again.code, 0) << again.err;
   const auto m2 = nlohmann::json::parse(test::slurp(dir.file("again/metrics.json")));
   EXPECT_EQ(m2["rmse"], m["rmse"]);

@@ -3,19 +3,18 @@
 
 #include <cmath>
 
-#include "core/io/scenario.hpp"
-#include "core/sim/scenario.hpp"
 #include "core/design/batch.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
+#include "core/io/scenario.hpp"
+#include "core/sim/scenario.hpp"
 #include "tests/cli_support.hpp"
-#include "tests/registry_support.hpp"
 #include "tests/message_checks.hpp"
+#include "tests/registry_support.hpp"
 #include "tests/test_functions.hpp"
 
 namespace ismc {
 namespace {
-
 
 // result.json without the fields that legitimately differ between runs (wall times, threads)
 nlohmann::json comparable_result(const std::string& path) {
@@ -36,10 +35,10 @@ TEST(Design, SameSeedSameResultsWithOneAndTwoThreads) {
   for (const std::string& d : test::every_designer()) {
     test::TempDir dir;
     for (int threads : {1, 2}) {
-      const auto r = test::run_cli("design --scenario experiments/scenarios/quick.yaml --designer '" + d + "'" +
-                                   " --budget 45 --seed 7 --quiet --threads " +
-                                   std::to_string(threads) + " --out " +
-                                   dir.file("t" + std::to_string(threads)));
+      const auto r =
+          test::run_cli("design --scenario experiments/scenarios/quick.yaml --designer '" + d +
+                        "'" + " --budget 45 --seed 7 --quiet --threads " + std::to_string(threads) +
+                        " --out " + dir.file("t" + std::to_string(threads)));
       ASSERT_EQ(r.code, 0) << d << ": " << r.err;
     }
     EXPECT_EQ(comparable_result(dir.file("t1/result.json")),
@@ -113,8 +112,9 @@ TEST_F(QuickFitness, TermsAreTheRunsSlidingVariableSumAndUnmatchedTermWeightedAs
   EXPECT_NEAR(e.terms[0], c_s, 1e-12 * c_s);
   EXPECT_NEAR(e.terms[1], u_m, 1e-12 * u_m);
   EXPECT_NEAR(e.fitness, std::exp(-2.0), 1e-12);
-  EXPECT_NE(FitnessEvaluator(s, paper_box("task-ismc")).evaluate(paper_point()).reason.find(
-                "out of bounds: C1_3 = 87 outside [100, 400]"),
+  EXPECT_NE(FitnessEvaluator(s, paper_box("task-ismc"))
+                .evaluate(paper_point())
+                .reason.find("out of bounds: C1_3 = 87 outside [100, 400]"),
             std::string::npos);
 
   s.fitness = YAML::Load("{weights: [0.02, 0.6]}");
@@ -125,15 +125,16 @@ TEST_F(QuickFitness, TermsAreTheRunsSlidingVariableSumAndUnmatchedTermWeightedAs
 }
 
 TEST_F(QuickFitness, BadCandidatesScoreZeroWithReasonAndTheBatchGoesOn) {
-  s.design = YAML::Load("{space: [{name: Kp_1, lower: 1, upper: 1.0e12}, "
-                        "{name: Kd_1, lower: -10, upper: 1000}]}");
+  s.design = YAML::Load(
+      "{space: [{name: Kp_1, lower: 1, upper: 1.0e12}, "
+      "{name: Kd_1, lower: -10, upper: 1000}]}");
   const FitnessEvaluator f(s, design_space_from(s.design, "task-ismc", s.source));
   const BatchEvaluator batch(f, 2);
-  const std::vector<Point> pts{{4e4, 400},          // fine
-                               {4e4, 2000},         // out of bounds
-                               {NAN, 400},          // non-finite
-                               {4e4, -5},           // invalid parameter (Kd must be > 0)
-                               {1e12, 400},         // diverges at a 1e-3 s step
+  const std::vector<Point> pts{{4e4, 400},   // fine
+                               {4e4, 2000},  // out of bounds
+                               {NAN, 400},   // non-finite
+                               {4e4, -5},    // invalid parameter (Kd must be > 0)
+                               {1e12, 400},  // diverges at a 1e-3 s step
                                {4e4, 400}};
   const auto ev = batch.evaluate_batch(pts);
   ASSERT_EQ(ev.size(), pts.size());
@@ -213,14 +214,15 @@ TEST(DesignCli, EmptyBoxRefused) {
                {"quick.yaml", "design.space", "non-empty list"});
 }
 TEST(DesignCli, InvertedBoxRefused) {
-  expect_exit2("design --scenario experiments/scenarios/quick.yaml "
-               "--set 'design.space=[{name: K_1, lower: 9000, upper: 5000}]'",
-               {"quick.yaml", "design.space[0].lower", "9000", "<= design.space[0].upper"});
+  expect_exit2(
+      "design --scenario experiments/scenarios/quick.yaml "
+      "--set 'design.space=[{name: K_1, lower: 9000, upper: 5000}]'",
+      {"quick.yaml", "design.space[0].lower", "9000", "<= design.space[0].upper"});
 }
 TEST(DesignCli, UnknownDesignSectionKeyRefused) {
-  const std::string err =
-      expect_exit2("design --scenario experiments/scenarios/quick.yaml --set design.gaa.population=3",
-                   {"quick.yaml", "design.gaa", "allowed keys in 'design'"});
+  const std::string err = expect_exit2(
+      "design --scenario experiments/scenarios/quick.yaml --set design.gaa.population=3",
+      {"quick.yaml", "design.gaa", "allowed keys in 'design'"});
   // the value and the known section `ga` named by themselves, not only inside the key
   const std::string rest = test::without(err, "design.gaa");
   EXPECT_TRUE(test::contains_token(rest, "population: 3")) << err;

@@ -41,12 +41,13 @@ struct Case {
 };
 
 TEST(DesignResume, SigintAfterTheSecondBatchKeepsHistoryAndResumeGivesTheUninterruptedHistory) {
-  for (const Case c : {Case{"ga", "design.ga.population=4"}, Case{"random", "design.random.batch=4"}}) {
+  for (const Case c :
+       {Case{"ga", "design.ga.population=4"}, Case{"random", "design.random.batch=4"}}) {
     SCOPED_TRACE(c.designer);
     test::TempDir dir;
-    const std::vector<std::string> args{"design", "--scenario", kQuick, "--designer", c.designer,
-                                        "--budget", "60", "--seed", "3", "--threads", "1",
-                                        "--set", c.batch_option, "--quiet", "--out"};
+    const std::vector<std::string> args{
+        "design", "--scenario", kQuick, "--designer", c.designer,     "--budget", "60",   "--seed",
+        "3",      "--threads",  "1",    "--set",      c.batch_option, "--quiet",  "--out"};
     auto with_out = [&](const std::string& out) {
       auto a = args;
       a.push_back(out);
@@ -106,11 +107,15 @@ TEST(DesignResume, ResumeRefusesAFolderThatIsNotADesign) {
 TEST(DesignReuse, SimulateDesignReproducesTheBestFitnessTermsExactly) {
   test::TempDir dir;
   const std::string d = dir.file("d");
-  ASSERT_EQ(test::run_cli("design --quiet --scenario " + kQuick + " --designer random --budget 10 "
-                          "--seed 5 --set design.random.batch=5 --out " + d).code, 0);
+  ASSERT_EQ(test::run_cli("design --quiet --scenario " + kQuick +
+                          " --designer random --budget 10 "
+                          "--seed 5 --set design.random.batch=5 --out " +
+                          d)
+                .code,
+            0);
   const auto result = json_file(d + "/result.json");
-  for (const std::string& how : std::vector<std::string>{"--design " + d,
-                                "--scenario " + d + "/scenario.yaml --gains " + d + "/result.json"}) {
+  for (const std::string& how : std::vector<std::string>{
+           "--design " + d, "--scenario " + d + "/scenario.yaml --gains " + d + "/result.json"}) {
     SCOPED_TRACE(how);
     const std::string out = dir.file("s" + std::to_string(how.size()));
     const auto r = test::run_cli("simulate --quiet " + how + " --out " + out);
@@ -129,13 +134,20 @@ TEST(DesignReuse, ADesignRerunFromItsOwnScenarioYamlGivesTheSameHistory) {
   test::TempDir dir;
   const std::string d = dir.file("d");
   // not the defaults (ga, 420, seed 1): the rerun must take them from scenario.yaml
-  ASSERT_EQ(test::run_cli("design --quiet --scenario " + kQuick + " --designer random --budget 12 "
-                          "--seed 9 --set design.random.batch=3 --out " + d).code, 0);
-  const auto r = test::run_cli("design --quiet --scenario " + d + "/scenario.yaml --out " + dir.file("again"));
+  ASSERT_EQ(test::run_cli("design --quiet --scenario " + kQuick +
+                          " --designer random --budget 12 "
+                          "--seed 9 --set design.random.batch=3 --out " +
+                          d)
+                .code,
+            0);
+  const auto r =
+      test::run_cli("design --quiet --scenario " + d + "/scenario.yaml --out " + dir.file("again"));
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(comparable_history(dir.file("again/history.csv")), comparable_history(d + "/history.csv"));
+  EXPECT_EQ(comparable_history(dir.file("again/history.csv")),
+            comparable_history(d + "/history.csv"));
   const auto a = json_file(d + "/result.json"), b = json_file(dir.file("again/result.json"));
-  for (const char* k : {"designer", "seed", "budget", "best", "fitness"}) EXPECT_EQ(a[k], b[k]) << k;
+  for (const char* k : {"designer", "seed", "budget", "best", "fitness"})
+    EXPECT_EQ(a[k], b[k]) << k;
   // the same run: the same fingerprint (resolved scenario, designer, options, budget, seed)
   auto values = [](const std::string& f) { return json_file(f)["values"]; };
   EXPECT_EQ(values(d + "/fingerprint.json"), values(dir.file("again/fingerprint.json")));

@@ -198,16 +198,16 @@ TEST(Dynamics, LagrangianCoriolisFromModelMassMatrixFiniteDifferences) {
       const Mat6 Mdot = (M_at(X + h * Xd) - M_at(X - h * Xd)) / (2 * h);
       Vec6 grad;
       for (int i = 0; i < 6; ++i)
-        grad[i] = (Xd.dot(M_at(X + h * Vec6::Unit(i)) * Xd) -
-                   Xd.dot(M_at(X - h * Vec6::Unit(i)) * Xd)) /
-                  (2 * h);
+        grad[i] =
+            (Xd.dot(M_at(X + h * Vec6::Unit(i)) * Xd) - Xd.dot(M_at(X - h * Vec6::Unit(i)) * Xd)) /
+            (2 * h);
       const Vec6 Vxd = Mdot * Xd - 0.5 * grad;
       PoseKinematics k;
       model.kinematics(X, k);
       const Vec6 c = model.bias(k, Xd) - model.gravity(k);
-      EXPECT_LT(rel(c, Vxd), 1e-5) << "massless=" << P.massless_legs << " X=" << X.transpose()
-                                   << "\nmodel V Xd=" << c.transpose()
-                                   << "\nLagrange  =" << Vxd.transpose();
+      EXPECT_LT(rel(c, Vxd), 1e-5)
+          << "massless=" << P.massless_legs << " X=" << X.transpose()
+          << "\nmodel V Xd=" << c.transpose() << "\nLagrange  =" << Vxd.transpose();
     }
   }
 }
@@ -223,9 +223,9 @@ TEST(Dynamics, LagrangianCoriolisFromReferenceKineticEnergyOnly) {
       PoseKinematics k;
       model.kinematics(X, k);
       const Vec6 c = model.bias(k, Xd) - model.gravity(k);
-      EXPECT_LT(rel(c, Vxd), 1e-5) << "massless=" << P.massless_legs << " X=" << X.transpose()
-                                   << "\nmodel V Xd=" << c.transpose()
-                                   << "\nreference =" << Vxd.transpose();
+      EXPECT_LT(rel(c, Vxd), 1e-5)
+          << "massless=" << P.massless_legs << " X=" << X.transpose()
+          << "\nmodel V Xd=" << c.transpose() << "\nreference =" << Vxd.transpose();
     }
   }
 }
@@ -269,8 +269,8 @@ TEST(Dynamics, PowerBalanceEnergyChangeEqualsLegWorkUnderConstantForces) {
     const double dE = E1 - E0;
     const double scale = std::max(std::abs(work), std::abs(dE));
     std::cout << "[ power ] massless=" << P.massless_legs << " work " << work << " J, dE " << dE
-              << " J, relative mismatch " << std::abs(dE - work) / scale << ", X(1s)="
-              << s.X.transpose() << "\n";
+              << " J, relative mismatch " << std::abs(dE - work) / scale
+              << ", X(1s)=" << s.X.transpose() << "\n";
     EXPECT_GT(std::abs(work), 1.0);  // the test is not vacuous
     EXPECT_LT(std::abs(dE - work) / scale, 1e-6)
         << "massless=" << P.massless_legs << " work=" << work << " dE=" << dE;
@@ -322,9 +322,9 @@ TEST(Dynamics, PowerBalanceWithFrictionEnergyChangeEqualsWorkMinusDissipation) {
 
 // ---------------------------------------------------------------- friction
 
-// The friction law as docs/model.md#friction defines it (restated), with hand values: zero at rest, F_c tanh 1
-// at v_eps, saturation at F_c. Its effect on the motion is checked independently by the energy
-// it dissipates (PowerBalanceWithFriction...).
+// The friction law as docs/model.md#friction defines it (restated), with hand values: zero at rest,
+// F_c tanh 1 at v_eps, saturation at F_c. Its effect on the motion is checked independently by the
+// energy it dissipates (PowerBalanceWithFriction...).
 TEST(Dynamics, FrictionIsViscousPlusCoulombTanhAndOdd) {
   const ModelParams P = with_friction();
   const StewartModel model(P);

@@ -134,7 +134,11 @@ TEST_F(Fd, ForwardDifferencesUseNPlusOnePoints) {
 
 TEST_F(Fd, FlatBoxDirectionHasZeroDerivativeAndNoPoint) {
   test::TestFunction flat(
-      2, 1.0, 1.0, [](const Point& x) { return std::vector<double>{x[0], x[1]}; }, 2);
+      2, 1.0, 1.0,
+      [](const Point& x) {
+        return std::vector<double>{x[0], x[1]};
+      },
+      2);
   DesignContext c(flat, Budget{10, 0}, 1, nullptr);
   const auto d = fd::gradient(c, {1.0, 1.0}, nullptr, fd::Options{}, kNegLog, 0);
   EXPECT_EQ(d.jacobian, std::vector<double>(2, 0.0));

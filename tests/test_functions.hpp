@@ -14,8 +14,11 @@ class TestFunction : public Objective {
  public:
   using Fn = std::function<std::vector<double>(const Point&)>;  // residuals
   TestFunction(int dim, double lo, double hi, Fn residuals, int n_residuals, int threads = 1)
-      : lower_(dim, lo), upper_(dim, hi), residuals_(std::move(residuals)),
-        n_residuals_(n_residuals), threads_(threads) {
+      : lower_(dim, lo),
+        upper_(dim, hi),
+        residuals_(std::move(residuals)),
+        n_residuals_(n_residuals),
+        threads_(threads) {
     for (int i = 0; i < dim; ++i) names_.push_back("x_" + std::to_string(i + 1));
   }
   int dimension() const override { return static_cast<int>(lower_.size()); }

@@ -146,7 +146,8 @@ TEST(Ga, UnknownOptionAndInvalidValuesAreRefused) {
 // uniform mutation at rate 0.01 changes a gene or two). Later generations share genes between
 // individuals, so a child's parents can no longer be told apart.
 struct Traced {
-  int self_crossed = 0;  // crossover children equal to one parent: taken as a parent paired with itself
+  int self_crossed =
+      0;  // crossover children equal to one parent: taken as a parent paired with itself
 };
 
 bool gene_wise_from(const Point& child, const Point& a, const Point& b) {
@@ -168,9 +169,8 @@ Traced trace_generation(const std::vector<EvaluationRecord>& parents,
   Traced t;
   std::vector<int> order(n);  // by fitness, best first
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return parents[a].eval.fitness > parents[b].eval.fitness;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return parents[a].eval.fitness > parents[b].eval.fitness; });
   std::vector<int> reps;  // one index per distinct point
   std::vector<int> group(n);
   for (int a = 0; a < n; ++a) {
@@ -249,8 +249,7 @@ TEST(Ga, GenerationIsElitesThenCrossoverThenMutationChildrenOfSelectedParents) {
     const Traced t = trace_generation(parents, children, "seed " + std::to_string(seed));
     self_crossed += t.self_crossed;
   }
-  std::cout << "crossover children of a parent paired with itself: " << self_crossed
-            << " of 140\n";
+  std::cout << "crossover children of a parent paired with itself: " << self_crossed << " of 140\n";
 }
 
 }  // namespace

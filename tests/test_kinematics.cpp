@@ -83,8 +83,8 @@ void expect_not_converged(const Vec6& q, const char* what) {
   const JointGeometry& g = model().geometry();
   Vec6 X = (Vec6() << 0, 0, 1.5, 0, 0, 0).finished();
   const FkReport rep = forward_kinematics(g, q, X, 50, 1e-12);
-  EXPECT_FALSE(rep.converged) << what << ": returned X = " << X.transpose()
-                              << ", residual " << rep.residual;
+  EXPECT_FALSE(rep.converged) << what << ": returned X = " << X.transpose() << ", residual "
+                              << rep.residual;
   EXPECT_FALSE(rep.residual <= 1e-12) << what;
   if (X.allFinite() && std::isfinite(rep.residual)) {
     EXPECT_NEAR(rep.residual, max_abs_diff(leg_lengths(g, X), q), 1e-9) << what;
@@ -153,8 +153,8 @@ TEST(Kinematics, TaskJacobianMatchesCentralDifferencesOfLegLengths) {
     compute_kinematics(g, X, k);
     Mat6 Jfd;
     for (int j = 0; j < 6; ++j)
-      Jfd.col(j) = (leg_lengths(g, X + h * Vec6::Unit(j)) - leg_lengths(g, X - h * Vec6::Unit(j))) /
-                   (2 * h);
+      Jfd.col(j) =
+          (leg_lengths(g, X + h * Vec6::Unit(j)) - leg_lengths(g, X - h * Vec6::Unit(j))) / (2 * h);
     const double scale = k.JX.cwiseAbs().maxCoeff();
     EXPECT_LT(max_abs_diff(k.JX, Jfd) / scale, 1e-6) << "X = " << X.transpose() << "\nJX=\n"
                                                      << k.JX << "\nFD=\n"
@@ -204,7 +204,8 @@ TEST(Kinematics, EulerRateMapGivesOmegaFromFiniteDifferencesOfRotation) {
     const Mat3 Rd = (rotation(e + h * ed) - rotation(e - h * ed)) / (2 * h);
     const Mat3 W = Rd * rotation(e).transpose();
     const Vec3 omega = euler_rate_map(e) * ed;
-    EXPECT_LT(max_abs_diff(W, skew(omega)), 1e-8) << "e=" << e.transpose() << " ed=" << ed.transpose();
+    EXPECT_LT(max_abs_diff(W, skew(omega)), 1e-8)
+        << "e=" << e.transpose() << " ed=" << ed.transpose();
   }
 }
 
@@ -213,12 +214,14 @@ TEST(Kinematics, EulerRateMapDerivativeMatchesFiniteDifferencesAlongTrajectory) 
   const double h = 1e-6;
   for (double t = 0.0; t <= 10.0 + 1e-12; t += 0.05) {
     const TrajectoryPoint p = traj.at(t);
-    const Mat3 Tfd = (euler_rate_map(traj.at(t + h).X.tail<3>()) -
-                      euler_rate_map(traj.at(t - h).X.tail<3>())) /
-                     (2 * h);
+    const Mat3 Tfd =
+        (euler_rate_map(traj.at(t + h).X.tail<3>()) - euler_rate_map(traj.at(t - h).X.tail<3>())) /
+        (2 * h);
     const Mat3 Td = euler_rate_map_derivative(p.X.tail<3>(), p.Xd.tail<3>());
     const double scale = std::max(1.0, Td.cwiseAbs().maxCoeff());
-    EXPECT_LT(max_abs_diff(Td, Tfd) / scale, 1e-7) << "t=" << t << "\nTd=\n" << Td << "\nFD=\n" << Tfd;
+    EXPECT_LT(max_abs_diff(Td, Tfd) / scale, 1e-7) << "t=" << t << "\nTd=\n"
+                                                   << Td << "\nFD=\n"
+                                                   << Tfd;
   }
 }
 

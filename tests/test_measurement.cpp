@@ -116,7 +116,8 @@ TEST(Measurement, NoisyEvaluationsAreIdenticalWithOneAndTwoThreads) {
                                        "measurement.rate_noise=1e-4", "measurement.seed=9",
                                        "trajectory.duration=0.3"};
   const Scenario s = load_scenario("experiments/scenarios/quick.yaml", noisy);
-  const Scenario quiet = load_scenario("experiments/scenarios/quick.yaml", {"trajectory.duration=0.3"});
+  const Scenario quiet =
+      load_scenario("experiments/scenarios/quick.yaml", {"trajectory.duration=0.3"});
   const FitnessEvaluator f(s, extended_box("task-ismc"));
   const FitnessEvaluator f_quiet(quiet, extended_box("task-ismc"));
   std::vector<Point> pts;

@@ -27,30 +27,30 @@ TEST(Metrics, EveryTermOfAThreeSampleSeriesMatchesItsHandValue) {
   acc.add(sample(0.0, v6(1), v6(3, 4), v6(1), v6(1, 1), v6(3, 4), v6(0), v6(1)));
   acc.add(sample(0.5, v6(-2, 0, 0, 0, 0, 1), v6(0, 0, 0, 0, 0, -6), v6(-1), v6(0, 0, 0, 0, 0, 2),
                  v6(0), v6(1), v6(0)));
-  acc.add(sample(1.0, v6(3), Vec6::Ones(), v6(-1, 0, 0, 0, 0, 2), v6(-1), v6(0, 0, 1),
-                 v6(1, 1), v6(0)));
+  acc.add(sample(1.0, v6(3), Vec6::Ones(), v6(-1, 0, 0, 0, 0, 2), v6(-1), v6(0, 0, 1), v6(1, 1),
+                 v6(0)));
   const Metrics m = acc.finish();
   EXPECT_EQ(m.samples, 3);
   // tracking: x errors 1, -2, 3; gamma errors 0, 1, 0
-  EXPECT_DOUBLE_EQ(m.mse[0], 14.0 / 3.0);        // (1 + 4 + 9) / 3
+  EXPECT_DOUBLE_EQ(m.mse[0], 14.0 / 3.0);  // (1 + 4 + 9) / 3
   EXPECT_DOUBLE_EQ(m.mse[5], 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(m.mse[1], 0.0);
   EXPECT_DOUBLE_EQ(m.rmse[0], std::sqrt(14.0 / 3.0));
   EXPECT_DOUBLE_EQ(m.max_abs_error[0], 3.0);
-  EXPECT_DOUBLE_EQ(m.iae[0], 3.0);               // 0.5 (1 + 2 + 3)
-  EXPECT_DOUBLE_EQ(m.itae[0], 2.0);              // 0.5 (0 * 1 + 0.5 * 2 + 1 * 3)
+  EXPECT_DOUBLE_EQ(m.iae[0], 3.0);   // 0.5 (1 + 2 + 3)
+  EXPECT_DOUBLE_EQ(m.itae[0], 2.0);  // 0.5 (0 * 1 + 0.5 * 2 + 1 * 3)
   EXPECT_DOUBLE_EQ(m.deviation, 0.5 * (1.0 + std::sqrt(5.0) + 3.0));
   // leg forces: |tau|^2 = 25, 36, 6
   EXPECT_DOUBLE_EQ(m.force_rms, std::sqrt(67.0 / 18.0));  // mean over 3 samples x 6 legs
   EXPECT_DOUBLE_EQ(m.force_peak, 6.0);
-  EXPECT_DOUBLE_EQ(m.control_energy, 33.5);      // 0.5 * 67
-  EXPECT_DOUBLE_EQ(m.mechanical_work, 10.0);     // 0.5 (3 + 4 + 12 + 1)
+  EXPECT_DOUBLE_EQ(m.control_energy, 33.5);   // 0.5 * 67
+  EXPECT_DOUBLE_EQ(m.mechanical_work, 10.0);  // 0.5 (3 + 4 + 12 + 1)
   // total variation: |tau_1 - tau_0|_1 = 3 + 4 + 6, |tau_2 - tau_1|_1 = 5 + 7
   EXPECT_DOUBLE_EQ(m.tv_tau, 25.0);
-  EXPECT_DOUBLE_EQ(m.tv_u1, 4.0);                // 2 + 2
-  EXPECT_DOUBLE_EQ(m.effort, 3.5);               // 0.5 (1 + 1 + 5)
+  EXPECT_DOUBLE_EQ(m.tv_u1, 4.0);   // 2 + 2
+  EXPECT_DOUBLE_EQ(m.effort, 3.5);  // 0.5 (1 + 1 + 5)
   // sliding variable: |s| = 5, 0, 1
-  EXPECT_DOUBLE_EQ(m.c_s, 3.0);                  // 0.5 (5 + 0 + 1)
+  EXPECT_DOUBLE_EQ(m.c_s, 3.0);  // 0.5 (5 + 0 + 1)
   EXPECT_DOUBLE_EQ(m.s0_norm, 5.0);
   // unmatched, C1 = 2, C2 = 4: d1 = (e_k - e_k-1)/dt - e_dot_k-1, d2 = -(C1/C2) d1
   //   k = 1: d1 = (2, 0, ..) - (1, 0, ..) = (1, 0, ..), d2 = (-1/2, 0, ..): sqrt(1.25)

@@ -20,26 +20,30 @@ std::string suite_text(long budget = 12, const std::string& scenario = kQuick,
                        const std::string& extra = "") {
   return "name: fp\nbudget: " + std::to_string(budget) +
          "\nseeds: [1, 2]\nthreads: 1\ndesigners: [random, ga]\nproblems:\n"
-         "  - {name: quick, scenario: " + scenario +
-         ", set: [\"design.ga.population=4\", \"design.random.batch=4\"" + extra + "]}\n";
+         "  - {name: quick, scenario: " +
+         scenario + ", set: [\"design.ga.population=4\", \"design.random.batch=4\"" + extra +
+         "]}\n";
 }
 
-test::CliResult suite(const std::string& file, const std::string& out, const std::string& flags = "") {
-  return test::run_cli("bench suite --quiet --no-plots " + flags + " --suite " + file + " --out " + out);
+test::CliResult suite(const std::string& file, const std::string& out,
+                      const std::string& flags = "") {
+  return test::run_cli("bench suite --quiet --no-plots " + flags + " --suite " + file + " --out " +
+                       out);
 }
 
 const char* kTables[] = {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv",
                          "summary.md"};
 
-TEST(RunFolders, SuiteResumeRefusesRunsOfAnotherBudgetScenarioSetListOrOptionAndForceMovesThemAside) {
+TEST(RunFolders,
+     SuiteResumeRefusesRunsOfAnotherBudgetScenarioSetListOrOptionAndForceMovesThemAside) {
   test::TempDir dir;
   const std::string out = dir.file("out");
   ASSERT_EQ(suite(dir.write("s.yaml", suite_text()), out).code, 0);
   const std::string first = test::slurp(out + "/runs/quick/ga/seed-1/result.json");
   ASSERT_FALSE(first.empty());
   // a longer scenario file
-  const std::string longer = dir.write("longer.yaml", test::slurp(kQuick) +
-                                                          "\n# longer\nfitness: {s0_limit: 1.0e-5}\n");
+  const std::string longer =
+      dir.write("longer.yaml", test::slurp(kQuick) + "\n# longer\nfitness: {s0_limit: 1.0e-5}\n");
   struct Case {
     std::string name, text, needle;
   };
@@ -82,7 +86,9 @@ TEST(RunFolders, SuiteRefusesARunFolderWithoutFingerprint) {
   const auto r = suite(dir.write("s.yaml", suite_text()), out);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("runs/quick/random/seed-2: it holds a run (result.json) without "
-                       "fingerprint.json"), std::string::npos) << r.err;
+                       "fingerprint.json"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(out + "/runs/quick/ga"));  // refused before any run
 }
 
@@ -116,13 +122,16 @@ TEST(RunFolders, SimulateOutHoldingAnotherRunIsRefused) {
   test::TempDir dir;
   const std::string base = "simulate --quiet --scenario " + kQuick + " --duration 0.2 --out ";
   ASSERT_EQ(test::run_cli("design --quiet --scenario " + kQuick +
-                          " --designer random --budget 2 --out " + dir.file("d")).code, 0);
+                          " --designer random --budget 2 --out " + dir.file("d"))
+                .code,
+            0);
   auto r = test::run_cli(base + dir.file("d"));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("a design run, not a simulate run"), std::string::npos) << r.err;
   ASSERT_EQ(test::run_cli(base + dir.file("s")).code, 0);
   const std::string metrics = test::slurp(dir.file("s/metrics.json"));
-  r = test::run_cli("simulate --quiet --scenario " + kQuick + " --duration 0.3 --out " + dir.file("s"));
+  r = test::run_cli("simulate --quiet --scenario " + kQuick + " --duration 0.3 --out " +
+                    dir.file("s"));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("trajectory.duration: 0.2 in the run, 0.3 now"), std::string::npos) << r.err;
   EXPECT_EQ(test::slurp(dir.file("s/metrics.json")), metrics);
@@ -142,7 +151,8 @@ TEST(RunFolders, SuiteRunStoppedHalfWayContinuesFromItsHistory) {
   std::size_t cut = 0;
   for (int line = 0; line < 1 + 8; ++line) cut = history.find('\n', cut) + 1;  // header, 2 batches
   const std::string kept = history.substr(0, cut);
-  dir.write("part/runs/quick/ga/seed-2/history.csv", kept + history.substr(cut, 20));  // + half a row
+  dir.write("part/runs/quick/ga/seed-2/history.csv",
+            kept + history.substr(cut, 20));  // + half a row
   const auto r = suite(file, part);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string resumed = test::slurp(run + "/history.csv");
@@ -159,7 +169,8 @@ void expect_refused(const std::string& name, const std::string& text,
   const std::string file = dir.write("suite.yaml", text);
   const auto r = suite(file, dir.file("o"));
   EXPECT_EQ(r.code, 2) << name << ": " << r.err;
-  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << name << ": " << r.err;
+  for (const auto& n : needles)
+    EXPECT_NE(r.err.find(n), std::string::npos) << name << ": " << r.err;
   EXPECT_FALSE(fs::exists(dir.file("o"))) << name << ": something was written";
 }
 
@@ -174,17 +185,17 @@ std::string problem(const std::string& name, const std::string& scenario,
 TEST(RunFolders, SuiteFileDefectsAreRefusedBeforeAnyRunNamingTheEntry) {
   expect_refused("duplicate problem", problems(problem("q", kQuick) + problem("q", kQuick)),
                  {"problems[1].name", "'q'", "distinct problem names"});
-  expect_refused("duplicate designer",
-                 "budget: 8\nseeds: [1]\ndesigners: [ga, random, ga]\nproblems:\n" +
-                     problem("q", kQuick),
-                 {"designers[2]", "'ga'", "listed twice"});
+  expect_refused(
+      "duplicate designer",
+      "budget: 8\nseeds: [1]\ndesigners: [ga, random, ga]\nproblems:\n" + problem("q", kQuick),
+      {"designers[2]", "'ga'", "listed twice"});
   expect_refused("duplicate seed",
                  "budget: 8\nseeds: [1, 2, 1]\ndesigners: [ga]\nproblems:\n" + problem("q", kQuick),
                  {"seeds[2]", "'1'", "listed twice"});
-  expect_refused("missing scenario", problems(problem("q", kQuick) + problem("gone", "nowhere.yaml")),
+  expect_refused("missing scenario",
+                 problems(problem("q", kQuick) + problem("gone", "nowhere.yaml")),
                  {"problems[1]", "'gone'", "nowhere.yaml", "relative to the suite file"});
-  expect_refused("invalid scenario",
-                 problems(problem("q", kQuick, "\"simulation.step=-1\"")),
+  expect_refused("invalid scenario", problems(problem("q", kQuick, "\"simulation.step=-1\"")),
                  {"problems[0]", "simulation.step", "-1"});
   expect_refused("invalid option of a designer run",
                  problems(problem("q", kQuick, "\"design.ga.population=-3\"")),
@@ -198,8 +209,10 @@ TEST(RunFolders, SuiteScenarioPathsAreRelativeToTheSuiteFile) {
   test::TempDir dir;
   fs::create_directories(dir.path / "suites" / "scenarios");
   dir.write("suites/scenarios/q.yaml", test::slurp(kQuick));
-  const std::string file = dir.write("suites/s.yaml", "budget: 2\nseeds: [1]\ndesigners: [random]\n"
-                                                      "problems:\n" + problem("q", "scenarios/q.yaml"));
+  const std::string file = dir.write("suites/s.yaml",
+                                     "budget: 2\nseeds: [1]\ndesigners: [random]\n"
+                                     "problems:\n" +
+                                         problem("q", "scenarios/q.yaml"));
   const auto r = suite(file, dir.file("o"));  // run from the repository root, not suites/
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir.file("o/runs/q/random/seed-1/result.json")));
@@ -210,7 +223,8 @@ TEST(RunFolders, DesignRefusesATypoInTheOptionsOfADesignerNotSelected) {
   test::TempDir dir;
   const auto r = test::run_cli("design --quiet --scenario " + kQuick +
                                " --designer random --budget 2 --set design.compass.initial_stp=0.1"
-                               " --out " + dir.file("d"));
+                               " --out " +
+                               dir.file("d"));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("initial_stp"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("d")));

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/io/scenario.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
+#include "core/io/scenario.hpp"
 #include "tests/registry_support.hpp"
 
 namespace ismc {

@@ -7,7 +7,8 @@
 namespace ismc::test {
 
 // A pose in the workspace of the paper trajectory:
-// x, y in [-0.5, 0.5] m, z in [1.3, 1.7] m, alpha in [-0.1, 0.1] rad, beta, gamma in [-0.5, 0.5] rad.
+// x, y in [-0.5, 0.5] m, z in [1.3, 1.7] m, alpha in [-0.1, 0.1] rad, beta, gamma in [-0.5, 0.5]
+// rad.
 inline Vec6 random_pose(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Vec6 X;

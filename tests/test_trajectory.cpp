@@ -107,8 +107,8 @@ TEST(Trajectory, DefaultTrajectoryStaysInsideDefaultScenarioLimits) {
       t_cmax = t;
     }
   }
-  std::cout << "[ traj ] leg length range over 10 s: [" << qmin << ", " << qmax
-            << "] m (limits [" << s.simulation.leg_length_min << ", " << s.simulation.leg_length_max
+  std::cout << "[ traj ] leg length range over 10 s: [" << qmin << ", " << qmax << "] m (limits ["
+            << s.simulation.leg_length_min << ", " << s.simulation.leg_length_max
             << "]); max cond(J_X) " << cmax << " at t=" << t_cmax << " s (limit "
             << s.simulation.max_jacobian_condition << ")\n";
   EXPECT_GE(qmin, s.simulation.leg_length_min);

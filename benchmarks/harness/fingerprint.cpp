@@ -6,8 +6,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/util/format.hpp"
 #include "core/sim/outputs.hpp"
+#include "core/util/format.hpp"
 #include "core/util/version.hpp"
 
 namespace ismc::bench {
@@ -19,8 +19,9 @@ void flatten(const YAML::Node& n, const std::string& path,
   if (n.IsMap()) {
     if (n.size() == 0) out[path] = "{}";
     for (const auto& kv : n)
-      flatten(kv.second, path.empty() ? kv.first.as<std::string>()
-                                      : path + "." + kv.first.as<std::string>(), out);
+      flatten(kv.second,
+              path.empty() ? kv.first.as<std::string>() : path + "." + kv.first.as<std::string>(),
+              out);
   } else if (n.IsSequence()) {
     if (n.size() == 0) out[path] = "[]";
     for (std::size_t i = 0; i < n.size(); ++i)
@@ -80,8 +81,7 @@ Fingerprint simulate_fingerprint(const YAML::Node& resolved) {
 std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& now,
                                     std::size_t max_items) {
   std::vector<std::string> items;
-  if (run.kind != now.kind)
-    items.push_back("a " + run.kind + " run, not a " + now.kind + " run");
+  if (run.kind != now.kind) items.push_back("a " + run.kind + " run, not a " + now.kind + " run");
   auto a = run.values.begin(), b = now.values.begin();
   std::size_t total = items.size();
   auto add = [&](const std::string& text) {
@@ -96,10 +96,12 @@ std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& n
   };
   while (a != run.values.end() || b != now.values.end()) {
     if (b == now.values.end() || (a != run.values.end() && a->first < b->first)) {
-      if (!emptied(*a, now.values)) add(a->first + ": " + shown(a->second) + " in the run, not set now");
+      if (!emptied(*a, now.values))
+        add(a->first + ": " + shown(a->second) + " in the run, not set now");
       ++a;
     } else if (a == run.values.end() || b->first < a->first) {
-      if (!emptied(*b, run.values)) add(b->first + ": not set in the run, " + shown(b->second) + " now");
+      if (!emptied(*b, run.values))
+        add(b->first + ": not set in the run, " + shown(b->second) + " now");
       ++b;
     } else {
       if (a->second != b->second)
@@ -133,7 +135,8 @@ std::string run_folder_conflict(const std::string& dir, const Fingerprint& fp) {
   }
   for (const char* f : kRunFiles)
     if (fs::exists(dir + "/" + f))
-      return std::string("it holds a run (") + f + ") without fingerprint.json, made by an older "
+      return std::string("it holds a run (") + f +
+             ") without fingerprint.json, made by an older "
              "ismc or another tool";
   return "";
 }
@@ -166,8 +169,9 @@ void claim_run_folder(const std::string& dir, const Fingerprint& fp, bool force,
   const std::string why = run_folder_conflict(dir, fp);
   if (!why.empty()) {
     if (!force)
-      throw InputError(option + " has value '" + dir + "', a folder that holds a different run: " +
-                       why + "; allowed: a new folder, the same run's folder, or --force to move "
+      throw InputError(option + " has value '" + dir +
+                       "', a folder that holds a different run: " + why +
+                       "; allowed: a new folder, the same run's folder, or --force to move "
                        "this one aside");
     fs::path p = fs::path(dir).lexically_normal();
     if (p.filename().empty()) p = p.parent_path();  // a trailing slash

@@ -81,7 +81,8 @@ SuiteSpec load_suite(const std::string& path) {
   for (std::size_t i = 0; i < designers.size(); ++i) {
     const std::string key = "designers[" + std::to_string(i) + "]";
     if (!designers[i].IsScalar())
-      throw InputError(path + ": " + entry(key, to_yaml(designers[i])) + "; allowed: a designer name");
+      throw InputError(path + ": " + entry(key, to_yaml(designers[i])) +
+                       "; allowed: a designer name");
     const std::string d = designers[i].as<std::string>();
     if (std::find(s.designers.begin(), s.designers.end(), d) != s.designers.end())
       throw InputError(path + ": " + entry(key, d) +
@@ -119,12 +120,14 @@ SuiteSpec load_suite(const std::string& path) {
     if (set_node.IsSequence())
       for (const auto& x : set_node) p.sets.push_back(x.as<std::string>());
     // relative to the suite file, so a suite runs the same from any working directory
-    p.scenario_file = fs::path(p.scenario).is_absolute() ? p.scenario
-                                                         : (base / p.scenario).lexically_normal().string();
+    p.scenario_file = fs::path(p.scenario).is_absolute()
+                          ? p.scenario
+                          : (base / p.scenario).lexically_normal().string();
     // the scenario with its overrides, the design section and every designer's options, now
     try {
       if (!fs::exists(p.scenario_file))
-        throw InputError(p.scenario_file + ": no such scenario file (scenario paths are relative "
+        throw InputError(p.scenario_file +
+                         ": no such scenario file (scenario paths are relative "
                          "to the suite file)");
       const Scenario sc = load_scenario(p.scenario_file, p.sets);
       validate_design_section(sc);

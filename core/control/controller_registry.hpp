@@ -24,9 +24,8 @@ struct ControllerEntry {
                                             const StewartModel& nominal, const ControlContext& ctx)>
       make;
   // parse `params` once into the typed struct, for design variables bound to its doubles
-  std::function<std::unique_ptr<ControllerPrototype>(const YAML::Node& params,
-                                                     const std::string& file,
-                                                     const std::string& path)>
+  std::function<std::unique_ptr<ControllerPrototype>(
+      const YAML::Node& params, const std::string& file, const std::string& path)>
       prototype;
 };
 

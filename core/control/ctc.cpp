@@ -9,8 +9,7 @@ namespace {
 class ComputedTorque : public Controller {
  public:
   ComputedTorque(const PdGains& g, const StewartModel& nominal, const ControlContext& ctx)
-      : g_(g), model_(nominal), dt_(ctx.control_period),
-        hold_(ctx.hold_compensation ? dt_ : 0.0) {}
+      : g_(g), model_(nominal), dt_(ctx.control_period), hold_(ctx.hold_compensation ? dt_ : 0.0) {}
   void reset(const Measurement&, const TrajectoryPoint&) override {}
   Vec6 control(double, const Measurement& m, const TrajectoryPoint& ref) override {
     sig_.e = ref.X - m.X_hat;

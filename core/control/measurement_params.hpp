@@ -7,13 +7,13 @@
 namespace ismc {
 
 struct MeasurementParams {
-  bool exact = false;              // true: the controller sees the true state
+  bool exact = false;                 // true: the controller sees the true state
   double length_quantization = 1e-6;  // m (0: none)
-  double length_noise = 0.0;       // m, std of Gaussian noise on leg lengths
-  double rate_noise = 0.0;         // m/s, std of Gaussian noise on leg rates
-  std::uint64_t seed = 1;          // noise generator seed
-  int fk_iterations = 2;           // Newton iterations per sample, warm-started
-  double fk_tolerance = 1e-12;     // m
+  double length_noise = 0.0;          // m, std of Gaussian noise on leg lengths
+  double rate_noise = 0.0;            // m/s, std of Gaussian noise on leg rates
+  std::uint64_t seed = 1;             // noise generator seed
+  int fk_iterations = 2;              // Newton iterations per sample, warm-started
+  double fk_tolerance = 1e-12;        // m
   double fk_failure_residual = 1e-4;  // m, a larger FK residual stops the run
 };
 

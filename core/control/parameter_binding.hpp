@@ -16,8 +16,8 @@ namespace ismc {
 
 // One bindable double: where it sits in the parameter struct and what values it allows.
 struct ParameterSlot {
-  std::string name;         // design-variable name: "phi", "K_3"
-  std::ptrdiff_t offset;    // bytes from the start of the struct
+  std::string name;       // design-variable name: "phi", "K_3"
+  std::ptrdiff_t offset;  // bytes from the start of the struct
   Range range;
 };
 

@@ -5,7 +5,8 @@
 
 namespace ismc {
 
-// Nominal computed-torque wrench at the estimate: M_N (X_ddot_d + Kp e + Kd e_dot) + V_N X_dot + G_N.
+// Nominal computed-torque wrench at the estimate: M_N (X_ddot_d + Kp e + Kd e_dot) + V_N X_dot +
+// G_N.
 inline Vec6 computed_torque_wrench(const StewartModel& nominal, const PoseKinematics& k_hat,
                                    const Vec6& Xd_hat, const Vec6& accel_cmd) {
   return nominal.mass_matrix(k_hat) * accel_cmd + nominal.bias(k_hat, Xd_hat);

@@ -28,7 +28,10 @@ void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
 }
 
 BatchEvaluator::BatchEvaluator(const FitnessEvaluator& f, int threads)
-    : f_(f), threads_(threads), names_(f.space().names()), lower_(f.space().lower()),
+    : f_(f),
+      threads_(threads),
+      names_(f.space().names()),
+      lower_(f.space().lower()),
       upper_(f.space().upper()) {
   if (threads < 1)
     throw InputError("threads has value '" + std::to_string(threads) +

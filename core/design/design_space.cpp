@@ -1,5 +1,5 @@
-#include "core/util/format.hpp"
 #include "core/design/design_space.hpp"
+#include "core/util/format.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -121,8 +121,8 @@ DesignSpace design_space_from(const YAML::Node& design, const std::string& defau
     if (std::isnan(lo)) r.fail("lower", "(missing)", "a finite number");
     if (std::isnan(hi)) r.fail("upper", "(missing)", "a finite number");
     if (!(lo <= hi))
-      r.fail("lower", num(lo), "a number <= design.space[" + std::to_string(i) + "].upper (" +
-                                   num(hi) + ")");
+      r.fail("lower", num(lo),
+             "a number <= design.space[" + std::to_string(i) + "].upper (" + num(hi) + ")");
     out.variables.push_back(parse_variable(name, lo, hi));
   }
   return out;

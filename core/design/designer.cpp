@@ -8,7 +8,11 @@ namespace ismc {
 
 DesignContext::DesignContext(const Objective& objective, Budget budget, std::uint64_t seed,
                              DesignObserver* observer)
-    : objective_(objective), budget_(budget), seed_(seed), rng_(seed), observer_(observer),
+    : objective_(objective),
+      budget_(budget),
+      seed_(seed),
+      rng_(seed),
+      observer_(observer),
       start_(std::chrono::steady_clock::now()) {}
 
 double DesignContext::elapsed() const {

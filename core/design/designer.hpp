@@ -30,8 +30,8 @@ struct Budget {
 };
 
 struct EvaluationRecord {
-  long index = 0;      // 0-based, in the order evaluations were requested
-  int iteration = 0;   // generation or iteration of the designer
+  long index = 0;     // 0-based, in the order evaluations were requested
+  int iteration = 0;  // generation or iteration of the designer
   Point x;
   Evaluation eval;
 };

@@ -11,7 +11,8 @@ DesignerRegistry& DesignerRegistry::instance() {
 
 void DesignerRegistry::add(DesignerInfo info) {
   if (designers_.count(info.name))
-    throw InputError("designer family '" + info.name + "' is registered twice; allowed: one "
+    throw InputError("designer family '" + info.name +
+                     "' is registered twice; allowed: one "
                      "registration per name (rename one of them)");
   designers_[info.name] = std::move(info);
 }
@@ -36,8 +37,7 @@ std::string DesignerRegistry::names_list() const {
   return list;
 }
 
-std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name,
-                                                 const YAML::Node& options,
+std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name, const YAML::Node& options,
                                                  const std::string& file) const {
   check();
   const auto colon = name.find(':');

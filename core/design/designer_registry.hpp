@@ -15,9 +15,9 @@
 namespace ismc {
 
 struct DesignerInfo {
-  std::string name;         // family name (`ga`, `nlopt`)
-  std::string description;  // one line
-  bool takes_algorithm = false;  // accepts `name:ALG`
+  std::string name;                     // family name (`ga`, `nlopt`)
+  std::string description;              // one line
+  bool takes_algorithm = false;         // accepts `name:ALG`
   std::vector<std::string> algorithms;  // known sub-algorithms, for listing
   // Build from the sub-algorithm (empty if none) and the designer's option section.
   // `file`/`path` locate the options for error messages.
@@ -58,9 +58,9 @@ class DesignerRegistry {
 template <class O>
 O parse_options(const YAML::Node& options, const std::string& file, const std::string& path) {
   O o;
-  SchemaReader r(options.IsDefined() && !options.IsNull() ? options
-                                                          : YAML::Node(YAML::NodeType::Map),
-                 file, path);
+  SchemaReader r(
+      options.IsDefined() && !options.IsNull() ? options : YAML::Node(YAML::NodeType::Map), file,
+      path);
   visit(r, o);
   r.finish();
   return o;
@@ -86,8 +86,8 @@ DesignerInfo designer_entry(std::string name, std::string description,
   info.description = std::move(description);
   info.takes_algorithm = !algorithms.empty();
   info.algorithms = std::move(algorithms);
-  info.make = [](const std::string& algorithm, const YAML::Node& options,
-                 const std::string& file, const std::string& path) -> std::unique_ptr<Designer> {
+  info.make = [](const std::string& algorithm, const YAML::Node& options, const std::string& file,
+                 const std::string& path) -> std::unique_ptr<Designer> {
     const O o = parse_options<O>(options, file, path);
     if constexpr (std::is_constructible_v<D, const O&, const DesignerArgs&>)
       return std::make_unique<D>(o, DesignerArgs{algorithm, file, path});

@@ -11,12 +11,12 @@ class FitnessEvaluator;
 using Point = std::vector<double>;
 
 struct Evaluation {
-  double fitness = 0.0;            // to be maximised, in [0, 1]
-  std::vector<double> residuals;   // term / weight per factor: -ln f = sum residual^2
-  std::vector<double> terms;       // every term, named by Objective::term_names()
-  std::string reason;              // empty if the evaluation succeeded; else why f = 0
-  double t_end = 0.0;              // simulated time reached, s
-  double wall_time = 0.0;          // s
+  double fitness = 0.0;           // to be maximised, in [0, 1]
+  std::vector<double> residuals;  // term / weight per factor: -ln f = sum residual^2
+  std::vector<double> terms;      // every term, named by Objective::term_names()
+  std::string reason;             // empty if the evaluation succeeded; else why f = 0
+  double t_end = 0.0;             // simulated time reached, s
+  double wall_time = 0.0;         // s
   bool ok() const { return reason.empty(); }
   // -ln f, the quantity minimising designers use (infinite for a penalised point)
   double neg_log_fitness() const;

@@ -1,5 +1,5 @@
-#include "core/util/format.hpp"
 #include "core/design/fitness.hpp"
+#include "core/util/format.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -28,16 +28,13 @@ struct FitnessSchema {
 
 const std::vector<std::string>& fitness_term_names() {
   static const std::vector<std::string> names{
-      "c_s",        "unmatched",  "chattering", "effort",     "deviation",
-      "s0_norm",    "rmse_x",     "rmse_y",     "rmse_z",     "rmse_alpha",
-      "rmse_beta",  "rmse_gamma", "force_rms",  "force_peak", "control_energy",
-      "tv_tau"};
+      "c_s",       "unmatched",  "chattering",     "effort",     "deviation", "s0_norm",
+      "rmse_x",    "rmse_y",     "rmse_z",         "rmse_alpha", "rmse_beta", "rmse_gamma",
+      "force_rms", "force_peak", "control_energy", "tv_tau"};
   return names;
 }
 
-double Evaluation::neg_log_fitness() const {
-  return fitness > 0 ? -std::log(fitness) : INFINITY;
-}
+double Evaluation::neg_log_fitness() const { return fitness > 0 ? -std::log(fitness) : INFINITY; }
 
 FitnessConfig fitness_config_from(const Scenario& s) {
   FitnessConfig c;
@@ -106,15 +103,15 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
       std::string list;
       for (const auto& sl : slots) list += (list.empty() ? "" : ", ") + sl.name;
       throw InputError(s.source + ": key 'design.space' has a variable named '" + v.name +
-                       "'; allowed: a parameter of controller '" + space_.controller + "': " +
-                       list);
+                       "'; allowed: a parameter of controller '" + space_.controller +
+                       "': " + list);
     }
     bound_.push_back(found);
   }
   // one closed loop per perturbation (the plant differs, the nominal model does not)
-  const std::vector<Perturbation> perts =
-      config_.perturbations.empty() ? std::vector<Perturbation>{s.perturbation}
-                                    : config_.perturbations;
+  const std::vector<Perturbation> perts = config_.perturbations.empty()
+                                              ? std::vector<Perturbation>{s.perturbation}
+                                              : config_.perturbations;
   for (const auto& p : perts) {
     Scenario sp = s;
     sp.perturbation = p;

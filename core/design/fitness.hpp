@@ -9,18 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "core/control/parameter_binding.hpp"
 #include "core/design/design_space.hpp"
 #include "core/design/evaluation.hpp"
-#include "core/control/parameter_binding.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace ismc {
 
 struct FitnessConfig {
   std::vector<std::string> factors{"c_s", "unmatched"};
-  std::vector<double> weights;      // per factor; empty or 0 entries: normalised at the paper's gains
-  std::string aggregate = "mean";   // over perturbations: mean | worst
-  double s0_limit = 1e-6;           // |s(0)| above this is penalised (f = 0)
+  std::vector<double> weights;  // per factor; empty or 0 entries: normalised at the paper's gains
+  std::string aggregate = "mean";           // over perturbations: mean | worst
+  double s0_limit = 1e-6;                   // |s(0)| above this is penalised (f = 0)
   std::vector<Perturbation> perturbations;  // empty: the scenario's perturbation
 };
 

@@ -1,5 +1,5 @@
-#include "core/util/format.hpp"
 #include "core/io/scenario_checks.hpp"
+#include "core/util/format.hpp"
 
 #include <sstream>
 
@@ -31,14 +31,15 @@ void check_scenario(const Scenario& s) {
     throw InputError(f + ": key 'trajectory.h0' has value '" + num(s.trajectory.h0) +
                      "': the start pose is singular (cond(J_X) = " + num(cond) +
                      "); allowed: a start pose with cond(J_X) below "
-                     "simulation.max_jacobian_condition (" + num(sim.max_jacobian_condition) + ")");
+                     "simulation.max_jacobian_condition (" +
+                     num(sim.max_jacobian_condition) + ")");
   for (int i = 0; i < kLegs; ++i) {
     if (k.q[i] < sim.leg_length_min || k.q[i] > sim.leg_length_max)
-      throw InputError(f + ": key 'trajectory.h0' has value '" + num(s.trajectory.h0) +
-                       "': leg " + std::to_string(i + 1) + " starts at length " + num(k.q[i]) +
+      throw InputError(f + ": key 'trajectory.h0' has value '" + num(s.trajectory.h0) + "': leg " +
+                       std::to_string(i + 1) + " starts at length " + num(k.q[i]) +
                        " m; allowed: a start pose with legs in [simulation.leg_length_min, "
-                       "simulation.leg_length_max] = [" + num(sim.leg_length_min) + ", " +
-                       num(sim.leg_length_max) + "] m");
+                       "simulation.leg_length_max] = [" +
+                       num(sim.leg_length_min) + ", " + num(sim.leg_length_max) + "] m");
   }
 }
 

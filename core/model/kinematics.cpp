@@ -9,9 +9,8 @@ Mat3 rotation(const Vec3& e) {
   const double cb = std::cos(e[1]), sb = std::sin(e[1]);
   const double cg = std::cos(e[2]), sg = std::sin(e[2]);
   Mat3 R;
-  R << cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa,
-       sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa,
-       -sb, cb * sa, cb * ca;
+  R << cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa, sg * cb, sg * sb * sa + cg * ca,
+      sg * sb * ca - cg * sa, -sb, cb * sa, cb * ca;
   return R;
 }
 
@@ -19,9 +18,7 @@ Mat3 euler_rate_map(const Vec3& e) {
   const double cb = std::cos(e[1]), sb = std::sin(e[1]);
   const double cg = std::cos(e[2]), sg = std::sin(e[2]);
   Mat3 T;
-  T << cb * cg, -sg, 0.0,
-       cb * sg, cg, 0.0,
-       -sb, 0.0, 1.0;
+  T << cb * cg, -sg, 0.0, cb * sg, cg, 0.0, -sb, 0.0, 1.0;
   return T;
 }
 
@@ -30,9 +27,8 @@ Mat3 euler_rate_map_derivative(const Vec3& e, const Vec3& ed) {
   const double cg = std::cos(e[2]), sg = std::sin(e[2]);
   const double db = ed[1], dg = ed[2];
   Mat3 Td;
-  Td << -sb * db * cg - cb * sg * dg, -cg * dg, 0.0,
-        -sb * db * sg + cb * cg * dg, -sg * dg, 0.0,
-        -cb * db, 0.0, 0.0;
+  Td << -sb * db * cg - cb * sg * dg, -cg * dg, 0.0, -sb * db * sg + cb * cg * dg, -sg * dg, 0.0,
+      -cb * db, 0.0, 0.0;
   return Td;
 }
 
@@ -44,12 +40,9 @@ void compute_kinematics(const JointGeometry& g, const Vec6& X, PoseKinematics& k
   const double ca = std::cos(euler[0]), sa = std::sin(euler[0]);
   const double cb = std::cos(euler[1]), sb = std::sin(euler[1]);
   const double cg = std::cos(euler[2]), sg = std::sin(euler[2]);
-  k.R << cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa,
-         sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa,
-         -sb, cb * sa, cb * ca;
-  k.T << cb * cg, -sg, 0.0,
-         cb * sg, cg, 0.0,
-         -sb, 0.0, 1.0;
+  k.R << cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa, sg * cb, sg * sb * sa + cg * ca,
+      sg * sb * ca - cg * sa, -sb, cb * sa, cb * ca;
+  k.T << cb * cg, -sg, 0.0, cb * sg, cg, 0.0, -sb, 0.0, 1.0;
   for (int i = 0; i < kLegs; ++i) {
     k.r[i] = k.R * g.platform[i];
     const Vec3 l = k.p + k.r[i] - g.base[i];
@@ -77,8 +70,7 @@ FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& 
 }
 
 FkReport forward_kinematics(const JointGeometry& g, const Vec6& q_target, Vec6& X,
-                            int max_iterations, double tolerance, PoseKinematics& k,
-                            bool k_ready) {
+                            int max_iterations, double tolerance, PoseKinematics& k, bool k_ready) {
   FkReport rep;
   if (!k_ready) compute_kinematics(g, X, k);
   rep.residual = (k.q - q_target).cwiseAbs().maxCoeff();

@@ -15,9 +15,9 @@ struct LegBodyParams {
 };
 
 struct FrictionParams {
-  double viscous = 0.0;             // c_v, N s/m
-  double coulomb = 0.0;             // F_c, N
-  double coulomb_velocity = 1e-3;   // v_eps, m/s (tanh smoothing)
+  double viscous = 0.0;            // c_v, N s/m
+  double coulomb = 0.0;            // F_c, N
+  double coulomb_velocity = 1e-3;  // v_eps, m/s (tanh smoothing)
 };
 
 struct ModelParams {
@@ -26,12 +26,12 @@ struct ModelParams {
   // Joint angles on their circles (Table I), degrees.
   Vec6 base_angles_deg = (Vec6() << 30, 90, 150, 210, 270, 330).finished();
   Vec6 platform_angles_deg = (Vec6() << 15, 105, 135, 225, 255, 345).finished();
-  double platform_mass = 32.0;                               // kg
-  Vec3 platform_inertia = Vec3(2.0, 2.0, 4.0);               // kg m^2, platform frame, about centre
-  LegBodyParams lower_leg{4.0, 0.15, 0.03, 0.002};           // offset from the base joint
-  LegBodyParams upper_leg{4.0, 0.75, 0.75, 0.018};           // offset from the platform joint
+  double platform_mass = 32.0;                      // kg
+  Vec3 platform_inertia = Vec3(2.0, 2.0, 4.0);      // kg m^2, platform frame, about centre
+  LegBodyParams lower_leg{4.0, 0.15, 0.03, 0.002};  // offset from the base joint
+  LegBodyParams upper_leg{4.0, 0.75, 0.75, 0.018};  // offset from the platform joint
   bool massless_legs = false;
-  double gravity = 9.81;  // m/s^2, acting along -z
+  double gravity = 9.81;    // m/s^2, acting along -z
   FrictionParams friction;  // actuator friction (none in the nominal model)
 };
 

@@ -49,7 +49,8 @@ StewartModel::StewartModel(const ModelParams& params)
   for (int i = 0; i < kLegs; ++i) {
     const double tb = params.base_angles_deg[i] * kPi / 180.0;
     const double tp = params.platform_angles_deg[i] * kPi / 180.0;
-    geometry_.base[i] = Vec3(params.base_radius * std::cos(tb), params.base_radius * std::sin(tb), 0);
+    geometry_.base[i] =
+        Vec3(params.base_radius * std::cos(tb), params.base_radius * std::sin(tb), 0);
     geometry_.platform[i] =
         Vec3(params.platform_radius * std::cos(tp), params.platform_radius * std::sin(tp), 0);
   }
@@ -110,8 +111,7 @@ Mat6 StewartModel::mass_matrix(const PoseKinematics& k) const {
   return M;
 }
 
-void StewartModel::mass_and_bias(const PoseKinematics& k, const Vec6& Xd, Mat6& M,
-                                 Vec6& h) const {
+void StewartModel::mass_and_bias(const PoseKinematics& k, const Vec6& Xd, Mat6& M, Vec6& h) const {
   M = mass_matrix(k);
   h = bias(k, Xd);
 }

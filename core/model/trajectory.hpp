@@ -7,9 +7,9 @@
 namespace ismc {
 
 struct TrajectoryParams {
-  double h0 = 1.5;        // m, heave offset
-  double gamma0 = 0.5;    // rad, yaw amplitude
-  double duration = 10.0; // s
+  double h0 = 1.5;         // m, heave offset
+  double gamma0 = 0.5;     // rad, yaw amplitude
+  double duration = 10.0;  // s
 };
 
 struct TrajectoryPoint {

@@ -39,7 +39,8 @@ Vec6 switching_gain_bound(const FitnessEvaluator& f, double dt) {
     for (double t = 0; t <= s.trajectory.duration; t += dt) {
       const TrajectoryPoint r = traj.at(t);
       nominal.kinematics(r.X, k);
-      const Vec6 dQ = plant.generalized_force(k, r.Xd, r.Xdd) - nominal.generalized_force(k, r.Xd, r.Xdd);
+      const Vec6 dQ =
+          plant.generalized_force(k, r.Xd, r.Xdd) - nominal.generalized_force(k, r.Xd, r.Xdd);
       const Vec6 ff = plant.friction(k.JX * r.Xd);
       const Vec6 d = joint ? Vec6(k.JX.transpose().partialPivLu().solve(dQ) + ff)
                            : Vec6(dQ + k.JX.transpose() * ff);
@@ -68,9 +69,12 @@ class AnalyticDesign : public Designer {
     note.precision(6);
     for (int i = 0; i < ctx.dimension(); ++i) {
       const DesignVariable& v = f->space().variables[i];
-      if (v.parameter == "C1") x[i] = 0.0;
-      else if (v.parameter == "K" && v.index >= 0 && v.index < 6) x[i] = K[v.index];
-      else x[i] = 0.5 * (ctx.lower()[i] + ctx.upper()[i]);
+      if (v.parameter == "C1")
+        x[i] = 0.0;
+      else if (v.parameter == "K" && v.index >= 0 && v.index < 6)
+        x[i] = K[v.index];
+      else
+        x[i] = 0.5 * (ctx.lower()[i] + ctx.upper()[i]);
       note << (i ? ", " : "") << v.name << " = " << x[i];
     }
     const Point proj = f->space().clip(x);

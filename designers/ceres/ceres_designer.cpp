@@ -7,13 +7,13 @@
 // (num_threads = 1). Every point evaluated is cached, so the residuals Ceres asks for at a step and
 // the Jacobian it then asks for at the same point share one evaluation, and the last Jacobian is
 // kept (Ceres asks for it twice at each new point). The projected line search Ceres runs on a
-// bounded problem interpolates with values only, so its trial steps cost one evaluation each. A penalised point gets
-// large finite residuals (designers::bounded_residuals). When the budget or the wall time runs
-// out, ctx.evaluate throws BudgetExhausted: the cost function catches it and returns false, and an
-// iteration callback aborts the solve, so Ceres stops cleanly; termination is then "budget" (or
-// "wall_time"). The solver's BriefReport() is kept in details.ceres_report.
-// Only the headers of the API used here: none of them pulls in Eigen, so this translation unit
-// (built with the project's -march=native) shares no Eigen code with libceres.
+// bounded problem interpolates with values only, so its trial steps cost one evaluation each. A
+// penalised point gets large finite residuals (designers::bounded_residuals). When the budget or
+// the wall time runs out, ctx.evaluate throws BudgetExhausted: the cost function catches it and
+// returns false, and an iteration callback aborts the solve, so Ceres stops cleanly; termination is
+// then "budget" (or "wall_time"). The solver's BriefReport() is kept in details.ceres_report. Only
+// the headers of the API used here: none of them pulls in Eigen, so this translation unit (built
+// with the project's -march=native) shares no Eigen code with libceres.
 #include <ceres/cost_function.h>
 #include <ceres/iteration_callback.h>
 #include <ceres/problem.h>
@@ -35,7 +35,7 @@ namespace ismc {
 namespace {
 
 struct CeresOptions {
-  std::vector<double> start;  // start point (empty: the box centre)
+  std::vector<double> start;                         // start point (empty: the box centre)
   std::string trust_region = "levenberg_marquardt";  // levenberg_marquardt | dogleg
   std::string dogleg_type = "traditional";           // traditional | subspace
   std::string fd_scheme = "central";                 // central | forward
@@ -93,8 +93,8 @@ class FiniteDifferenceResiduals : public ceres::CostFunction {
     if (s_.stopped || s_.error) return false;
     DesignContext& ctx = *s_.ctx;
     const int n = ctx.dimension();
-    const Point x = designers::clip_to_box(Point(parameters[0], parameters[0] + n), ctx.lower(),
-                                           ctx.upper());
+    const Point x =
+        designers::clip_to_box(Point(parameters[0], parameters[0] + n), ctx.lower(), ctx.upper());
     try {
       const Evaluation* at_x = s_.cached(x);
       if (jacobians != nullptr && jacobians[0] != nullptr) {
@@ -151,11 +151,16 @@ struct QuietGlog {
 
 std::string termination_name(ceres::TerminationType t) {
   switch (t) {
-    case ceres::CONVERGENCE: return "CONVERGENCE";
-    case ceres::NO_CONVERGENCE: return "NO_CONVERGENCE";
-    case ceres::FAILURE: return "FAILURE";
-    case ceres::USER_SUCCESS: return "USER_SUCCESS";
-    case ceres::USER_FAILURE: return "USER_FAILURE";
+    case ceres::CONVERGENCE:
+      return "CONVERGENCE";
+    case ceres::NO_CONVERGENCE:
+      return "NO_CONVERGENCE";
+    case ceres::FAILURE:
+      return "FAILURE";
+    case ceres::USER_SUCCESS:
+      return "USER_SUCCESS";
+    case ceres::USER_FAILURE:
+      return "USER_FAILURE";
   }
   return "UNKNOWN";
 }
@@ -177,8 +182,7 @@ class CeresDesigner : public Designer {
     state.fd.scheme = o_.fd_scheme;
     state.fd.step = o_.fd_step;
     state.m = ctx.objective().residual_count();
-    if (state.m <= 0)
-      throw InputError("designer 'ceres' needs residuals; the objective has none");
+    if (state.m <= 0) throw InputError("designer 'ceres' needs residuals; the objective has none");
 
     ceres::Problem problem;
     problem.AddResidualBlock(new FiniteDifferenceResiduals(state), nullptr, x.data());
@@ -234,16 +238,22 @@ class CeresDesigner : public Designer {
       ctx.termination = state.why;
     } else {
       switch (summary.termination_type) {
-        case ceres::CONVERGENCE: ctx.termination = "converged"; break;
-        case ceres::NO_CONVERGENCE: ctx.termination = "max_iterations"; break;
-        default: ctx.termination = "failed"; break;
+        case ceres::CONVERGENCE:
+          ctx.termination = "converged";
+          break;
+        case ceres::NO_CONVERGENCE:
+          ctx.termination = "max_iterations";
+          break;
+        default:
+          ctx.termination = "failed";
+          break;
       }
     }
     ctx.message = "Ceres " + o_.trust_region + " returned " + tname + " (" + summary.message +
                   ") after " + std::to_string(ctx.used()) + " evaluations";
     if (state.stopped)
-      ctx.message += state.why == "wall_time" ? "; wall-time budget spent"
-                                              : "; evaluation budget spent";
+      ctx.message +=
+          state.why == "wall_time" ? "; wall-time budget spent" : "; evaluation budget spent";
   }
   CeresOptions o_;
 };

@@ -43,9 +43,8 @@ Point start_point(const DesignContext& ctx, const std::vector<double>& start,
       std::ostringstream os;
       os.precision(17);
       os << file << ": key '" << key << "[" << i << "]' has value '" << start[i]
-         << "'; allowed: a number in ["
-         << ctx.lower()[i] << ", " << ctx.upper()[i] << "] (the bounds of "
-         << ctx.objective().variable_names()[i] << ")";
+         << "'; allowed: a number in [" << ctx.lower()[i] << ", " << ctx.upper()[i]
+         << "] (the bounds of " << ctx.objective().variable_names()[i] << ")";
       throw InputError(os.str());
     }
     x[i] = start[i];

@@ -149,7 +149,8 @@ class GeneticAlgorithm : public Designer {
     if (o_.mutation == "gaussian")
       return ga::mutate_gaussian(x, o_.gaussian_scale, o_.gaussian_shrink, g, o_.generations, lo,
                                  hi, rng);
-    if (o_.mutation == "adaptive_feasible") return ga::mutate_adaptive_feasible(x, step, lo, hi, rng);
+    if (o_.mutation == "adaptive_feasible")
+      return ga::mutate_adaptive_feasible(x, step, lo, hi, rng);
     return ga::mutate_uniform(x, o_.mutation_rate, lo, hi, rng);
   }
 
@@ -157,7 +158,8 @@ class GeneticAlgorithm : public Designer {
 };
 
 const DesignerRegistration registration{designer_entry<GeneticAlgorithm, GaOptions>(
-    "ga", "genetic algorithm as MATLAB R2010 ga with the paper's settings (20 x 20, 420 evaluations)")};
+    "ga",
+    "genetic algorithm as MATLAB R2010 ga with the paper's settings (20 x 20, 420 evaluations)")};
 
 }  // namespace
 }  // namespace ismc

@@ -81,8 +81,8 @@ std::vector<int> select_roulette(const std::vector<double>& expectation, int n, 
   for (int i = 0; i < n; ++i) {
     const double r = uniform01(rng) * wheel.back();
     const auto it = std::upper_bound(wheel.begin(), wheel.end(), r);
-    parents.push_back(static_cast<int>(std::min<std::ptrdiff_t>(it - wheel.begin(),
-                                                                wheel.size() - 1)));
+    parents.push_back(
+        static_cast<int>(std::min<std::ptrdiff_t>(it - wheel.begin(), wheel.size() - 1)));
   }
   return parents;
 }
@@ -148,9 +148,8 @@ Point mutate_uniform(const Point& x, double rate, const std::vector<double>& lo,
   return c;
 }
 
-Point mutate_gaussian(const Point& x, double scale, double shrink, int generation,
-                      int generations, const std::vector<double>& lo,
-                      const std::vector<double>& hi, Rng& rng) {
+Point mutate_gaussian(const Point& x, double scale, double shrink, int generation, int generations,
+                      const std::vector<double>& lo, const std::vector<double>& hi, Rng& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   const double s = scale * (1.0 - shrink * generation / std::max(1, generations));
   Point c = x;

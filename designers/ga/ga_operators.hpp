@@ -22,14 +22,16 @@ GenerationPlan plan_generation(int population, int elite, double crossover_fract
 // itself (fitscalingprop). Top: the best `top_fraction` share equally (fitscalingtop).
 std::vector<double> scale_rank(const std::vector<double>& fitness, int n_parents);
 std::vector<double> scale_proportional(const std::vector<double>& fitness, int n_parents);
-std::vector<double> scale_top(const std::vector<double>& fitness, int n_parents, double top_fraction);
+std::vector<double> scale_top(const std::vector<double>& fitness, int n_parents,
+                              double top_fraction);
 
 // Selection: indices of n parents. Stochastic uniform lays n equally spaced pointers (one random
 // offset) over the expectation wheel (selectionstochunif); roulette spins n times; tournament
 // takes the best of `size` random individuals by expectation.
 std::vector<int> select_stochastic_uniform(const std::vector<double>& expectation, int n, Rng& rng);
 std::vector<int> select_roulette(const std::vector<double>& expectation, int n, Rng& rng);
-std::vector<int> select_tournament(const std::vector<double>& expectation, int n, int size, Rng& rng);
+std::vector<int> select_tournament(const std::vector<double>& expectation, int n, int size,
+                                   Rng& rng);
 
 // Crossover of two parents into one child.
 Point crossover_scattered(const Point& p1, const Point& p2, Rng& rng);  // gene-wise coin
@@ -44,9 +46,8 @@ Point mutate_uniform(const Point& x, double rate, const std::vector<double>& lo,
                      const std::vector<double>& hi, Rng& rng);
 // Gaussian: add N(0, sigma) per gene, sigma = scale (1 - shrink g/G) (hi - lo) (mutationgaussian),
 // then clip to the bounds.
-Point mutate_gaussian(const Point& x, double scale, double shrink, int generation,
-                      int generations, const std::vector<double>& lo,
-                      const std::vector<double>& hi, Rng& rng);
+Point mutate_gaussian(const Point& x, double scale, double shrink, int generation, int generations,
+                      const std::vector<double>& lo, const std::vector<double>& hi, Rng& rng);
 // Adaptive feasible (mutationadaptfeasible, simplified to a box): a random direction with step
 // `step` times the box size, shortened to stay feasible; the step adapts per generation.
 Point mutate_adaptive_feasible(const Point& x, double step, const std::vector<double>& lo,

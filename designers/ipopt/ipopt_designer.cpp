@@ -29,16 +29,16 @@ namespace {
 using designers::kNegLogFitnessCap;
 
 struct IpoptOptions {
-  std::vector<double> start;         // start point (empty: the box centre)
+  std::vector<double> start;          // start point (empty: the box centre)
   std::string fd_scheme = "central";  // central | forward
-  double fd_step = 1e-3;             // relative to each variable's range (h_i = fd_step (hi - lo))
+  double fd_step = 1e-3;              // relative to each variable's range (h_i = fd_step (hi - lo))
   // Ipopt's derivative checker (none | first-order): compares this gradient with Ipopt's own
   // forward differences at the start point (its evaluations count against the budget) and prints
   // the table on stdout, so print_level is raised to at least 4 when it is on
   std::string derivative_test = "none";
-  int print_level = 0;               // Ipopt's print_level (0: quiet)
-  double tol = 1e-8;                 // Ipopt's tol
-  int max_iter = 3000;               // Ipopt's max_iter (the budget usually stops it first)
+  int print_level = 0;  // Ipopt's print_level (0: quiet)
+  double tol = 1e-8;    // Ipopt's tol
+  int max_iter = 3000;  // Ipopt's max_iter (the budget usually stops it first)
   int limited_memory_max_history = 6;
   std::string mu_strategy = "monotone";  // monotone | adaptive
   std::string file, path;
@@ -58,25 +58,44 @@ void visit(V& v, IpoptOptions& o) {
 
 std::string status_name(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
   }
   return "status " + std::to_string(static_cast<int>(s));
 }
@@ -89,7 +108,7 @@ class Nlp : public Ipopt::TNLP {
     fd_.step = o.fd_step;
   }
 
-  bool stopped = false;   // the budget or the wall time is spent
+  bool stopped = false;  // the budget or the wall time is spent
   std::string why;
   std::exception_ptr error;
   int iterations = 0;
@@ -157,10 +176,10 @@ class Nlp : public Ipopt::TNLP {
                   Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
     return true;
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
                              Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
     iterations = iter;
     ctx_.end_iteration(iter);
     return !stopped && !error;
@@ -258,17 +277,25 @@ class IpoptDesigner : public Designer {
     } else {
       switch (status) {
         case Ipopt::Solve_Succeeded:
-        case Ipopt::Solved_To_Acceptable_Level: ctx.termination = "converged"; break;
-        case Ipopt::Maximum_Iterations_Exceeded: ctx.termination = "max_iterations"; break;
-        case Ipopt::Search_Direction_Becomes_Too_Small: ctx.termination = "stalled"; break;
-        default: ctx.termination = "failed"; break;
+        case Ipopt::Solved_To_Acceptable_Level:
+          ctx.termination = "converged";
+          break;
+        case Ipopt::Maximum_Iterations_Exceeded:
+          ctx.termination = "max_iterations";
+          break;
+        case Ipopt::Search_Direction_Becomes_Too_Small:
+          ctx.termination = "stalled";
+          break;
+        default:
+          ctx.termination = "failed";
+          break;
       }
     }
     ctx.message = "Ipopt returned " + sname + " after " + std::to_string(nlp->iterations) +
                   " iterations, " + std::to_string(ctx.used()) + " evaluations";
     if (nlp->stopped)
-      ctx.message += nlp->why == "wall_time" ? "; wall-time budget spent"
-                                             : "; evaluation budget spent";
+      ctx.message +=
+          nlp->why == "wall_time" ? "; wall-time budget spent" : "; evaluation budget spent";
   }
   IpoptOptions o_;
 };

@@ -34,10 +34,10 @@ struct AlgorithmEntry {
 };
 const std::vector<AlgorithmEntry>& algorithms() {
   static const std::vector<AlgorithmEntry> list{
-      {"LN_BOBYQA", nlopt::LN_BOBYQA, false},     {"LN_COBYLA", nlopt::LN_COBYLA, false},
-      {"LN_SBPLX", nlopt::LN_SBPLX, false},       {"LN_NELDERMEAD", nlopt::LN_NELDERMEAD, false},
-      {"GN_CRS2_LM", nlopt::GN_CRS2_LM, true},    {"GN_ISRES", nlopt::GN_ISRES, true},
-      {"GN_DIRECT_L", nlopt::GN_DIRECT_L, true},  {"GN_ESCH", nlopt::GN_ESCH, true},
+      {"LN_BOBYQA", nlopt::LN_BOBYQA, false},    {"LN_COBYLA", nlopt::LN_COBYLA, false},
+      {"LN_SBPLX", nlopt::LN_SBPLX, false},      {"LN_NELDERMEAD", nlopt::LN_NELDERMEAD, false},
+      {"GN_CRS2_LM", nlopt::GN_CRS2_LM, true},   {"GN_ISRES", nlopt::GN_ISRES, true},
+      {"GN_DIRECT_L", nlopt::GN_DIRECT_L, true}, {"GN_ESCH", nlopt::GN_ESCH, true},
       {"G_MLSL_LDS", nlopt::G_MLSL_LDS, true}};
   return list;
 }
@@ -93,11 +93,11 @@ std::string result_name(nlopt::result r) {
 struct CallbackState {
   DesignContext* ctx = nullptr;
   nlopt::opt* opt = nullptr;
-  bool stopped = false;        // the budget or the wall time is spent
-  std::string why;             // BudgetExhausted::why
-  std::exception_ptr error;    // any other exception, rethrown after optimize()
+  bool stopped = false;      // the budget or the wall time is spent
+  std::string why;           // BudgetExhausted::why
+  std::exception_ptr error;  // any other exception, rethrown after optimize()
   long calls = 0;
-  long clipped = 0;            // points NLopt proposed outside the box (clipped; should be 0)
+  long clipped = 0;  // points NLopt proposed outside the box (clipped; should be 0)
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
@@ -162,8 +162,8 @@ class NloptDesigner : public Designer {
     nlopt::opt opt(a_.algorithm, static_cast<unsigned>(d));
     opt.set_lower_bounds(ctx.lower());
     opt.set_upper_bounds(ctx.upper());
-    opt.set_maxeval(static_cast<int>(std::min<long>(ctx.remaining(),
-                                                    std::numeric_limits<int>::max())));
+    opt.set_maxeval(
+        static_cast<int>(std::min<long>(ctx.remaining(), std::numeric_limits<int>::max())));
     if (o_.xtol_rel > 0) opt.set_xtol_rel(o_.xtol_rel);
     if (o_.ftol_rel > 0) opt.set_ftol_rel(o_.ftol_rel);
     if (o_.ftol_abs > 0) opt.set_ftol_abs(o_.ftol_abs);
@@ -214,19 +214,29 @@ class NloptDesigner : public Designer {
         case nlopt::SUCCESS:
         case nlopt::STOPVAL_REACHED:
         case nlopt::FTOL_REACHED:
-        case nlopt::XTOL_REACHED: ctx.termination = "converged"; break;
-        case nlopt::MAXEVAL_REACHED: ctx.termination = "budget"; break;
-        case nlopt::MAXTIME_REACHED: ctx.termination = "wall_time"; break;
-        case nlopt::ROUNDOFF_LIMITED: ctx.termination = "stalled"; break;
-        default: ctx.termination = "failed"; break;
+        case nlopt::XTOL_REACHED:
+          ctx.termination = "converged";
+          break;
+        case nlopt::MAXEVAL_REACHED:
+          ctx.termination = "budget";
+          break;
+        case nlopt::MAXTIME_REACHED:
+          ctx.termination = "wall_time";
+          break;
+        case nlopt::ROUNDOFF_LIMITED:
+          ctx.termination = "stalled";
+          break;
+        default:
+          ctx.termination = "failed";
+          break;
       }
     }
     ctx.message = std::string("NLopt ") + a_.name + " returned " + rname + " (" +
                   std::to_string(static_cast<int>(r)) + ") after " + std::to_string(ctx.used()) +
                   " evaluations";
     if (state.stopped)
-      ctx.message += state.why == "wall_time" ? "; wall-time budget spent"
-                                              : "; evaluation budget spent";
+      ctx.message +=
+          state.why == "wall_time" ? "; wall-time budget spent" : "; evaluation budget spent";
     if (!thrown.empty() && r != nlopt::FORCED_STOP) ctx.message += " (" + thrown + ")";
   }
 

@@ -39,9 +39,8 @@ struct OracleBfe {
     pagmo::vector_double out;
     out.reserve(dvs.size() / n);
     for (std::size_t k = 0; k < dvs.size(); k += n)
-      out.push_back(udp->oracle->value(
-          pagmo::vector_double(dvs.begin() + static_cast<long>(k),
-                               dvs.begin() + static_cast<long>(k + n))));
+      out.push_back(udp->oracle->value(pagmo::vector_double(
+          dvs.begin() + static_cast<long>(k), dvs.begin() + static_cast<long>(k + n))));
     return out;
   }
   std::string get_name() const { return "ismc batch evaluator"; }
@@ -56,14 +55,14 @@ pagmo::algorithm make_algorithm(const Settings& s) {
   if (s.algorithm == "de")
     return pagmo::algorithm{pagmo::de(g, s.de_F, s.de_CR, s.de_variant, s.ftol, s.xtol, s.seed)};
   if (s.algorithm == "sade")
-    return pagmo::algorithm{pagmo::sade(g, s.sade_variant, s.sade_variant_adptv, s.ftol, s.xtol,
-                                        false, s.seed)};
+    return pagmo::algorithm{
+        pagmo::sade(g, s.sade_variant, s.sade_variant_adptv, s.ftol, s.xtol, false, s.seed)};
   if (s.algorithm == "de1220")
     return pagmo::algorithm{pagmo::de1220(g, pagmo::de1220_statics<void>::allowed_variants,
                                           s.sade_variant_adptv, s.ftol, s.xtol, false, s.seed)};
   if (s.algorithm == "cmaes")
-    return pagmo::algorithm{pagmo::cmaes(g, -1, -1, -1, -1, s.cmaes_sigma0, s.ftol, s.xtol, false,
-                                         true, s.seed)};
+    return pagmo::algorithm{
+        pagmo::cmaes(g, -1, -1, -1, -1, s.cmaes_sigma0, s.ftol, s.xtol, false, true, s.seed)};
   if (s.algorithm == "xnes")
     return pagmo::algorithm{
         pagmo::xnes(g, -1, -1, -1, s.xnes_sigma0, s.ftol, s.xtol, false, true, s.seed)};

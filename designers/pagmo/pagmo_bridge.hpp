@@ -15,9 +15,9 @@ namespace ismc::pagmo_bridge {
 // The parameters of one algorithm; defaults are pagmo's, except force_bounds (true: CMA-ES and
 // xNES clip their samples to the box, so no point outside the bounds is ever asked for).
 struct Settings {
-  std::string algorithm;    // one of algorithm_names()
+  std::string algorithm;  // one of algorithm_names()
   unsigned generations = 1;
-  unsigned seed = 0;        // the algorithm's seed
+  unsigned seed = 0;                // the algorithm's seed
   double ftol = 1e-6, xtol = 1e-6;  // de, sade, de1220, cmaes, xnes stopping tolerances
   // sga
   double sga_cr = 0.9, sga_eta_c = 1.0, sga_m = 0.02, sga_param_m = 1.0;

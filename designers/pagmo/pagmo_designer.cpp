@@ -112,7 +112,7 @@ void visit(V& v, BeeOptions& o) {
 
 struct PagmoOptions {
   int population = 20;
-  int generations = 0;  // 0: as many as the budget covers
+  int generations = 0;       // 0: as many as the budget covers
   bool speculative = false;  // pso, bee_colony: whole generations as one batch (see above)
   double ftol = 1e-6, xtol = 1e-6;
   SgaOptions sga;
@@ -120,7 +120,7 @@ struct PagmoOptions {
   SadeOptions sade;  // sade and de1220
   SigmaOptions cmaes{0.5};
   SigmaOptions xnes{0.1};  // pagmo's default (0.5 of the box) samples mostly on its faces
-  PsoOptions pso;  // pso and pso_gen
+  PsoOptions pso;          // pso and pso_gen
   BeeOptions bee_colony;
 };
 template <class V>
@@ -226,8 +226,8 @@ class PagmoDesigner : public Designer {
     if (std::find(names.begin(), names.end(), algorithm_) == names.end()) {
       std::string list;
       for (const auto& a : names) list += (list.empty() ? "" : ", ") + a;
-      throw InputError("unknown pagmo algorithm '" + algorithm_ + "' in designer 'pagmo:" +
-                       algorithm_ + "'; known: " + list);
+      throw InputError("unknown pagmo algorithm '" + algorithm_ +
+                       "' in designer 'pagmo:" + algorithm_ + "'; known: " + list);
     }
   }
 
@@ -313,10 +313,11 @@ class PagmoDesigner : public Designer {
                    : "ran its " + std::to_string(s.generations) + " generations";
     } else {
       ctx.termination = stop;
-      what = "stopped: " + (stop == "wall_time" ? std::string("wall-time budget spent") : stop_detail);
+      what =
+          "stopped: " + (stop == "wall_time" ? std::string("wall-time budget spent") : stop_detail);
     }
-    ctx.message = "pagmo " + algorithm_ + " (population " + std::to_string(n) + ") " + what +
-                  "; " + std::to_string(ctx.used()) + " evaluations in " + std::to_string(windows) +
+    ctx.message = "pagmo " + algorithm_ + " (population " + std::to_string(n) + ") " + what + "; " +
+                  std::to_string(ctx.used()) + " evaluations in " + std::to_string(windows) +
                   " batches";
     if (unused > 0)
       ctx.message += ", " + std::to_string(unused) + " of them speculative and unused";

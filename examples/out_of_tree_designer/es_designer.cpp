@@ -10,8 +10,8 @@
 namespace es_plugin {
 
 struct EsOptions {
-  int lambda = 8;            // offspring per generation
-  double initial_step = 0.2; // standard deviation, fraction of each variable's range
+  int lambda = 8;             // offspring per generation
+  double initial_step = 0.2;  // standard deviation, fraction of each variable's range
 };
 template <class V>
 void visit(V& v, EsOptions& o) {

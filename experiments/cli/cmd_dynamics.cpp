@@ -34,7 +34,8 @@ Vec6 to_vec6(const std::vector<double>& v, const char* flag) {
   Vec6 out;
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(v[i]))
-      throw InputError(std::string("flag ") + flag + " has a non-finite value; allowed: finite numbers");
+      throw InputError(std::string("flag ") + flag +
+                       " has a non-finite value; allowed: finite numbers");
     out[i] = v[i];
   }
   return out;
@@ -91,7 +92,8 @@ int run(const DynamicsArgs& a) {
 
 Runner add_dynamics(CLI::App& app) {
   auto args = std::make_shared<DynamicsArgs>();
-  CLI::App* sub = app.add_subcommand("dynamics", "Leg lengths, inverse dynamics, M, G and J_X at one state (JSON)");
+  CLI::App* sub = app.add_subcommand(
+      "dynamics", "Leg lengths, inverse dynamics, M, G and J_X at one state (JSON)");
   sub->add_option("--pose", args->pose, "x y z alpha beta gamma (m, rad)")->expected(6)->required();
   sub->add_option("--vel", args->vel, "task-space rate (6 values)")->expected(6);
   sub->add_option("--acc", args->acc, "task-space acceleration (6 values)")->expected(6);
