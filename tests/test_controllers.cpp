@@ -47,9 +47,10 @@ TEST(Controllers, NegativeSurfaceGainRefused) {
   expect_refused("controllers.task-ismc.C1=[1, 2, 3, -4, 5, 6]", "controllers.task-ismc.C1[3]",
                  {"-4"}, {"a number >= 0"});
 }
-TEST(Controllers, ZeroBoundaryLayerRefused) {
-  expect_refused("controllers.hybrid-ismc.phi=0", "controllers.hybrid-ismc.phi", {"0"},
-                 {"a number > 0"});
+// phi = 0 is allowed: the discontinuous sign law s/|s| (issue 11, the phi study)
+TEST(Controllers, NegativeBoundaryLayerRefused) {
+  expect_refused("controllers.hybrid-ismc.phi=-0.5", "controllers.hybrid-ismc.phi", {"-0.5"},
+                 {"a number >= 0"});
 }
 TEST(Controllers, WrongLengthGainVectorRefused) {
   expect_refused("controllers.smc.K=[1, 2, 3]", "controllers.smc.K", {"[1, 2, 3]"},

@@ -16,6 +16,8 @@
 
 #include "benchmarks/harness/fingerprint.hpp"
 #include "benchmarks/harness/stats.hpp"
+#include "benchmarks/harness/suite_tables.hpp"
+#include "core/design/bound_diagnostics.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/sim/outputs.hpp"
@@ -171,6 +173,7 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     req.budget = {spec.budget, 0};
     req.seed = r.seed;
     req.threads = spec.threads;
+    req.diagnose_bounds = true;  // does each bound the best design sits on bind?
     req.progress = progress;
     req.progress_label = label.str();
     req.history_path = r.dir + "/history.csv";
@@ -224,10 +227,10 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
                             "the finished runs only)"
                           : "")
      << ".\n\n";
-  fixed << "problem,designer,runs,median,q1,q3,best\n";
+  fixed << fixed_budget_header();
   ecdf << "problem,designer,evaluations,fraction\n";
   conv << "problem,designer,evaluations,q1,median,q3\n";
-  ranks << "problem,designer_a,designer_b,u,z,p,a_better\n";
+  ranks << rank_sum_header();
   timing << "problem,designer,runs,median_wall_s,median_evaluations\n";
   // ECDF targets relative to the best fitness any run reached (COCO style, on -ln f)
   const std::vector<double> deltas{2, 1, 0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001};
@@ -238,81 +241,72 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
 
   std::vector<std::string> inconsistent;  // a seed-independent designer that gave another result
   for (const auto& p : spec.problems) {
+    // every independent run once: a designer that does not use the seed has only its run at the
+    // first seed (any other run of it is checked against that one, never counted)
+    std::vector<DesignerRuns> runs(spec.designers.size());
     std::map<std::string, std::vector<std::vector<double>>> curves;  // designer -> runs
-    std::map<std::string, std::vector<double>> finals, walls, evals;
+    std::map<std::string, std::vector<double>> walls, evals;
     double f_best = 0;
-    for (std::size_t di = 0; di < spec.designers.size(); ++di)
+    for (std::size_t di = 0; di < spec.designers.size(); ++di) {
+      const std::string& d = spec.designers[di];
+      runs[di].name = d;
+      runs[di].uses_seed = spec.uses_seed[di];
+      const std::string first = run_dir(out, p, d, spec.seeds.front());
       for (std::uint64_t seed : spec.seeds) {
-        const std::string& d = spec.designers[di];
-        const std::string own = run_dir(out, p, d, seed);
-        const std::string dir = has_own_run(spec, di, seed) ? own : run_dir(out, p, d, spec.seeds.front());
+        const std::string dir = run_dir(out, p, d, seed);
         if (!fs::exists(dir + "/result.json")) continue;
         const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
-        if (dir != own && fs::exists(own + "/result.json")) {  // a real run at this seed too
-          const auto jo = nlohmann::json::parse(slurp(own + "/result.json"));
-          if (jo["fitness"] != j["fitness"] || jo["best"] != j["best"])
-            inconsistent.push_back(p.name + " " + d + " seed " + std::to_string(seed));
+        if (!has_own_run(spec, di, seed)) {  // a real run at this seed too: the same result?
+          if (fs::exists(first + "/result.json")) {
+            const auto jf = nlohmann::json::parse(slurp(first + "/result.json"));
+            if (jf["fitness"] != j["fitness"] || jf["best"] != j["best"])
+              inconsistent.push_back(p.name + " " + d + " seed " + std::to_string(seed));
+          }
+          continue;
         }
         curves[d].push_back(best_so_far(slurp(dir + "/history.csv")));
-        finals[d].push_back(j["fitness"].get<double>());
+        runs[di].finals.push_back(j["fitness"].get<double>());
         walls[d].push_back(j["wall_time_s"].get<double>());
         evals[d].push_back(j["evaluations"].get<double>());
         f_best = std::max(f_best, j["fitness"].get<double>());
+        // where the best design sits in the box (computed here, so older run files count too)
+        std::vector<double> x, lo, hi;
+        for (const auto& v : j["space"]) {
+          lo.push_back(v["lower"].get<double>());
+          hi.push_back(v["upper"].get<double>());
+          x.push_back(j["best"].value(v["name"].get<std::string>(), 0.0));
+        }
+        runs[di].dimension = static_cast<int>(x.size());
+        runs[di].on_bounds.push_back(static_cast<double>(find_active_bounds(x, lo, hi).active.size()));
+        if (j.contains("active_bounds") && j["active_bounds"]["binding"].is_number())
+          runs[di].binding.push_back(j["active_bounds"]["binding"].get<double>());
       }
+    }
     md << "## Problem `" << p.name << "`\n\nScenario `" << p.scenario << "`";
     for (const auto& s : p.sets) md << ", `" << s << "`";
     md << ". Best fitness reached by any run: " << fmt(f_best) << ".\n\n";
-    md << "| designer | runs | median | Q1 | Q3 | best |\n|---|---|---|---|---|---|\n";
+    write_fixed_budget(md, fixed, p.name, runs);
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
       const std::string& d = spec.designers[di];
-      const std::string mark = spec.uses_seed[di] ? "" : " (1)";
-      if (!finals.count(d)) {
-        md << "| " << d << mark << " | 0 | | | | |\n";
-        continue;
-      }
-      const auto& f = finals[d];
-      const double med = quantile(f, 0.5), q1 = quantile(f, 0.25), q3 = quantile(f, 0.75),
-                   best = *std::max_element(f.begin(), f.end());
-      md << "| " << d << mark << " | " << f.size() << " | " << fmt(med) << " | " << fmt(q1) << " | "
-         << fmt(q3) << " | " << fmt(best) << " |\n";
-      fixed << p.name << "," << d << "," << f.size() << "," << med << "," << q1 << "," << q3
-            << "," << best << "\n";
-      timing << p.name << "," << d << "," << f.size() << "," << quantile(walls[d], 0.5) << ","
-             << quantile(evals[d], 0.5) << "\n";
+      if (runs[di].finals.empty()) continue;
+      timing << p.name << "," << d << "," << runs[di].finals.size() << ","
+             << quantile(walls[d], 0.5) << "," << quantile(evals[d], 0.5) << "\n";
       // fixed-target ECDF and convergence quartiles on the evaluation grid
       for (long e : grid) {
-        long hit = 0, pairs = 0;
         std::vector<double> at;
-        for (const auto& c : curves[d]) {
-          const double v = c.empty() ? 0.0 : c[std::min<std::size_t>(e, c.size()) - 1];
-          at.push_back(v);
-          for (double delta : deltas) {
-            ++pairs;
-            if (f_best > 0 && v > 0 && -std::log(v) <= -std::log(f_best) + delta) ++hit;
-          }
-        }
-        ecdf << p.name << "," << d << "," << e << "," << static_cast<double>(hit) / pairs << "\n";
+        for (const auto& c : curves[d])
+          at.push_back(c.empty() ? 0.0 : c[std::min<std::size_t>(e, c.size()) - 1]);
+        ecdf << p.name << "," << d << "," << e << "," << fixed_target_fraction(at, f_best, deltas)
+             << "\n";
         conv << p.name << "," << d << "," << e << "," << quantile(at, 0.25) << ","
              << quantile(at, 0.5) << "," << quantile(at, 0.75) << "\n";
       }
     }
     if (std::find(spec.uses_seed.begin(), spec.uses_seed.end(), false) != spec.uses_seed.end())
-      md << "\n(1) does not use the seed (a fixed start, no random numbers): its run at seed "
-         << spec.seeds.front() << " stands for every seed.\n";
-    md << "\nPairwise two-sided Mann-Whitney rank-sum tests on the final best fitness "
-          "(p < 0.05 in bold):\n\n| A | B | U | p | better |\n|---|---|---|---|---|\n";
-    for (std::size_t a = 0; a < spec.designers.size(); ++a)
-      for (std::size_t b = a + 1; b < spec.designers.size(); ++b) {
-        const auto &A = spec.designers[a], &B = spec.designers[b];
-        if (!finals.count(A) || !finals.count(B)) continue;
-        const RankSum t = rank_sum_test(finals[A], finals[B]);
-        const std::string better = t.z > 0 ? A : (t.z < 0 ? B : "-");
-        ranks << p.name << "," << A << "," << B << "," << t.u << "," << t.z << "," << t.p << ","
-              << (t.z > 0 ? 1 : 0) << "\n";
-        md << "| " << A << " | " << B << " | " << t.u << " | " << (t.p < 0.05 ? "**" : "")
-           << fmt(t.p) << (t.p < 0.05 ? "**" : "") << " | " << better << " |\n";
-      }
+      md << "\n(1) does not use the seed (a fixed start, no random numbers): one run, at seed "
+         << spec.seeds.front() << ", reported as one run and left out of the tests.\n";
     md << "\n";
+    write_rank_sum_tests(md, ranks, p.name, runs);
   }
   if (!inconsistent.empty()) {
     md << "**Inconsistent**: these runs of a designer that says it does not use the seed differ "

@@ -19,6 +19,7 @@ struct ControlSignals {
   Vec6 e = Vec6::Zero();       // error the controller sees (task or joint space)
   Vec6 ed = Vec6::Zero();      // its rate
   bool has_surface = false;    // s is meaningful
+  double phi = 0;              // boundary layer of the switching function (0: sign law)
   // Sliding-surface matrix C = [C1 C2] (diagonal blocks), for the unmatched projection P_C.
   Vec6 C1 = Vec6::Zero();
   Vec6 C2 = Vec6::Ones();

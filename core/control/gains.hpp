@@ -18,7 +18,7 @@ struct IsmcGains {
   Vec6 C1 = paper_C1();       // surface gain on the position error
   Vec6 C2 = Vec6::Ones();     // surface gain on the rate error (paper: identity)
   Vec6 K = paper_K();         // switching gain: task wrench (N, N m) or leg force (N)
-  double phi = 1.0;           // boundary layer of s/(|s| + phi)
+  double phi = 1.0;           // boundary layer of s/(|s| + phi); 0: the sign law s/|s|
 };
 
 struct SmcGains {
@@ -43,13 +43,13 @@ void visit(V& v, IsmcGains& g) {
   v.field("C1", g.C1, nonnegative());
   v.field("C2", g.C2, positive());
   v.field("K", g.K, nonnegative());
-  v.field("phi", g.phi, positive());
+  v.field("phi", g.phi, nonnegative());
 }
 template <class V>
 void visit(V& v, SmcGains& g) {
   v.field("Lambda", g.Lambda, positive());
   v.field("K", g.K, nonnegative());
-  v.field("phi", g.phi, positive());
+  v.field("phi", g.phi, nonnegative());
 }
 template <class V>
 void visit(V& v, PidGains& g) {

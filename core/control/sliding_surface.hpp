@@ -43,7 +43,11 @@ class IntegralSlidingSurface {
   Vec6 e0_, ed0_, I1_, I2_, prev_f1_, prev_f2_;
 };
 
-// Boundary-layer switching function s / (|s| + phi), |.| the vector norm.
-inline Vec6 switching(const Vec6& s, double phi) { return s / (s.norm() + phi); }
+// Boundary-layer switching function s / (|s| + phi), |.| the vector norm; phi = 0 is the
+// discontinuous (unit-vector) sign law, zero at s = 0.
+inline Vec6 switching(const Vec6& s, double phi) {
+  const double d = s.norm() + phi;
+  return d > 0 ? Vec6(s / d) : Vec6::Zero();
+}
 
 }  // namespace ismc

@@ -14,6 +14,7 @@ class SimpleSmc : public Controller {
   SimpleSmc(const SmcGains& g, const StewartModel& nominal, const ControlContext& ctx)
       : g_(g), model_(nominal), hold_(ctx.hold_compensation ? ctx.control_period : 0.0) {
     sig_.has_surface = true;
+    sig_.phi = g.phi;
     sig_.C1 = g.Lambda;
   }
   void reset(const Measurement&, const TrajectoryPoint&) override {}

@@ -17,6 +17,7 @@ class TaskIsmc : public Controller {
         hold_(ctx.hold_compensation ? dt_ : 0.0) {
     surface_.configure(g.C1, g.C2, g.pd.Kp, g.pd.Kd);
     sig_.has_surface = true;
+    sig_.phi = g.phi;
     sig_.C1 = g.C1;
     sig_.C2 = g.C2;
   }

@@ -293,6 +293,9 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
                          std::to_string(replay.size()) + " logged evaluations");
   out.history = std::move(log.records);
   out.reference = fitness.evaluate_reference();
+  if (!out.result.best_x.empty())
+    out.bounds = diagnose_bounds(batch, out.result.best_x, out.result.best.fitness,
+                                 req.diagnose_bounds);
 
   const auto& terms = fitness_term_names();
   const auto vars = space.names();
@@ -321,6 +324,7 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   j["space"] = nlohmann::json::array();
   for (const auto& v : space.variables)
     j["space"].push_back({{"name", v.name}, {"lower", v.lower}, {"upper", v.upper}});
+  j["active_bounds"] = to_json(out.bounds);
   j["details"] = out.result.details;
   j["wall_time_s"] = out.result.wall_time;
   out.result_json = j;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/design/batch.hpp"
+#include "core/design/bound_diagnostics.hpp"
 #include "core/design/designer.hpp"
 
 namespace ismc {
@@ -32,6 +33,9 @@ struct DesignRequest {
   // returned instead of evaluated (and not appended to history_path again). A designer that asks
   // for another point cannot be resumed: RuntimeFailure.
   std::vector<EvaluationRecord> replay;
+  // probe every variable that ends on a bound with one inward step (extra evaluations, outside
+  // the budget): does the bound bind? Without it active_bounds only lists them.
+  bool diagnose_bounds = false;
 };
 
 // The request a scenario's `design` section states (designer, budget, seed, wall_time); the
@@ -67,6 +71,7 @@ struct DesignOutcome {
   DesignResult result;
   std::vector<EvaluationRecord> history;
   Evaluation reference;  // the scenario's own gains (the paper's), for comparison
+  BoundDiagnostics bounds;  // where the best design sits in the box
   nlohmann::json result_json;
   std::string history_csv;
 };

@@ -19,6 +19,14 @@ void MetricsAccumulator::add(const Sample& x) {
   m.deviation += dt_ * x.error.norm();
   m.c_s += dt_ * x.s.norm();
   if (m.samples == 0) m.s0_norm = x.s.norm();
+  if (x.has_surface) {
+    const Vec6 as = x.s.cwiseAbs();
+    for (int i = 0; i < 6; ++i)
+      if (as[i] > 0)
+        m.max_abs_s_over_phi[i] = std::max(m.max_abs_s_over_phi[i],
+                                           x.phi > 0 ? as[i] / x.phi : INFINITY);
+    outside_ += as.maxCoeff() > x.phi;
+  }
   if (have_prev_) {
     m.tv_tau += (x.tau - prev_tau_).cwiseAbs().sum();
     m.tv_u1 += (x.u1 - prev_u1_).cwiseAbs().sum();
@@ -45,6 +53,7 @@ Metrics MetricsAccumulator::finish() const {
     m.mse = sq_sum_ / static_cast<double>(m.samples);
     m.rmse = m.mse.cwiseSqrt();
     m.force_rms = std::sqrt(force_sq_sum_ / static_cast<double>(m.samples));
+    m.time_outside_layer = static_cast<double>(outside_) / static_cast<double>(m.samples);
   }
   return m;
 }
@@ -70,6 +79,8 @@ nlohmann::json to_json(const Metrics& m) {
   j["mechanical_work"] = m.mechanical_work;
   j["tv_tau"] = m.tv_tau;
   j["tv_u1"] = m.tv_u1;
+  j["max_abs_s_over_phi"] = axes(m.max_abs_s_over_phi);  // inf (sign law) is written as null
+  j["time_outside_layer"] = m.time_outside_layer;
   j["terms"] = {{"c_s", m.c_s},
                 {"unmatched", m.unmatched},
                 {"chattering", m.tv_u1},

@@ -22,6 +22,11 @@ struct Metrics {
   double effort = 0;     // sum |u1_k|^2 dt
   double deviation = 0;  // sum |X_k - X_d,k| dt
   double s0_norm = 0;    // |s(0)|
+  // boundary-layer occupancy (controllers with a surface): how far s gets against phi, and the
+  // fraction of control samples with some |s_i| > phi (outside the layer, where the switching
+  // saturates). With the sign law (phi = 0) the ratio is infinite for s != 0 (null in JSON).
+  Vec6 max_abs_s_over_phi = Vec6::Zero();
+  double time_outside_layer = 0;
   long samples = 0;
 };
 
@@ -35,6 +40,7 @@ class MetricsAccumulator {
     Vec6 tau, u1, qd_true, s;
     bool has_surface;
     Vec6 e, ed, C1, C2;  // controller's error state and surface gains
+    double phi = 0;      // its boundary layer
   };
   void add(const Sample& x);
   Metrics finish() const;
@@ -45,6 +51,7 @@ class MetricsAccumulator {
   Vec6 sq_sum_ = Vec6::Zero();
   double force_sq_sum_ = 0;
   bool have_prev_ = false;
+  long outside_ = 0;  // samples with some |s_i| > phi
   Vec6 prev_tau_, prev_u1_, prev_e_, prev_ed_;
 };
 

@@ -89,7 +89,7 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
       const ControlSignals& sig = controller.signals();
       const Vec6 err = ref.X - x.X;
       acc.add({t, err, tau, sig.u1, k.JX * x.Xd, sig.has_surface ? sig.s : Vec6::Zero(),
-               sig.has_surface, sig.e, sig.ed, sig.C1, sig.C2});
+               sig.has_surface, sig.e, sig.ed, sig.C1, sig.C2, sig.phi});
       if (opt.log && sample % sp.log_every == 0) {
         out.series.t.push_back(t);
         out.series.Xd.push_back(ref.X);

@@ -30,6 +30,7 @@ struct DesignArgs {
   double wall = 0;
   std::vector<std::string> sets, plugins;
   bool quiet = false, force = false;
+  bool diagnose_bounds = false;
   // which of designer, budget, seed, wall time were given (else the scenario's `design` section)
   bool has_designer = false, has_budget = false, has_seed = false, has_wall = false;
 };
@@ -62,6 +63,9 @@ int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bo
     std::cerr << "design: " << req.designer << " best fitness " << o.result.best.fitness
               << " after " << o.result.evaluations << " evaluations (" << o.result.termination
               << "), " << o.result.wall_time << " s; results in " << dir << "\n";
+  // printed even with --quiet: a design decided by the box is a result the user must see
+  const std::string warning = bound_warning(o.bounds, static_cast<int>(o.result.best_x.size()));
+  if (!warning.empty()) std::cerr << warning << "\n";
   return 0;
 }
 
@@ -84,6 +88,7 @@ int run_design_cmd(const DesignArgs& a) {
   if (a.has_wall) req.budget.wall_seconds = a.wall;
   req.threads = a.threads;
   req.progress = !a.quiet;
+  req.diagnose_bounds = a.diagnose_bounds;
   // validate the designer and its options before any work
   const std::string family = req.designer.substr(0, req.designer.find(':'));
   DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
@@ -176,6 +181,9 @@ Runner add_design(CLI::App& app) {
   sub->add_flag("--force", a->force,
                 "move an --out folder holding a different run aside (to OUT.stale-N)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->add_flag("--diagnose-bounds", a->diagnose_bounds,
+                "probe each variable that ends on a bound with one inward step (does it bind?); "
+                "extra evaluations, reported apart from the budget");
   sub->add_option("--plugin", a->plugins, "designer plugin (shared library) to load; repeatable");
   for (auto* o : {scenario, designer, budget, wall, seed, sets, out}) resume->excludes(o);
   return [a, scenario, out, designer, budget, seed, wall] {
