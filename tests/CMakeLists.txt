@@ -29,3 +29,6 @@ set_tests_properties(layers.no_upward_include layers.checker_reports_upward_incl
 add_test(NAME plugin.out_of_tree_design_and_suite
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(plugin.out_of_tree_design_and_suite PROPERTIES LABELS cli TIMEOUT 600)
+
+# the suite statistics live in the benchmark harness
+target_link_libraries(test_stats PRIVATE ismc_bench_harness)
