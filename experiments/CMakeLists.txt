@@ -13,6 +13,8 @@ add_executable(ismc
   cli/interrupt.cpp
   reproduction/reproduction.cpp
   reproduction/claims.cpp
+  reproduction/verdict_rules.cpp
+  reproduction/analysis.cpp
   reproduction/report.cpp
 )
 ismc_target_defaults(ismc)

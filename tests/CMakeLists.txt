@@ -32,3 +32,9 @@ set_tests_properties(plugin.out_of_tree_design_and_suite PROPERTIES LABELS cli T
 
 # the suite statistics live in the benchmark harness
 target_link_libraries(test_stats PRIVATE ismc_bench_harness)
+# the claims and their verdict rules are part of the ismc program, not of a library
+target_sources(test_verdict_rules PRIVATE
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/verdict_rules.cpp
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/claims.cpp
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/reproduction.cpp
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/analysis.cpp)

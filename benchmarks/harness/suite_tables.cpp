@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "benchmarks/harness/stats.hpp"
-#include "core/io/format.hpp"
+#include "core/util/format.hpp"
 
 namespace ismc::bench {
 namespace {

@@ -1,31 +1,41 @@
-// The paper's claims (abstract and conclusion) against this run's numbers, each with a verdict.
+// The paper's claims (abstract, conclusion, sections V-VI) against this run's numbers, each
+// judged by one of the written verdict rules (verdict_rules.hpp, printed in REPORT.md).
 #include <cmath>
 #include <sstream>
 
 #include "core/util/format.hpp"
 #include "core/control/gains.hpp"
 #include "experiments/reproduction/reproduction.hpp"
+#include "experiments/reproduction/verdict_rules.hpp"
 
 namespace ismc::repro {
 namespace {
 
 std::string g(double v) { return format_number(v, 3); }
 
-// axes where a's MSE is below b's
-int axes_better(const Metrics& a, const Metrics& b, std::string& detail) {
+// per axis: how many axes satisfy holds(a_i, b_i), with the numbers
+template <class F>
+int count_axes(const Vec6& a, const Vec6& b, F holds, std::string& detail) {
   int n = 0;
   std::ostringstream os;
   for (int i = 0; i < 6; ++i) {
-    n += a.mse[i] < b.mse[i];
-    os << (i ? ", " : "") << kAxisNames[i] << " " << g(a.mse[i]) << " vs " << g(b.mse[i]);
+    n += holds(a[i], b[i]);
+    os << (i ? ", " : "") << kAxisNames[i] << " " << g(a[i]) << " vs " << g(b[i]);
   }
   detail = os.str();
   return n;
 }
 
-std::string by_count(int n, int of) {
-  return n == of ? "reproduced" : (n >= (of + 1) / 2 ? "partly" : "not reproduced");
+// switching-part effort of a run: RMS of u1 over legs and time, energy int |u1|^2 dt, TV of u1
+struct Switching {
+  double rms, energy, tv;
+};
+Switching switching_part(const Metrics& m, double dt) {
+  const double T = m.samples * dt;
+  return {T > 0 ? std::sqrt(m.effort / (T * 6)) : 0.0, m.effort, m.tv_u1};
 }
+
+constexpr double kSameGainWithin = 0.2;  // "the GA finds the gains": each within 20 %
 
 }  // namespace
 
@@ -36,85 +46,129 @@ std::vector<Claim> assess_claims(const Reproduction& r) {
   const Metrics& hyb = find_run(r, "hybrid-ismc (paper gains)").result.metrics;
   const Metrics& smc = find_run(r, "smc").result.metrics;
   const Metrics& pid = find_run(r, "pid").result.metrics;
-  std::string d1, d2, d3, d4, d5;
+  const double dt = r.scenario.simulation.control_period();
+  std::string d1, d2;
 
-  {  // 1. task-space GA-ISMC beats simple SMC and PID
-    const int a = axes_better(task_ga, smc, d1), b = axes_better(task_ga, pid, d2);
+  {  // 1. task-space GA-ISMC beats simple SMC and PID (rule A over 12 comparisons)
+    const int a = count_axes(task_ga.mse, smc.mse, smaller, d1);
+    const int b = count_axes(task_ga.mse, pid.mse, smaller, d2);
     out.push_back({"The GA-designed (task-space) ISMC performs better than simple SMC and PID",
-                   "abstract, conclusion", by_count(a + b, 12),
-                   "MSE lower than SMC in " + std::to_string(a) + "/6 axes (" + d1 +
-                       "); lower than PID in " + std::to_string(b) + "/6 axes (" + d2 + ")"});
+                   "abstract, conclusion", axes_verdict(a + b, 12),
+                   "rule A: MSE smaller than SMC in " + std::to_string(a) + "/6 axes (" + d1 +
+                       "); than PID in " + std::to_string(b) + "/6 axes (" + d2 + ")"});
   }
-  {  // 2. the hybrid is also much better than simple SMC
-    const int a = axes_better(hyb, smc, d3);
+  {  // 2. the hybrid is much better than simple SMC (rule A on "much smaller" per axis)
+    const int a = count_axes(hyb.mse, smc.mse, much_smaller, d1);
     out.push_back({"The joint/task hybrid ISMC also performs much better than simple SMC",
-                   "section VI.B", by_count(a, 6),
-                   "hybrid MSE lower than SMC in " + std::to_string(a) + "/6 axes (" + d3 + ")"});
+                   "section VI.B", axes_verdict(a),
+                   "rule A, M: hybrid MSE at least 10x below SMC in " + std::to_string(a) +
+                       "/6 axes (" + d1 + ")"});
   }
-  {  // 3. hybrid: slightly bigger MSE in some directions
-    int worse = 0;
-    double max_ratio = 0;
-    for (int i = 0; i < 6; ++i) {
-      worse += hyb.mse[i] > task.mse[i];
-      max_ratio = std::max(max_ratio, hyb.mse[i] / task.mse[i]);
-    }
-    axes_better(hyb, task, d4);
-    std::string v = worse == 0 ? "not reproduced"
-                    : (worse < 6 || max_ratio <= 2.0) ? "reproduced"
-                                                      : "partly";
+  double max_ratio = 0;
+  for (int i = 0; i < 6; ++i) max_ratio = std::max(max_ratio, hyb.mse[i] / task.mse[i]);
+  const int slight = count_axes(hyb.mse, task.mse, at_most_slightly_bigger, d1);
+  {  // 3. hybrid: slightly bigger MSE in some directions (rule A on "at most slightly bigger")
     out.push_back({"The hybrid gives a slightly bigger MSE than the task-space ISMC in some "
                    "directions",
-                   "abstract", v,
-                   "hybrid MSE above task-space in " + std::to_string(worse) +
-                       "/6 axes, up to " + g(max_ratio) + " times (" + d4 + ")" +
-                       (v == "partly" ? "; bigger in every axis and by more than 'slightly'" : "")});
+                   "abstract", axes_verdict(slight),
+                   "rule A, M: hybrid MSE at most 2x the task-space MSE in " +
+                       std::to_string(slight) + "/6 axes; largest ratio " + g(max_ratio) + " (" +
+                       d1 + ")"});
   }
-  {  // 4. hybrid needs less control effort
-    const bool energy = hyb.control_energy < task.control_energy;
-    const bool rms = hyb.force_rms < task.force_rms;
+  const Switching sh = switching_part(hyb, dt), st = switching_part(task, dt);
+  const int less_effort = smaller(sh.rms, st.rms) + smaller(sh.energy, st.energy) +
+                          smaller(sh.tv, st.tv);
+  {  // 4. hybrid needs less control effort (rules B, E: the switching part)
     out.push_back({"The hybrid needs a smaller control effort than the task-space ISMC",
-                   "abstract, conclusion",
-                   energy && rms ? "reproduced" : (energy || rms ? "partly" : "not reproduced"),
-                   "control energy " + g(hyb.control_energy) + " vs " + g(task.control_energy) +
-                       " N^2 s; RMS leg force " + g(hyb.force_rms) + " vs " + g(task.force_rms) +
-                       " N"});
+                   "abstract, conclusion", parts_verdict(less_effort, 3),
+                   "rules B, E: switching part u1 smaller in " + std::to_string(less_effort) +
+                       "/3: RMS " + g(sh.rms) + " vs " + g(st.rms) + " N, energy " +
+                       g(sh.energy) + " vs " + g(st.energy) + " N^2 s, TV " + g(sh.tv) + " vs " +
+                       g(st.tv) + " N; total leg force (feed-forward included): RMS " +
+                       g(hyb.force_rms) + " vs " + g(task.force_rms) + " N, energy " +
+                       g(hyb.control_energy) + " vs " + g(task.control_energy) + " N^2 s"});
   }
-  {  // 5. ISMC reduces chattering compared to SMC
-    const bool tv = task.tv_tau < smc.tv_tau;
-    const bool tv1 = task.tv_u1 < smc.tv_u1;
+  {  // 5. ISMC reduces chattering compared to SMC (rule B: TV of tau and of u1)
+    const int n = smaller(task.tv_tau, smc.tv_tau) + smaller(task.tv_u1, smc.tv_u1);
     out.push_back({"The GA-designed ISMC reduces chattering compared to simple SMC (smooth, "
                    "realisable control signals)",
-                   "introduction, section VI", tv && tv1 ? "reproduced" : (tv || tv1 ? "partly" : "not reproduced"),
-                   "total variation of the leg forces " + g(task.tv_tau) + " vs " + g(smc.tv_tau) +
-                       " N; of the switching part " + g(task.tv_u1) + " vs " + g(smc.tv_u1) + " N"});
+                   "introduction, section VI", parts_verdict(n, 2),
+                   "rules B, M: total variation of the leg forces " + g(task.tv_tau) + " vs " +
+                       g(smc.tv_tau) + " N; of the switching part " + g(task.tv_u1) + " vs " +
+                       g(smc.tv_u1) + " N (" + std::to_string(n) + "/2 smaller by > 5 %)"});
   }
-  {  // 6. the GA finds the paper's gains (eq. 43-44)
+  {  // 6. the GA finds the paper's gains (rule A over the 12 gains, each within 20 %)
     const Point& x = r.design.result.best_x;
     const Vec6 c = paper_C1(), k = paper_K();
+    int same = 0;
     double worst = 0;
-    for (int i = 0; i < 6; ++i) {
-      worst = std::max(worst, std::abs(x[i] - c[i]) / c[i]);
-      worst = std::max(worst, std::abs(x[6 + i] - k[i]) / k[i]);
+    for (int i = 0; i < 6 && x.size() >= 12; ++i) {
+      const double dc = std::abs(x[i] - c[i]) / c[i], dk = std::abs(x[6 + i] - k[i]) / k[i];
+      same += (dc <= kSameGainWithin) + (dk <= kSameGainWithin);
+      worst = std::max({worst, dc, dk});
     }
-    const double f_ga = r.design.result.best.fitness, f_paper = r.design.reference.fitness;
     out.push_back({"A GA with the paper's settings designs the surface gains of eq. 43-44",
-                   "section VI.A", worst <= 0.2 ? "reproduced" : "not reproduced",
-                   "largest relative difference of a GA gain from the paper's: " + g(worst) +
-                       "; GA fitness " + g(f_ga) + " vs " + g(f_paper) +
-                       " for the paper's gains (the paper's own C1_3 = 87 is outside its stated "
-                       "box [100, 400])"});
+                   "section VI.A", axes_verdict(same, 12),
+                   "rule A: " + std::to_string(same) + "/12 GA gains within 20 % of the paper's "
+                       "(largest difference " + g(worst) + "); GA fitness " +
+                       g(r.design.result.best.fitness) + " vs " + g(r.design.reference.fitness) +
+                       " for the paper's gains (the paper's C1_3 = 87 is outside its box)"});
   }
-  {  // 7. conclusion: hybrid is the better controller (reasonable tracking, less effort)
-    double max_ratio = 0;
-    for (int i = 0; i < 6; ++i) max_ratio = std::max(max_ratio, hyb.mse[i] / task.mse[i]);
-    const bool effort = hyb.control_energy < task.control_energy;
-    const bool reasonable = max_ratio <= 10.0;
+  {  // 7. conclusion: hybrid is the better controller: reasonable tracking and less effort
+    const bool reasonable = axes_verdict(slight) == kReproduced;
+    const bool effort = smaller(sh.energy, st.energy);
     out.push_back({"The hybrid results in a better controller: reasonable performance with less "
                    "control effort",
-                   "conclusion",
-                   effort && reasonable ? "reproduced" : (effort || reasonable ? "partly" : "not reproduced"),
-                   "hybrid/task MSE ratio up to " + g(max_ratio) + " (reasonable: <= 10); "
-                       "control energy ratio " + g(hyb.control_energy / task.control_energy)});
+                   "conclusion", parts_verdict(reasonable + effort, 2),
+                   "rules B, M: reasonable (MSE at most 2x the task-space one in >= 5/6 axes): " +
+                       std::string(reasonable ? "yes" : "no") + " (" + std::to_string(slight) +
+                       "/6, up to " + g(max_ratio) + "x); switching energy smaller: " +
+                       (effort ? "yes" : "no") + " (" + g(sh.energy) + " vs " + g(st.energy) +
+                       " N^2 s)"});
+  }
+  {  // 8. the GA design reduces chattering against the paper's gains
+    const int n = smaller(task_ga.tv_u1, task.tv_u1) + smaller(task_ga.tv_tau, task.tv_tau);
+    out.push_back({"The GA design (the fitness's chattering goal) reduces chattering against the "
+                   "paper's gains",
+                   "abstract, section IV", parts_verdict(n, 2),
+                   "rules B, M: TV of u1 " + g(task_ga.tv_u1) + " (GA gains) vs " +
+                       g(task.tv_u1) + " N (paper gains); TV of tau " + g(task_ga.tv_tau) +
+                       " vs " + g(task.tv_tau) + " N (" + std::to_string(n) + "/2 smaller)"});
+  }
+  {  // 9. unmatched uncertainty much smaller in the hybrid (measured for both)
+    out.push_back({"The unmatched uncertainty is very much smaller in the joint-space (hybrid) "
+                   "implementation",
+                   "abstract", magnitude_verdict(smaller(hyb.unmatched, task.unmatched),
+                                                 much_smaller(hyb.unmatched, task.unmatched)),
+                   "rules C, M: u_m = sum norm(P_C d_hat) dt " + g(hyb.unmatched) + " (hybrid, leg "
+                       "space, m/s) vs " + g(task.unmatched) + " (task space, m/s and rad/s); "
+                       "ratio " + g(task.unmatched / std::max(hyb.unmatched, 1e-300))});
+  }
+  {  // 10. the hybrid avoids the forward-kinematics cost
+    const StepTiming& t = r.timing;
+    const bool cheaper = smaller(t.hybrid_us, t.task_us + t.fk_us);
+    out.push_back({"The hybrid avoids the forward-kinematics computation of the task-space "
+                   "controller",
+                   "section V.B", parts_verdict(cheaper, 1),
+                   "rules B, M: mean control step " + g(t.hybrid_us) + " us (hybrid law) vs " +
+                       g(t.task_us + t.fk_us) + " us (task-space law " + g(t.task_us) +
+                       " us + forward kinematics " + g(t.fk_us) + " us), " +
+                       std::to_string(t.samples) + " steps"});
+  }
+  {  // 11. the paper's K satisfy eq. 21, K >= |d_m|
+    const Vec6 k = paper_K();
+    int holds = 0;
+    std::ostringstream os;
+    for (int i = 0; i < 6; ++i) {
+      holds += k[i] >= r.eq21.max_abs[i];
+      os << (i ? ", " : "") << kAxisNames[i] << " " << g(k[i]) << " vs " << g(r.eq21.max_abs[i]);
+    }
+    out.push_back({"The paper's switching gains K satisfy the bound of eq. 21, K >= norm(d_m)",
+                   "section V.A, eq. 21", axes_verdict(holds),
+                   "rule A: K_i >= max_t abs(d_i) (lumped perturbation of the plant against the "
+                       "nominal model along the trajectory, N and N m) in " +
+                       std::to_string(holds) + "/6 axes (" + os.str() + "); max_t norm(d) = " +
+                       g(r.eq21.max_norm) + " vs min K = " + g(k.minCoeff())});
   }
   return out;
 }

@@ -10,6 +10,7 @@
 #include "core/sim/outputs.hpp"
 #include "core/util/version.hpp"
 #include "experiments/reproduction/reproduction.hpp"
+#include "experiments/reproduction/verdict_rules.hpp"
 
 namespace ismc::repro {
 namespace {
@@ -130,7 +131,46 @@ void write_outputs(const Reproduction& r) {
     write_file_atomic(out + "/timeseries_" + slug(c.label) + ".csv", timeseries_csv(c.result.series));
   }
   md << "\nTV = total variation over the run (sum of |change| per control sample, all legs): the "
-        "chattering measure.\n\n";
+        "chattering measure.\n\nThe switching part u1 alone (what the controllers change; the "
+        "total is dominated by the feed-forward):\n\n| controller | RMS of u1 (N) | energy of u1 "
+        "(N^2 s) | TV of u1 (N) | u_m |\n|---|---|---|---|---|\n";
+  for (const auto& c : r.runs) {
+    const Metrics& m = c.result.metrics;
+    const double T = m.samples * s.simulation.control_period();
+    md << "| " << c.label << " | " << g(T > 0 ? std::sqrt(m.effort / (6 * T)) : 0.0) << " | "
+       << g(m.effort) << " | " << g(m.tv_u1) << " | " << g(m.unmatched) << " |\n";
+  }
+  md << "\n## The boundary layer: where the controller slides\n\nThe ISM controllers at the "
+        "paper's gains with boundary layer phi in s/(|s| + phi), and the discontinuous sign law "
+        "(phi = 0). max |s_i|/phi is the largest ratio over time (the worst axis shown); "
+        "outside = fraction of control samples with some |s_i| > phi. A ratio far below 1 "
+        "means the switching term never saturates: the controller is then a linear loop of gain "
+        "K/phi on s, not a sliding mode.\n\n| controller | phi | MSE x | MSE y | MSE z | MSE alpha "
+        "| MSE beta | MSE gamma | RMS of u1 (N) | TV of u1 (N) | max abs(s_i)/phi | outside | status "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream phi_csv;
+  phi_csv << "controller,phi,mse_x,mse_y,mse_z,mse_alpha,mse_beta,mse_gamma,u1_rms,tv_u1,"
+             "max_s_over_phi_x,max_s_over_phi_y,max_s_over_phi_z,max_s_over_phi_alpha,"
+             "max_s_over_phi_beta,max_s_over_phi_gamma,time_outside_layer,status\n";
+  for (const auto& row : r.phi) {
+    const Metrics& m = row.m;
+    const double T = m.samples * s.simulation.control_period();
+    const double rms = T > 0 ? std::sqrt(m.effort / (6 * T)) : 0.0;
+    md << "| " << row.controller << " | " << (row.phi > 0 ? g(row.phi) : "0 (sign law)");
+    phi_csv << row.controller << "," << row.phi;
+    for (int a = 0; a < 6; ++a) {
+      md << " | " << g(m.mse[a], 3);
+      phi_csv << "," << m.mse[a];
+    }
+    md << " | " << g(rms) << " | " << g(m.tv_u1) << " | " << g(m.max_abs_s_over_phi.maxCoeff())
+       << " | " << g(m.time_outside_layer, 3) << " | " << (row.ok ? "ok" : "failed: " + row.reason)
+       << " |\n";
+    phi_csv << "," << rms << "," << m.tv_u1;
+    for (int a = 0; a < 6; ++a) phi_csv << "," << m.max_abs_s_over_phi[a];
+    phi_csv << "," << m.time_outside_layer << "," << (row.ok ? "ok" : "failed") << "\n";
+  }
+  write_file_atomic(out + "/phi_study.csv", phi_csv.str());
+  md << "\n";
 
   // figures
   md << "## Figures\n\n";
@@ -146,8 +186,51 @@ void write_outputs(const Reproduction& r) {
        << 15 + a << "](fig" << 15 + a << "_" << kAxisNames[a] << ".png)\n";
   md << "- Landscape slices: ![slices](slices.png)\n\n";
 
+  // where the optimum lies
+  {
+    const VertexCheck& v = r.vertex;
+    const auto& gb = r.design.bounds;
+    long binding = 0;
+    for (const auto& b : v.bounds.active) binding += b.binds;
+    long ga_binding = 0;
+    for (const auto& b : gb.active) ga_binding += b.binds;
+    const bool decided = v.eval.fitness >= r.design.result.best.fitness &&
+                         binding >= static_cast<long>(v.x.size()) - 2;
+    md << "## Where the optimum lies\n\n"
+       << (decided ? "Under the paper's fitness the design is decided by the box. "
+                   : "**In this run the vertex result does not hold** (see the numbers). ")
+       << "The vertex of the paper box with every C1 at its lower bound (100) and every K at "
+          "its upper bound (15000) scores f = "
+       << g(v.eval.fitness) << " (c_s = " << g(v.eval.terms.empty() ? 0.0 : v.eval.terms[0])
+       << ", u_m = " << g(v.eval.terms.size() > 1 ? v.eval.terms[1] : 0.0) << "), against "
+       << g(r.design.result.best.fitness) << " for this run's GA and "
+       << g(r.design.reference.fitness) << " for the paper's gains. At the vertex "
+       << v.bounds.active.size() << " of 12 variables are on a bound and " << binding
+       << " bind (a step of 1 % of the box width inward lowers f)"
+       << (binding == static_cast<long>(v.bounds.active.size()) && binding > 0
+               ? ", so the vertex is a local maximum in every coordinate"
+               : "")
+       << ". This run's GA design has "
+       << gb.active.size() << " variables on a bound (" << ga_binding
+       << " binding). The designer suite (results/suites/default/summary.md, column \"on a "
+          "bound\") shows the same for the designers that reach the highest fitness: COBYLA, "
+          "SBPLX, PSO, xNES and MLSL end with 9 to 11 of 12 variables on the same vertex.\n\n"
+          "The mechanism, from the logged evaluations: with exact states the C1 block of the surface, e - e(0) - int e_dot, is "
+          "identically zero; it is non-zero only through leg-length quantisation, so u_m "
+          "(computed from the measured error's rate against its model) is C1 times differentiated "
+          "quantisation noise and grows linearly with C1, independent of K. Inside the boundary "
+          "layer the switching term is a linear gain K/phi on s, so s, and with it c_s, falls "
+          "like 1/K. Both factors improve monotonically towards C1 = lower, K = upper: the "
+          "fitness has no interior optimum in the paper's box, and a GA that has not reached the "
+          "vertex (the paper's, and this one) has simply stopped early. The slices below show "
+          "each factor beside the fitness.\n\n";
+  }
+
   // claims
-  md << "## The paper's claims\n\n| # | claim | where | verdict | numbers |\n|---|---|---|---|---|\n";
+  md << "## Verdict rules\n\nEvery claim below is judged by these rules, applied by the "
+        "program to the claim's own numbers:\n\n";
+  for (const auto& rule : verdict_rule_text()) md << "- " << rule << "\n";
+  md << "\n## The paper's claims\n\n| # | claim | where | verdict | numbers |\n|---|---|---|---|---|\n";
   claims_csv << "claim,source,verdict,evidence\n";
   int k = 0;
   for (const auto& c : assess_claims(r)) {
@@ -184,19 +267,31 @@ void write_outputs(const Reproduction& r) {
   // slices
   md << "\n## Landscape: 1-D fitness slices through the GA design\n\nEach variable swept over its "
         "box with the others at the GA's design. A slice whose fitness varies by less than 1 % of "
-        "its maximum is called flat.\n\n| variable | min fitness | max fitness | relative range | flat |\n"
-        "|---|---|---|---|---|\n";
-  slices << "variable,value,fitness\n";
+        "its maximum is called flat. Each fitness factor is shown beside it (its value at the lowest "
+        "and highest end of the variable's range): the factor that moves is the one that decides.\n\n"
+        "| variable | min fitness | max fitness | relative range | flat |";
+  for (const auto& name : r.slice_factors) md << " " << name << " at lower | at upper |";
+  md << "\n|---|---|---|---|---|";
+  for (std::size_t i = 0; i < r.slice_factors.size(); ++i) md << "---|---|";
+  md << "\n";
+  slices << "variable,value,fitness";
+  for (const auto& name : r.slice_factors) slices << "," << name;
+  slices << "\n";
   for (const auto& sl : r.slices) {
     double lo = INFINITY, hi = 0;
     for (std::size_t i = 0; i < sl.values.size(); ++i) {
       lo = std::min(lo, sl.fitness[i]);
       hi = std::max(hi, sl.fitness[i]);
-      slices << sl.variable << "," << sl.values[i] << "," << sl.fitness[i] << "\n";
+      slices << sl.variable << "," << sl.values[i] << "," << sl.fitness[i];
+      for (double v : sl.factors[i]) slices << "," << v;
+      slices << "\n";
     }
     const double rel = hi > 0 ? (hi - lo) / hi : 0.0;
     md << "| " << sl.variable << " | " << g(lo) << " | " << g(hi) << " | " << g(rel, 3) << " | "
-       << (rel < 0.01 ? "yes" : "no") << " |\n";
+       << (rel < 0.01 ? "yes" : "no") << " |";
+    for (std::size_t k = 0; k < r.slice_factors.size(); ++k)
+      md << " " << g(sl.factors.front()[k]) << " | " << g(sl.factors.back()[k]) << " |";
+    md << "\n";
   }
 
   // deviations
@@ -235,10 +330,15 @@ void write_outputs(const Reproduction& r) {
         "at the desired pose, kp_i = D_ii Kp, kd_i = D_ii Kd, ki = 20 kp with D_N the joint-space "
         "inertia at the home pose.\n"
      << "10. **Boundary layer.** s/(|s| + phi) with phi = "
-     << "1.0 (docs/control.md#boundary-layer); the paper's ||s + phi|| is read as |s| + phi.\n\n";
+     << "1.0 (docs/control.md#boundary-layer); the paper's ||s + phi|| is read as |s| + phi. The study above shows how "
+        "far from the layer's edge the controllers stay.\n"
+     << "11. **GA mutation.** \"Mutation rate 0.01\" is read as uniform mutation (each gene "
+        "redrawn in its bounds with probability 0.01, MATLAB's mutationuniform); MATLAB's own "
+        "default for bounded problems is adaptive-feasible mutation, selectable as "
+        "design.ga.mutation=adaptive_feasible.\n\n";
 
   md << "## Files\n\n`mse.csv`, `effort.csv`, `gains.csv`, `claims.csv`, `study.csv`, "
-        "`slices.csv`, `timeseries_*.csv` (decimated time series of every run), `design/` (the GA's "
+        "`slices.csv` (each factor beside the fitness), `phi_study.csv`, `timeseries_*.csv` (decimated time series of every run), `design/` (the GA's "
         "result.json and history.csv), `scenario.yaml` (the resolved scenario), and the PNG "
         "figures drawn by `experiments/plots/plot_reproduction.py`.\n";
 

@@ -65,6 +65,7 @@ Reproduction run(const Options& o) {
   req.threads = o.threads;
   req.progress = o.progress;
   req.progress_label = "reproduce: GA design";
+  req.diagnose_bounds = true;  // does each bound the GA's design sits on bind?
   Scenario ds = s;
   ds.design["controller"] = "task-ismc";
   ds.design["space"] = "paper";
@@ -129,11 +130,32 @@ Reproduction run(const Options& o) {
       sl.values.push_back(x[v]);
       pts.push_back(x);
     }
-    for (const auto& e : batch.evaluate_batch(pts)) sl.fitness.push_back(e.fitness);
+    for (const auto& e : batch.evaluate_batch(pts)) {
+      sl.fitness.push_back(e.fitness);
+      std::vector<double> fac;
+      for (const auto& name : f.config().factors)
+        for (std::size_t t = 0; t < fitness_term_names().size(); ++t)
+          if (fitness_term_names()[t] == name) fac.push_back(t < e.terms.size() ? e.terms[t] : 0.0);
+      sl.factors.push_back(fac);
+    }
     r.slices.push_back(sl);
     say(o, "slice " + std::to_string(v + 1) + "/" + std::to_string(space.dimension()) + " (" +
                sl.variable + ") done");
   }
+  r.slice_factors = f.config().factors;
+
+  // 5. where the optimum lies: the box's vertex, probed inward along every variable
+  say(o, "the paper box's vertex");
+  r.vertex = vertex_check(ds, o.threads);
+
+  // 6. the boundary layer at the paper's gains: phi = 1 (the paper's), 0.1, 0.01, 0.001, sign law
+  say(o, "boundary-layer (phi) study");
+  r.phi = phi_study(s, {1.0, 0.1, 0.01, 0.001, 0.0}, o.threads);
+
+  // 7. control-step timings and the eq. 21 bound
+  say(o, "control-step timings, eq. 21 bound");
+  r.timing = time_control_steps(s, o.quick ? 200 : 5000);
+  r.eq21 = eq21_bound(s, o.quick ? 200 : 10000);
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -11,6 +11,7 @@
 
 #include "core/design/design_run.hpp"
 #include "core/sim/simulation.hpp"
+#include "experiments/reproduction/analysis.hpp"
 
 namespace ismc::repro {
 
@@ -42,6 +43,7 @@ struct StudyRow {
 struct Slice {
   std::string variable;
   std::vector<double> values, fitness;
+  std::vector<std::vector<double>> factors;  // per value: each fitness factor's term
 };
 
 struct Reproduction {
@@ -52,6 +54,11 @@ struct Reproduction {
   std::vector<StudyRow> study;
   std::string study_note;
   std::vector<Slice> slices;
+  std::vector<std::string> slice_factors;  // names of the factors in Slice::factors
+  VertexCheck vertex;                      // the paper box's vertex C1 = lower, K = upper
+  std::vector<PhiRow> phi;                 // the boundary-layer study at the paper's gains
+  StepTiming timing;                       // control-step timings
+  Eq21Bound eq21;                          // the lumped perturbation against the K bound
   double wall_time = 0;
 };
 

@@ -1,0 +1,121 @@
+#include "experiments/reproduction/analysis.hpp"
+
+#include <chrono>
+
+#include "core/control/controller_registry.hpp"
+#include "core/control/gains.hpp"
+#include "core/design/batch.hpp"
+
+namespace ismc::repro {
+namespace {
+
+YAML::Node paper_gains(double phi) {
+  YAML::Node n(YAML::NodeType::Map);
+  const Vec6 c = paper_C1(), k = paper_K();
+  for (int i = 0; i < 6; ++i) {
+    n["C1"].push_back(c[i]);
+    n["K"].push_back(k[i]);
+  }
+  n["phi"] = phi;
+  return n;
+}
+
+using Clock = std::chrono::steady_clock;
+double us_since(Clock::time_point t0, long n) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / std::max(1L, n);
+}
+
+}  // namespace
+
+std::vector<PhiRow> phi_study(const Scenario& s, const std::vector<double>& phis, int threads) {
+  std::vector<PhiRow> rows;
+  for (const char* c : {"task-ismc", "hybrid-ismc"})
+    for (double phi : phis) rows.push_back({c, phi, true, "", {}});
+  std::vector<Scenario> per(rows.size(), s);  // prepared before the parallel region
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    per[i].controllers[rows[i].controller] = paper_gains(rows[i].phi);
+  parallel_for(static_cast<int>(rows.size()), threads, [&](int i) {
+    const ClosedLoop loop(per[i]);
+    auto ctrl = make_controller(per[i], loop.nominal(), rows[i].controller);
+    const SimulationResult r = loop.run(*ctrl);
+    rows[i].ok = r.ok;
+    rows[i].reason = r.reason;
+    rows[i].m = r.metrics;
+  });
+  return rows;
+}
+
+StepTiming time_control_steps(const Scenario& s, long samples) {
+  StepTiming t;
+  t.samples = samples;
+  const ClosedLoop loop(s);
+  const PaperTrajectory traj(s.trajectory);
+  Scenario sp = s;
+  sp.controllers["task-ismc"] = paper_gains(1.0);
+  sp.controllers["hybrid-ismc"] = paper_gains(1.0);
+  auto task = make_controller(sp, loop.nominal(), "task-ismc");
+  auto hybrid = make_controller(sp, loop.nominal(), "hybrid-ismc");
+  // the measurements along the exact trajectory, prepared first (the same for both laws)
+  const double dt = s.trajectory.duration / samples;
+  std::vector<TrajectoryPoint> refs;
+  std::vector<Measurement> meas;
+  MeasurementChain sensors(loop.plant().geometry(), s.measurement);
+  sensors.reset(traj.at(0).X);
+  PoseKinematics k;
+  for (long n = 0; n < samples; ++n) {
+    refs.push_back(traj.at(n * dt));
+    loop.plant().kinematics(refs.back().X, k);
+    meas.push_back(sensors.sample(n * dt, {refs.back().X, refs.back().Xd}, k));
+  }
+  // forward kinematics as the measurement chain runs it: warm-started Newton from the last pose
+  {
+    Vec6 X = refs.front().X;
+    PoseKinematics kk;
+    loop.plant().kinematics(X, kk);
+    const auto t0 = Clock::now();
+    for (long n = 0; n < samples; ++n)
+      forward_kinematics(loop.plant().geometry(), meas[n].q, X, s.measurement.fk_iterations,
+                         s.measurement.fk_tolerance, kk, true);
+    t.fk_us = us_since(t0, samples);
+  }
+  for (auto* c : {task.get(), hybrid.get()}) {
+    c->reset(meas.front(), refs.front());
+    const auto t0 = Clock::now();
+    Vec6 sink = Vec6::Zero();
+    for (long n = 0; n < samples; ++n) sink += c->control(n * dt, meas[n], refs[n]);
+    (c == task.get() ? t.task_us : t.hybrid_us) = us_since(t0, samples) + 0 * sink[0];
+  }
+  return t;
+}
+
+Eq21Bound eq21_bound(const Scenario& s, long samples) {
+  Eq21Bound b;
+  const StewartModel nominal(s.model), plant(s.plant_params());
+  const PaperTrajectory traj(s.trajectory);
+  PoseKinematics kn, kp;
+  for (long n = 0; n <= samples; ++n) {
+    const TrajectoryPoint r = traj.at(s.trajectory.duration * n / samples);
+    nominal.kinematics(r.X, kn);
+    plant.kinematics(r.X, kp);
+    const Vec6 friction = kp.JX.transpose() * plant.friction(kp.JX * r.Xd);
+    const Vec6 d = plant.generalized_force(kp, r.Xd, r.Xdd) -
+                   nominal.generalized_force(kn, r.Xd, r.Xdd) + friction;
+    b.max_abs = b.max_abs.cwiseMax(d.cwiseAbs());
+    b.max_norm = std::max(b.max_norm, d.norm());
+  }
+  return b;
+}
+
+VertexCheck vertex_check(const Scenario& ds, int threads) {
+  VertexCheck v;
+  const DesignSpace space = paper_box("task-ismc");
+  const FitnessEvaluator f(ds, space);
+  const BatchEvaluator batch(f, threads);
+  for (const auto& var : space.variables)
+    v.x.push_back(var.parameter == "C1" ? var.lower : var.upper);
+  v.eval = batch.evaluate_batch({v.x})[0];
+  v.bounds = diagnose_bounds(batch, v.x, v.eval.fitness, true);
+  return v;
+}
+
+}  // namespace ismc::repro
