@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <map>
 #include <iostream>
 #include <sstream>
 
@@ -120,6 +121,25 @@ std::string history_csv_header(const std::vector<std::string>& vars,
   head += ",fitness";
   for (const auto& t : terms) head += "," + t;
   return head + ",reason,wall_time\n";
+}
+
+std::map<int, double> iteration_diversity(const std::vector<EvaluationRecord>& h,
+                                          const std::vector<double>& widths) {
+  std::map<int, double> diversity;
+  if (widths.empty()) return diversity;
+  std::map<int, std::vector<const Point*>> by_iteration;
+  for (const auto& r : h) by_iteration[r.iteration].push_back(&r.x);
+  for (const auto& [it, pts] : by_iteration) {
+    double sum = 0;
+    for (std::size_t i = 0; i < widths.size(); ++i) {
+      double mean = 0, sq = 0;
+      for (const Point* p : pts) mean += (*p)[i] / pts.size();
+      for (const Point* p : pts) sq += ((*p)[i] - mean) * ((*p)[i] - mean) / pts.size();
+      sum += widths[i] > 0 ? std::sqrt(sq) / widths[i] : 0.0;
+    }
+    diversity[it] = sum / widths.size();
+  }
+  return diversity;
 }
 
 std::string history_csv(const std::vector<EvaluationRecord>& h,

@@ -5,6 +5,7 @@
 // request (a signal) with the best point so far, and be resumed by replaying its logged
 // evaluations.
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -83,6 +84,10 @@ void validate_design_section(const Scenario& s);
 
 DesignOutcome run_design(const Scenario& s, const DesignRequest& req);
 
+// Per iteration (a GA generation): the mean over variables of the standard deviation of the
+// points evaluated in it divided by the box width (0: every point equal).
+std::map<int, double> iteration_diversity(const std::vector<EvaluationRecord>& h,
+                                          const std::vector<double>& widths);
 std::string history_csv(const std::vector<EvaluationRecord>& h, const std::vector<std::string>& vars,
                         const std::vector<std::string>& terms);
 // The header line of history.csv (with its newline).

@@ -100,6 +100,32 @@ void write_outputs(const Reproduction& r) {
      << " are the terms at the paper's gains, so the paper's design scores exp(-2) = 0.1353 "
         "(evaluated in the extended box, since its C1_3 = 87 is outside the paper's own box).\n\n";
 
+  // the two readings of the GA's mutation
+  {
+    std::vector<double> widths;
+    for (const auto& v : paper_box("task-ismc").variables) widths.push_back(v.upper - v.lower);
+    md << "### The GA's mutation: both readings of \"rate 0.01\"\n\nUniform mutation (each gene "
+          "redrawn in its bounds with probability 0.01, used above) leaves most mutation children "
+          "exact copies of their parent, so the GA mostly recombines its initial population; "
+          "MATLAB's own default for bounded problems is adaptive-feasible mutation. Same seed, "
+          "same budget. Diversity: mean over the 12 variables of the population's standard "
+          "deviation over the box width.\n\n"
+          "| mutation | fitness | variables on a bound | diversity, first generation | diversity, "
+          "last generation |\n|---|---|---|---|---|\n";
+    const std::pair<const char*, const DesignOutcome*> rows[] = {
+        {"uniform, rate 0.01", &r.design}, {"adaptive feasible", &r.design_adaptive}};
+    for (const auto& [name, d] : rows) {
+      const auto div = iteration_diversity(d->history, widths);
+      md << "| " << name << " | " << g(d->result.best.fitness) << " | " << d->bounds.active.size()
+         << " | " << g(div.empty() ? 0.0 : div.begin()->second) << " | "
+         << g(div.empty() ? 0.0 : div.rbegin()->second) << " |\n";
+    }
+    md << "\n";
+    ensure_directory(out + "/design_adaptive");
+    write_file_atomic(out + "/design_adaptive/result.json", r.design_adaptive.result_json.dump(2) + "\n");
+    write_file_atomic(out + "/design_adaptive/history.csv", r.design_adaptive.history_csv);
+  }
+
   // tracking and effort tables
   md << "## Tracking: per-axis mean square error\n\nTrue pose against the desired one over the "
         "whole run (m^2 for x, y, z; rad^2 for alpha, beta, gamma).\n\n"

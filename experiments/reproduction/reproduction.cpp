@@ -70,6 +70,16 @@ Reproduction run(const Options& o) {
   ds.design["controller"] = "task-ismc";
   ds.design["space"] = "paper";
   r.design = run_design(ds, req);
+  // the other reading of "mutation rate 0.01": MATLAB's default for bounded problems
+  say(o, "GA design with adaptive-feasible mutation");
+  {
+    Scenario da = ds;
+    da.design = YAML::Clone(ds.design);  // a Node is a handle: do not change ds
+    da.design["ga"]["mutation"] = "adaptive_feasible";
+    DesignRequest ra = req;
+    ra.progress = false;
+    r.design_adaptive = run_design(da, ra);
+  }
   const DesignSpace space = paper_box("task-ismc");
 
   // 2. the comparison runs, in parallel

@@ -49,7 +49,8 @@ struct Slice {
 struct Reproduction {
   Options options;
   Scenario scenario;
-  DesignOutcome design;
+  DesignOutcome design;            // the GA, uniform mutation at rate 0.01 (the default reading)
+  DesignOutcome design_adaptive;   // the same GA with MATLAB's adaptive-feasible mutation
   std::vector<ControllerRun> runs;
   std::vector<StudyRow> study;
   std::string study_note;
