@@ -84,7 +84,8 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   EXPECT_EQ(count_results(part + "/runs"), 14);
   const std::string md = test::slurp(part + "/summary.md");
   EXPECT_NE(md.find("14 of 14 runs finished"), std::string::npos) << md;
-  EXPECT_NE(md.find("| compass (1) | 3 |"), std::string::npos) << md;  // its run for all 3 seeds
+  // one run, reported as one (not as 3 copies: issue 11, no pseudo-replication)
+  EXPECT_NE(md.find("| compass (1) | 1 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("rerun the command"), std::string::npos) << md;  // not called partial
   for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
