@@ -54,6 +54,7 @@ TEST(BoundDiagnostics, PointOnABoundAwayFromTheOptimumIsOnTheBoundButNotBinding)
   Point x = sphere_optimum(12);
   x[0] = -5.0 + 0.5e-3 * 10.0;  // within 1e-3 of the box width (10) of the bound
   x[3] = 5.0 - 2e-3 * 10.0;     // just outside the tolerance: not listed
+  x[5] = -5.0 + 2e-3 * 10.0;    // the same on the lower side
   const double fx = f.evaluate_batch({x})[0].fitness;
   const BoundDiagnostics d = diagnose_bounds(f, x, fx, true);
   ASSERT_EQ(d.active.size(), 1u);
