@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # binaries that run the ismc program, designs, suites or the reproduction
 set(cli_tests test_bad_input test_design test_reproduce test_scenario test_suite
-    test_seed_independence test_run_folders test_design_resume test_cli_conventions)
+    test_seed_independence test_run_folders test_design_resume test_cli_conventions
+    test_verdict_rules)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   if(name IN_LIST cli_tests)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/design/bound_diagnostics.hpp"
+#include "core/io/scenario.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/design/batch.hpp"

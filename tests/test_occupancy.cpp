@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/control/controller_registry.hpp"
+#include "core/io/scenario.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace ismc {
