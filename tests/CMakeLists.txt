@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # binaries that run the ismc program, designs, suites or the reproduction
 set(cli_tests test_bad_input test_design test_reproduce test_scenario test_suite
-    test_seed_independence test_run_folders test_design_resume test_cli_conventions)
+    test_seed_independence test_run_folders test_design_resume test_cli_conventions
+    test_verdict_rules)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   if(name IN_LIST cli_tests)
@@ -35,3 +36,11 @@ if(ISMC_WITH_MPI)
   ismc_add_test(test_mpi_ranks SOURCES mpi/test_mpi_ranks.cpp LABEL mpi)
   target_compile_definitions(test_mpi_ranks PRIVATE ISMC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# the suite statistics live in the benchmark harness
+target_link_libraries(test_stats PRIVATE ismc_bench_harness)
+# the claims and their verdict rules are part of the ismc program, not of a library
+target_sources(test_verdict_rules PRIVATE
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/verdict_rules.cpp
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/claims.cpp
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/reproduction.cpp
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/analysis.cpp)

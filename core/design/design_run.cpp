@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <map>
 #include <iostream>
 #include <sstream>
 
@@ -120,6 +121,25 @@ std::string history_csv_header(const std::vector<std::string>& vars,
   head += ",fitness";
   for (const auto& t : terms) head += "," + t;
   return head + ",reason,wall_time\n";
+}
+
+std::map<int, double> iteration_diversity(const std::vector<EvaluationRecord>& h,
+                                          const std::vector<double>& widths) {
+  std::map<int, double> diversity;
+  if (widths.empty()) return diversity;
+  std::map<int, std::vector<const Point*>> by_iteration;
+  for (const auto& r : h) by_iteration[r.iteration].push_back(&r.x);
+  for (const auto& [it, pts] : by_iteration) {
+    double sum = 0;
+    for (std::size_t i = 0; i < widths.size(); ++i) {
+      double mean = 0, sq = 0;
+      for (const Point* p : pts) mean += (*p)[i] / pts.size();
+      for (const Point* p : pts) sq += ((*p)[i] - mean) * ((*p)[i] - mean) / pts.size();
+      sum += widths[i] > 0 ? std::sqrt(sq) / widths[i] : 0.0;
+    }
+    diversity[it] = sum / widths.size();
+  }
+  return diversity;
 }
 
 std::string history_csv(const std::vector<EvaluationRecord>& h,
@@ -304,6 +324,9 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
                          std::to_string(replay.size()) + " logged evaluations");
   out.history = std::move(log.records);
   out.reference = fitness.evaluate_reference();
+  if (!out.result.best_x.empty())
+    out.bounds = diagnose_bounds(batch, out.result.best_x, out.result.best.fitness,
+                                 req.diagnose_bounds);
 
   const auto& terms = fitness_term_names();
   const auto vars = space.names();
@@ -332,6 +355,7 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   j["space"] = nlohmann::json::array();
   for (const auto& v : space.variables)
     j["space"].push_back({{"name", v.name}, {"lower", v.lower}, {"upper", v.upper}});
+  j["active_bounds"] = to_json(out.bounds);
   j["details"] = out.result.details;
   j["wall_time_s"] = out.result.wall_time;
   out.result_json = j;

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/design/batch.hpp"
+#include "core/design/bound_diagnostics.hpp"
 #include "core/design/designer.hpp"
 
 namespace ismc {
@@ -37,6 +39,9 @@ struct DesignRequest {
   // Spreads the designer's batches beyond this process (MPI ranks, docs/parallel.md): given the
   // local batch evaluator, the objective the designer optimises. Empty: the local evaluator.
   std::function<std::unique_ptr<Objective>(const BatchEvaluator&)> distribute;
+  // probe every variable that ends on a bound with one inward step (extra evaluations, outside
+  // the budget): does the bound bind? Without it active_bounds only lists them.
+  bool diagnose_bounds = false;
 };
 
 // The problem a design run evaluates: the scenario's design space, its fitness and the local
@@ -83,6 +88,7 @@ struct DesignOutcome {
   DesignResult result;
   std::vector<EvaluationRecord> history;
   Evaluation reference;  // the scenario's own gains (the paper's), for comparison
+  BoundDiagnostics bounds;  // where the best design sits in the box
   nlohmann::json result_json;
   std::string history_csv;
 };
@@ -98,6 +104,10 @@ std::unique_ptr<Designer> check_design_request(const Scenario& s, const DesignRe
 
 DesignOutcome run_design(const Scenario& s, const DesignRequest& req);
 
+// Per iteration (a GA generation): the mean over variables of the standard deviation of the
+// points evaluated in it divided by the box width (0: every point equal).
+std::map<int, double> iteration_diversity(const std::vector<EvaluationRecord>& h,
+                                          const std::vector<double>& widths);
 std::string history_csv(const std::vector<EvaluationRecord>& h, const std::vector<std::string>& vars,
                         const std::vector<std::string>& terms);
 // The header line of history.csv (with its newline).
