@@ -1,8 +1,9 @@
 // Micro-benchmarks of the model (docs/benchmarks.md#micro-benchmarks): IK, Jacobian, FK, M/V/G, one
-// RK4 plant step.
+// RK4 plant step, one plant step of each engine.
 #include <benchmark/benchmark.h>
 
-#include "core/model/plant.hpp"
+#include "core/io/scenario.hpp"
+#include "core/sim/plant_engine.hpp"
 #include "core/model/trajectory.hpp"
 
 namespace ismc {
@@ -86,6 +87,37 @@ void BM_Rk4PlantStepWithLegs(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_Rk4PlantStepWithLegs);
+
+// One plant step of each engine (plant.engine) on the paper platform, through the interface the
+// closed loop uses (the step, its state read-back and the kinematics of the new pose), so
+// `ismc bench micro` can put them side by side with their ratio.
+void BM_PlantStep(benchmark::State& st, const std::string& engine) {
+  Scenario s;
+  try {
+    s = default_scenario({"plant.engine=" + engine});
+  } catch (const std::exception& e) {  // an engine this build does not have
+    st.SkipWithError(e.what());
+    return;
+  }
+  const auto plant = make_plant_engine(s);
+  PoseKinematics k;
+  const StewartModel& m = model();
+  m.kinematics(state().X, k);
+  const Vec6 tau = m.inverse_dynamics(k, state().Xd, state().Xdd);
+  auto run = plant->start({state().X, state().Xd});
+  long n = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(run->step(tau, 0.0, s.simulation.step, k, nullptr));
+    if (++n % 1000 == 0) {  // stay near the trajectory
+      st.PauseTiming();
+      run = plant->start({state().X, state().Xd});
+      m.kinematics(state().X, k);
+      st.ResumeTiming();
+    }
+  }
+}
+BENCHMARK_CAPTURE(BM_PlantStep, closed_form, std::string("closed-form"));
+BENCHMARK_CAPTURE(BM_PlantStep, mujoco, std::string("mujoco"));
 
 }  // namespace
 }  // namespace ismc

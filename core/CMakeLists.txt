@@ -25,6 +25,7 @@ ismc_add_layer(control SOURCES control/measurement.cpp control/controller_regist
   control/pid.cpp control/ctc.cpp control/smc.cpp control/task_ismc.cpp control/hybrid_ismc.cpp
   DEPS ismc_model)
 ismc_add_layer(sim SOURCES sim/scenario.cpp sim/metrics.cpp sim/simulation.cpp sim/outputs.cpp
+  sim/plant_engine.cpp
   DEPS ismc_control)
 ismc_add_layer(design SOURCES design/design_space.cpp design/fitness.cpp design/batch.cpp
   design/designer.cpp design/designer_registry.cpp design/design_run.cpp

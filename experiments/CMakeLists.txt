@@ -1,6 +1,6 @@
 # Everything linked into the ismc program and the tests.
 add_library(ismc_all INTERFACE)
-target_link_libraries(ismc_all INTERFACE ismc_core ismc_designers)
+target_link_libraries(ismc_all INTERFACE ismc_core ismc_designers ismc_plants)
 
 add_executable(ismc
   cli/main.cpp

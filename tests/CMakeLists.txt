@@ -5,9 +5,15 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # binaries that run the ismc program, designs, suites or the reproduction
 set(cli_tests test_bad_input test_design test_reproduce test_scenario test_suite
     test_seed_independence test_run_folders test_design_resume test_cli_conventions)
+# test_mujoco_*.cpp reach into the MuJoCo plant itself (through ismc_all): built only with it.
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
-  if(name IN_LIST cli_tests)
+  if(name MATCHES "^test_mujoco" AND NOT TARGET ismc_plant_mujoco)
+    continue()
+  endif()
+  if(name STREQUAL "test_mujoco_plant")
+    ismc_add_test(${name} SOURCES ${src} LABEL cli)  # its design test runs the ismc program
+  elseif(name IN_LIST cli_tests)
     ismc_add_test(${name} SOURCES ${src} LABEL cli)
   else()
     ismc_add_test(${name} SOURCES ${src} LABEL unit)

@@ -6,6 +6,7 @@
 #include <regex>
 #include <set>
 
+#include "core/sim/plant_engine.hpp"
 #include "tests/cli_support.hpp"
 
 namespace ismc {
@@ -110,6 +111,32 @@ TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
   for (const auto& row : claims.rows) EXPECT_TRUE(verdicts.count(row[3])) << row[1] << ": " << row[3];
   EXPECT_EQ(t.at("What the paper leaves open: the uncertainty term u_m").at(0).rows.size(), 4u);
   EXPECT_EQ(t.at("Landscape: 1-D fitness slices through the GA design").at(0).rows.size(), 12u);
+
+  // the comparison and the claims again on the MuJoCo plant (when this build has it)
+  if (PlantEngineRegistry::instance().built("mujoco")) {
+    const auto& mj = t.at("The comparison on the MuJoCo plant");
+    ASSERT_EQ(mj.size(), 2u);
+    ASSERT_EQ(mj[0].rows.size(), mse.rows.size());
+    for (std::size_t i = 0; i < mse.rows.size(); ++i) {
+      const auto& row = mj[0].rows[i];
+      EXPECT_EQ(row[0], mse.rows[i][0]);
+      for (int a = 1; a <= 6; ++a) EXPECT_NO_THROW(std::stod(row[a])) << row[0];
+      // a run that fails on one plant fails on the other (quick mode's pid does, on both)
+      const bool ok = row[8] == "ok";
+      EXPECT_EQ(ok, mse.rows[i][7] == "ok") << row[0] << ": " << row[8];
+      // RMSE ratio "min-max" of MuJoCo to closed-form: the two plants agree to within 25 %
+      const double lo = std::stod(row[7].substr(0, row[7].find('-')));
+      const double hi = std::stod(row[7].substr(row[7].find('-') + 1));
+      if (ok) {
+        EXPECT_GT(lo, 0.75) << row[0];
+        EXPECT_LT(hi, 1.25) << row[0];
+      }
+    }
+    EXPECT_EQ(mj[1].rows.size(), claims.rows.size());
+    for (const auto& row : mj[1].rows)
+      EXPECT_TRUE(std::regex_search(row[3], std::regex("reproduced|partly|not reproduced"))) << row[1];
+    EXPECT_NE(test::slurp(dir.file("paper/plant.mjcf.xml")).find("<connect"), std::string::npos);
+  }
 
   // every figure the report links exists and is a PNG
   const std::regex link("\\]\\(([a-z0-9_]+\\.png)\\)");

@@ -20,6 +20,7 @@
 
 #include "core/util/errors.hpp"
 #include "core/io/scenario.hpp"
+#include "core/sim/plant_engine.hpp"
 #include "core/model/stewart_model.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/message_checks.hpp"
@@ -68,6 +69,8 @@ const BadCase kBadCases[] = {
      {"allowed", "number"}},
     {"NegativeMass", "model:\n  lower_leg: {mass: -4}\n", "model.lower_leg.mass", {"-4"},
      {"allowed", "> 0"}},
+    {"UnknownPlantEngine", "plant: {engine: bullet}\n", "plant.engine", {"bullet"},
+     {"allowed", "closed-form", "mujoco"}},
     {"ZeroStep", "simulation: {step: 0}\n", "simulation.step", {"0"}, {"allowed", "(0, 0.1"}},
     {"NegativeStep", "simulation: {step: -1e-4}\n", "simulation.step", {"-1e-4", "-0.0001"},
      {"allowed", "(0, 0.1"}},
@@ -119,6 +122,23 @@ std::string case_name(const ::testing::TestParamInfo<BadCase>& info) { return in
 
 INSTANTIATE_TEST_SUITE_P(Scenario, BadInputCli, ::testing::ValuesIn(kBadCases), case_name);
 INSTANTIATE_TEST_SUITE_P(Scenario, BadInputLibrary, ::testing::ValuesIn(kBadCases), case_name);
+
+// A build without an optional plant engine: asking for it names the Debian package and the CMake
+// option (the registry of such a build, as plants/unavailable.cpp fills it).
+TEST(Scenario, PlantEngineNotBuiltNamesPackageAndOption) {
+  PlantEngineRegistry r;
+  r.add_unavailable("mujoco", {"libmujoco-dev", "ISMC_WITH_MUJOCO"});
+  try {
+    r.require("mujoco", "s.yaml: key 'plant.engine'");
+    ADD_FAILURE() << "an engine that was not built was accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    for (const char* part : {"s.yaml", "plant.engine", "'mujoco'", "libmujoco-dev",
+                             "-DISMC_WITH_MUJOCO=ON"})
+      EXPECT_NE(msg.find(part), std::string::npos) << part << " missing from: " << msg;
+  }
+  EXPECT_NO_THROW(PlantEngineRegistry::instance().require("closed-form", "s.yaml"));
+}
 
 TEST(Scenario, StartPoseConditionAtH0ZeroIsPrinted) {
   // which check refuses h0 = 0 (singularity or leg length) is visible in the test log

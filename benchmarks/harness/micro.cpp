@@ -50,6 +50,18 @@ std::string micro_markdown(const nlohmann::json& j) {
   for (const auto& b : j)
     os << "| " << b["name"].get<std::string>() << " | " << b["median_real_time"].get<double>() << " | "
        << b["median_cpu_time"].get<double>() << " | " << b["unit"].get<std::string>() << " |\n";
+  // one plant step of each engine, side by side
+  const nlohmann::json* step[2] = {nullptr, nullptr};
+  for (const auto& b : j) {
+    if (b["name"] == "BM_PlantStep/closed_form") step[0] = &b;
+    if (b["name"] == "BM_PlantStep/mujoco") step[1] = &b;
+  }
+  if (step[0] && step[1] && (*step[0])["unit"] == (*step[1])["unit"]) {
+    const double cf = (*step[0])["median_cpu_time"], mj = (*step[1])["median_cpu_time"];
+    os << "\nOne plant step (median CPU time, " << (*step[0])["unit"].get<std::string>()
+       << "): closed-form " << cf << ", MuJoCo " << mj << "; MuJoCo / closed-form = " << mj / cf
+       << "\n";
+  }
   return os.str();
 }
 

@@ -16,9 +16,15 @@ void MeasurementChain::reset(const Vec6& X0) {
 
 const Measurement& MeasurementChain::sample(double t, const PlantState& truth,
                                             const PoseKinematics& k_true) {
+  return sample(t, truth, k_true, k_true.q, k_true.JX * truth.Xd);
+}
+
+const Measurement& MeasurementChain::sample(double t, const PlantState& truth,
+                                            const PoseKinematics& k_true, const Vec6& q_true,
+                                            const Vec6& qd_true) {
   m_.t = t;
-  m_.q = k_true.q;
-  m_.qd = k_true.JX * truth.Xd;
+  m_.q = q_true;
+  m_.qd = qd_true;
   if (p_.exact) {
     m_.X_hat = truth.X;
     m_.Xd_hat = truth.Xd;

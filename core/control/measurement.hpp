@@ -23,8 +23,13 @@ class MeasurementChain {
   MeasurementChain(const JointGeometry& geometry, const MeasurementParams& p);
   // Start: the estimator is warm-started at X0 (the known initial pose).
   void reset(const Vec6& X0);
-  // Sample the true state (k_true: kinematics of the true pose).
+  // Sample the true state (k_true: kinematics of the true pose); the leg sensors read the lengths
+  // and rates of the closed-form kinematics of that pose.
   const Measurement& sample(double t, const PlantState& truth, const PoseKinematics& k_true);
+  // Same, with the true leg lengths q_true and rates qd_true as the plant's own joints give them
+  // (a multibody plant's slide joints).
+  const Measurement& sample(double t, const PlantState& truth, const PoseKinematics& k_true,
+                            const Vec6& q_true, const Vec6& qd_true);
   const Measurement& last() const { return m_; }
 
  private:

@@ -6,6 +6,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/util/format.hpp"
 #include "core/io/scenario_checks.hpp"
+#include "core/sim/plant_engine.hpp"
 
 namespace ismc {
 namespace {
@@ -16,6 +17,7 @@ void visit_scenario(V& v, Scenario& s) {
   v.section("model", s.model);
   v.field("perturbed_plant", s.perturbed_plant);
   v.section("perturbation", s.perturbation);
+  v.section("plant", s.plant);
   v.section("trajectory", s.trajectory);
   v.section("simulation", s.simulation);
   v.section("measurement", s.measurement);
@@ -45,6 +47,8 @@ Scenario parse_scenario(YAML::Node root, const std::string& file) {
                        "'; allowed: a mapping of keys");
   }
   check_scenario(s);
+  // an engine that was not built is bad input here, before anything is written
+  PlantEngineRegistry::instance().require(s.plant.engine, file + ": key 'plant.engine'");
   validate_controllers(s);
   return s;
 }

@@ -37,6 +37,11 @@ void append_number(std::string& out, double v) {
 }
 }  // namespace
 
+void write_plant_model(const std::string& dir, const PlantEngine& engine) {
+  if (!engine.model_file_name().empty())
+    write_file_atomic(dir + "/" + engine.model_file_name(), engine.model_file());
+}
+
 std::string timeseries_csv(const TimeSeries& ts) {
   std::string out;
   out.reserve((ts.t.size() + 1) * 43 * 17);

@@ -11,5 +11,7 @@ namespace ismc {
 void write_file_atomic(const std::string& path, const std::string& content);
 std::string timeseries_csv(const TimeSeries& ts);
 void ensure_directory(const std::string& dir);
+// The plant engine's own model file (the MuJoCo plant's MJCF) into dir; nothing for closed-form.
+void write_plant_model(const std::string& dir, const PlantEngine& engine);
 
 }  // namespace ismc

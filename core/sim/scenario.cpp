@@ -9,7 +9,7 @@ Scenario::Scenario(const Scenario& o)
       trajectory(o.trajectory), simulation(o.simulation), measurement(o.measurement), fk(o.fk),
       controller(o.controller), controllers(YAML::Clone(o.controllers)),
       fitness(YAML::Clone(o.fitness)), design(YAML::Clone(o.design)),
-      perturbed_plant(o.perturbed_plant) {}
+      perturbed_plant(o.perturbed_plant), plant(o.plant) {}
 
 Scenario& Scenario::operator=(const Scenario& o) {
   if (this == &o) return *this;
@@ -23,6 +23,7 @@ Scenario& Scenario::operator=(const Scenario& o) {
   fk = o.fk;
   controller = o.controller;
   perturbed_plant = o.perturbed_plant;
+  plant = o.plant;
   // reset() rebinds the handle; operator= would overwrite the node other copies still share
   controllers.reset(YAML::Clone(o.controllers));
   fitness.reset(YAML::Clone(o.fitness));

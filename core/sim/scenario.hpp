@@ -36,6 +36,7 @@ struct Scenario {
   YAML::Node design{YAML::NodeType::Map};       // validated by the design problem / designers
 
   bool perturbed_plant = true;  // false: the plant is the nominal model
+  PlantParams plant;            // the plant's engine
   ModelParams plant_params() const {
     return perturbed_plant ? perturbed(model, perturbation) : model;
   }

@@ -37,7 +37,8 @@ void TimeSeries::reserve(std::size_t n) {
 }
 
 ClosedLoop::ClosedLoop(const Scenario& s)
-    : s_(s), nominal_(s.model), plant_(s.plant_params()), trajectory_(s.trajectory) {}
+    : s_(s), nominal_(s.model), plant_(s.plant_params()), trajectory_(s.trajectory),
+      engine_(make_plant_engine(s)) {}
 
 SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) const {
   const SimulationParams& sp = s_.simulation;
@@ -53,9 +54,11 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
   // the plant starts on the trajectory (plus an optional offset)
   TrajectoryPoint ref = trajectory_.at(0.0);
   TrajectoryPoint next = ref;  // the reference at the next control sample (computed once)
-  PlantState x{ref.X + sp.initial_offset, ref.Xd};
+  const std::unique_ptr<PlantRun> plant = engine_->start({ref.X + sp.initial_offset, ref.Xd});
+  const PlantState* x = &plant->state();
   PoseKinematics k;
-  plant_.kinematics(x.X, k);
+  plant_.kinematics(x->X, k);
+  Vec6 q_true, qd_true;  // what the leg sensors read
   MeasurementChain sensors(plant_.geometry(), s_.measurement);
   sensors.reset(ref.X);  // the estimator is warm-started at the known initial pose
   bool reset_done = false;
@@ -69,7 +72,8 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
       next = trajectory_.at((n + sp.control_every) * h);  // exactly the next sample's time
       // the command is held over [t, t + dt]: feed forward the mean desired acceleration
       if (sp.hold_compensation) ref.Xdd = (next.Xd - ref.Xd) / dt_control;
-      const Measurement& m = sensors.sample(t, x, k);
+      plant->legs(k, q_true, qd_true);
+      const Measurement& m = sensors.sample(t, *x, k, q_true, qd_true);
       if (m.fk.residual > s_.measurement.fk_failure_residual || !m.X_hat.allFinite()) {
         out.ok = false;
         out.reason = "forward kinematics failed at t = " + fmt(t) + " s (residual " +
@@ -87,13 +91,13 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
         break;
       }
       const ControlSignals& sig = controller.signals();
-      const Vec6 err = ref.X - x.X;
-      acc.add({t, err, tau, sig.u1, k.JX * x.Xd, sig.has_surface ? sig.s : Vec6::Zero(),
+      const Vec6 err = ref.X - x->X;
+      acc.add({t, err, tau, sig.u1, qd_true, sig.has_surface ? sig.s : Vec6::Zero(),
                sig.has_surface, sig.e, sig.ed, sig.C1, sig.C2});
       if (opt.log && sample % sp.log_every == 0) {
         out.series.t.push_back(t);
         out.series.Xd.push_back(ref.X);
-        out.series.X.push_back(x.X);
+        out.series.X.push_back(x->X);
         out.series.X_hat.push_back(m.X_hat);
         out.series.q.push_back(k.q);
         out.series.tau.push_back(tau);
@@ -102,9 +106,9 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
       }
       ++sample;
     }
-    x = rk4_step(plant_, x, tau, t, h, k, opt.disturbance);
+    x = &plant->step(tau, t, h, k, opt.disturbance);
     out.t_end = t + h;
-    const std::string why = check_state(x, k, sp, n % kConditionEvery == 0);
+    const std::string why = check_state(*x, k, sp, n % kConditionEvery == 0);
     if (!why.empty()) {
       out.ok = false;
       out.reason = why + " at t = " + fmt(out.t_end) + " s";

@@ -2,12 +2,14 @@
 // The closed loop (docs/simulation.md#closed-loop): perturbed plant by RK4, control sampled and
 // held every `control_every` steps, measurement chain, per-step checks that stop a failing run with
 // a recorded reason, optional logging, metrics.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/control/controller.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/model/plant.hpp"
+#include "core/sim/plant_engine.hpp"
 #include "core/sim/metrics.hpp"
 
 namespace ismc {
@@ -38,7 +40,10 @@ class ClosedLoop {
   explicit ClosedLoop(const Scenario& s);
   const Scenario& scenario() const { return s_; }
   const StewartModel& nominal() const { return nominal_; }
+  // The plant's parameters as a closed-form model (geometry, kinematics of the true pose).
   const StewartModel& plant() const { return plant_; }
+  // The engine that simulates the plant (scenario key plant.engine).
+  const PlantEngine& engine() const { return *engine_; }
   // Thread-safe: all per-run state lives in the controller and in locals.
   SimulationResult run(Controller& controller, const RunOptions& opt = {}) const;
 
@@ -47,6 +52,7 @@ class ClosedLoop {
   StewartModel nominal_;
   StewartModel plant_;
   PaperTrajectory trajectory_;
+  std::shared_ptr<const PlantEngine> engine_;
 };
 
 }  // namespace ismc

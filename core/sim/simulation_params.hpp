@@ -20,6 +20,15 @@ struct SimulationParams {
   double control_period() const { return step * control_every; }
 };
 
+// Which engine simulates the true plant (core/sim/plant_engine.hpp).
+struct PlantParams {
+  std::string engine = "closed-form";  // closed-form | mujoco
+};
+template <class V>
+void visit(V& v, PlantParams& p) {
+  v.field("engine", p.engine, {"closed-form", "mujoco"});
+}
+
 template <class V>
 void visit(V& v, SimulationParams& p) {
   v.field("step", p.step, Range{0.0, 0.1, true, false});

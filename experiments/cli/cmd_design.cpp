@@ -91,6 +91,7 @@ int run_design_cmd(const DesignArgs& a) {
   bench::claim_run_folder(a.out, bench::design_fingerprint(s, req), a.force, "--out");
   fs::remove(a.out + "/result.json");  // the folder's earlier run of the same design is redone
   write_file_atomic(a.out + "/scenario.yaml", to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
+  write_plant_model(a.out, *make_plant_engine(s));  // the MuJoCo plant's plant.mjcf.xml
   try {
     return design_into(s, req, a.out, a.quiet);
   } catch (const InputError&) {

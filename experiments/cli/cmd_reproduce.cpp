@@ -17,6 +17,9 @@ Runner add_reproduce(CLI::App& app) {
   sub->add_option("--scenario", o->scenario, "scenario (default: experiments/scenarios/paper.yaml, or quick.yaml)");
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "GA seed");
+  sub->add_option("--plant", o->plant,
+                  "plant engine of the design, the u_m study and the slices: closed-form | mujoco "
+                  "(the comparison runs on the scenario's plant and, if built, also on MuJoCo)");
   sub->add_flag("--no-plots", *no_plots, "skip the matplotlib figures");
   sub->add_flag("--quiet", *quiet, "no progress on stderr");
   return [o, no_plots, quiet] {

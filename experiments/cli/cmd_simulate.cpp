@@ -151,12 +151,14 @@ int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateA
   j["t_end"] = r.t_end;
   j["controller"] = s.controller;
   j["scenario"] = s.name;
+  j["plant_engine"] = s.plant.engine;
   j["measurement_seed"] = s.measurement.seed;
   j["version"] = kVersion;
   j["wall_time_s"] = wall;
   if (from_design) j["design"] = design_fitness;
   write_file_atomic(a.out + "/timeseries.csv", timeseries_csv(r.series));
   write_file_atomic(a.out + "/scenario.yaml", to_yaml(resolved) + "\n");
+  write_plant_model(a.out, loop.engine());  // the MuJoCo plant's plant.mjcf.xml
   write_file_atomic(a.out + "/metrics.json", j.dump(2) + "\n");
   if (!a.quiet) {
     std::cerr << "simulate: " << s.controller << " on '" << s.name << "', " << r.t_end << " s in "

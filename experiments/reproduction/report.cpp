@@ -59,7 +59,7 @@ void geometry_section(std::ostream& md, const Scenario& s) {
 void write_outputs(const Reproduction& r) {
   const std::string& out = r.options.out;
   ensure_directory(out);
-  std::ostringstream md, mse, effort, gains, study, slices, claims_csv;
+  std::ostringstream md, mse, mse_mujoco, effort, gains, study, slices, claims_csv;
   const Scenario& s = r.scenario;
   const std::time_t now = std::time(nullptr);
   char date[32];
@@ -156,6 +156,48 @@ void write_outputs(const Reproduction& r) {
     claims_csv << "\"" << c.text << "\",\"" << c.source << "\"," << c.verdict << ",\"" << c.evidence << "\"\n";
   }
 
+  // the comparison and the claims on the MuJoCo plant
+  if (!r.mujoco_runs.empty()) {
+    md << "\n## The comparison on the MuJoCo plant\n\nThe same runs (controllers, gains, "
+          "measurement chain) with the plant simulated by MuJoCo (scenario key plant.engine: "
+          "mujoco; the generated model is `plant.mjcf.xml`, docs/plant_mujoco.md): per-axis mean "
+          "square error, and the RMSE on MuJoCo relative to the closed-form plant's.\n\n"
+       << "| controller | x | y | z | alpha | beta | gamma | RMSE ratio (min-max) | status |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
+    mse_mujoco << "controller,x,y,z,alpha,beta,gamma,rmse_ratio_min,rmse_ratio_max,status\n";
+    for (std::size_t i = 0; i < r.mujoco_runs.size(); ++i) {
+      const ControllerRun& c = r.mujoco_runs[i];
+      const Metrics& m = c.result.metrics;
+      const Metrics& ref = r.runs[i].result.metrics;
+      double lo = INFINITY, hi = 0;
+      for (int a = 0; a < 6; ++a) {
+        const double ratio = ref.rmse[a] > 0 ? m.rmse[a] / ref.rmse[a] : INFINITY;
+        lo = std::min(lo, ratio);
+        hi = std::max(hi, ratio);
+      }
+      md << "| " << c.label;
+      mse_mujoco << c.label;
+      for (int a = 0; a < 6; ++a) {
+        md << " | " << g(m.mse[a], 3);
+        mse_mujoco << "," << m.mse[a];
+      }
+      const std::string st = c.result.ok ? "ok" : "failed: " + c.result.reason;
+      md << " | " << g(lo, 3) << "-" << g(hi, 3) << " | " << st << " |\n";
+      mse_mujoco << "," << lo << "," << hi << "," << (c.result.ok ? "ok" : "failed") << "\n";
+    }
+    Reproduction on_mujoco = r;
+    on_mujoco.runs = r.mujoco_runs;
+    const std::vector<Claim> closed_form = assess_claims(r), mujoco = assess_claims(on_mujoco);
+    md << "\nThe paper's claims re-judged on the MuJoCo plant (claim 6 concerns the design "
+          "alone and reads the same on both):\n\n"
+          "| # | claim | verdict, closed-form plant | verdict, MuJoCo plant | numbers on MuJoCo |\n"
+          "|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < mujoco.size(); ++i)
+      md << "| " << i + 1 << " | " << mujoco[i].text << " | " << closed_form[i].verdict << " | **"
+         << mujoco[i].verdict << "** | " << mujoco[i].evidence << " |\n";
+    write_file_atomic(out + "/mse_mujoco.csv", mse_mujoco.str());
+  }
+
   // the fitness-definition study
   md << "\n## What the paper leaves open: the uncertainty term u_m\n\nThe paper multiplies a "
         "sliding-variable term and an uncertainty term but does not define the latter. A GA design "
@@ -246,6 +288,11 @@ void write_outputs(const Reproduction& r) {
   write_file_atomic(out + "/design/result.json", r.design.result_json.dump(2) + "\n");
   write_file_atomic(out + "/design/history.csv", r.design.history_csv);
   write_file_atomic(out + "/scenario.yaml", to_yaml(resolved_yaml(s)) + "\n");
+  if (!r.mujoco_runs.empty()) {
+    Scenario on_mujoco = s;
+    on_mujoco.plant.engine = "mujoco";
+    write_plant_model(out, *make_plant_engine(on_mujoco));
+  }
   write_file_atomic(out + "/mse.csv", mse.str());
   write_file_atomic(out + "/effort.csv", effort.str());
   write_file_atomic(out + "/gains.csv", gains.str());

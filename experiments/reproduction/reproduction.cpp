@@ -66,6 +66,8 @@ Reproduction run(const Options& o) {
   req.progress = o.progress;
   req.progress_label = "reproduce: GA design";
   Scenario ds = s;
+  ds.plant.engine = o.plant;
+  PlantEngineRegistry::instance().require(o.plant, "option '--plant'");
   ds.design["controller"] = "task-ismc";
   ds.design["space"] = "paper";
   r.design = run_design(ds, req);
@@ -96,6 +98,20 @@ Reproduction run(const Options& o) {
     opt.log = true;
     c.result = loop.run(*ctrl, opt);
   });
+
+  // 2b. the same runs on the MuJoCo plant, a multibody model built independently of the
+  // closed-form one (the paper's results come from a multibody simulator)
+  if (PlantEngineRegistry::instance().built("mujoco") && s.plant.engine != "mujoco") {
+    say(o, "the comparison on the MuJoCo plant");
+    r.mujoco_runs = r.runs;
+    for (auto& sc : per_run) sc.plant.engine = "mujoco";
+    parallel_for(static_cast<int>(r.mujoco_runs.size()), o.threads, [&](int i) {
+      ControllerRun& c = r.mujoco_runs[i];
+      const ClosedLoop loop(per_run[i]);
+      auto ctrl = make_controller(per_run[i], loop.nominal(), c.controller);
+      c.result = loop.run(*ctrl);
+    });
+  }
 
   // 3. what the paper leaves open: u_m. A GA design per choice (full run: on a 2 s horizon)
   say(o, "fitness-definition study (u_m)");

@@ -22,6 +22,7 @@ struct Options {
   std::uint64_t seed = 1;
   bool plots = true;
   bool progress = true;
+  std::string plant = "closed-form";  // plant.engine of the GA design, the u_m study and slices
 };
 
 // One controller run of the comparison.
@@ -49,6 +50,9 @@ struct Reproduction {
   Scenario scenario;
   DesignOutcome design;
   std::vector<ControllerRun> runs;
+  // The same comparison runs on the MuJoCo plant (empty when this build has no MuJoCo plant, or
+  // when the comparison already ran on it).
+  std::vector<ControllerRun> mujoco_runs;
   std::vector<StudyRow> study;
   std::string study_note;
   std::vector<Slice> slices;
