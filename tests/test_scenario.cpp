@@ -140,6 +140,17 @@ TEST(Scenario, PlantEngineNotBuiltNamesPackageAndOption) {
   EXPECT_NO_THROW(PlantEngineRegistry::instance().require("closed-form", "s.yaml"));
 }
 
+// plant.engine is written only when not the default: closed-form outputs are as before the key
+TEST(Scenario, PlantEngineResolvedOnlyWhenNotTheDefaultAndReadsBack) {
+  const YAML::Node closed_form = resolved_yaml(default_scenario());
+  EXPECT_FALSE(closed_form["plant"]);
+  EXPECT_EQ(parse_scenario(YAML::Clone(closed_form), "resolved").plant.engine, "closed-form");
+  if (!PlantEngineRegistry::instance().built("mujoco")) return;
+  const YAML::Node mujoco = resolved_yaml(default_scenario({"plant.engine=mujoco"}));
+  EXPECT_EQ(mujoco["plant"]["engine"].as<std::string>(), "mujoco");
+  EXPECT_EQ(parse_scenario(YAML::Clone(mujoco), "resolved").plant.engine, "mujoco");
+}
+
 TEST(Scenario, StartPoseConditionAtH0ZeroIsPrinted) {
   // which check refuses h0 = 0 (singularity or leg length) is visible in the test log
   Scenario s = default_scenario();

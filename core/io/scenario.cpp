@@ -80,6 +80,10 @@ YAML::Node resolved_yaml(const Scenario& s) {
   visit_scenario(w, copy);
   YAML::Node out = w.node();
   out["controllers"] = validate_controllers(s);  // every controller's resolved parameters
+  // plant.engine is written only when it is not the default closed-form plant: the resolved
+  // scenario (and so every fingerprint and committed result) of a closed-form run is the same as
+  // before the key existed, and still reads back to the same scenario
+  if (s.plant.engine == PlantParams{}.engine) out.remove("plant");
   return out;
 }
 
