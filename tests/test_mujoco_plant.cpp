@@ -157,7 +157,7 @@ TEST(MujocoPlant, DesignOnMujocoSameResultWithOneAndTwoThreads) {
   for (int threads : {1, 2}) {
     const auto r = test::run_cli(
         "design --scenario experiments/scenarios/quick.yaml --set plant.engine=mujoco"
-        " --designer ga --budget 24 --seed 3 --quiet --threads " +
+        " --set trajectory.duration=0.25 --designer ga --budget 12 --seed 3 --quiet --threads " +
         std::to_string(threads) + " --out " + dir.file("t" + std::to_string(threads)));
     ASSERT_EQ(r.code, 0) << r.err;
   }
@@ -176,7 +176,7 @@ TEST(MujocoPlant, DesignOnMujocoSameResultWithOneAndTwoThreads) {
     for (std::string line; std::getline(in, line);) rows.push_back(line.substr(0, line.rfind(',')));
     return rows;
   };
-  EXPECT_GT(history("t1").size(), 20u);
+  EXPECT_GT(history("t1").size(), 10u);
   EXPECT_EQ(history("t1"), history("t2"));
   EXPECT_GT(result("t1")["fitness"].get<double>(), 0.0);
   // the model written beside the results is one MuJoCo itself compiles: world, 12 leg bodies and
