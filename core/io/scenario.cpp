@@ -6,6 +6,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/util/format.hpp"
 #include "core/io/scenario_checks.hpp"
+#include "core/sim/plant_engine.hpp"
 
 namespace ismc {
 namespace {
@@ -16,6 +17,7 @@ void visit_scenario(V& v, Scenario& s) {
   v.section("model", s.model);
   v.field("perturbed_plant", s.perturbed_plant);
   v.section("perturbation", s.perturbation);
+  v.section("plant", s.plant);
   v.section("trajectory", s.trajectory);
   v.section("simulation", s.simulation);
   v.section("measurement", s.measurement);
@@ -45,6 +47,8 @@ Scenario parse_scenario(YAML::Node root, const std::string& file) {
                        "'; allowed: a mapping of keys");
   }
   check_scenario(s);
+  // an engine that was not built is bad input here, before anything is written
+  PlantEngineRegistry::instance().require(s.plant.engine, file + ": key 'plant.engine'");
   validate_controllers(s);
   return s;
 }
@@ -76,6 +80,10 @@ YAML::Node resolved_yaml(const Scenario& s) {
   visit_scenario(w, copy);
   YAML::Node out = w.node();
   out["controllers"] = validate_controllers(s);  // every controller's resolved parameters
+  // plant.engine is written only when it is not the default closed-form plant: the resolved
+  // scenario (and so every fingerprint and committed result) of a closed-form run is the same as
+  // before the key existed, and still reads back to the same scenario
+  if (s.plant.engine == PlantParams{}.engine) out.remove("plant");
   return out;
 }
 
