@@ -325,7 +325,9 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   out.history = std::move(log.records);
   out.reference = fitness.evaluate_reference();
   if (!out.result.best_x.empty())
-    out.bounds = diagnose_bounds(batch, out.result.best_x, out.result.best.fitness,
+    // on this process's own evaluator: the other ranks were released above (`batch` may be
+    // the spread objective, gone now)
+    out.bounds = diagnose_bounds(problem.batch, out.result.best_x, out.result.best.fitness,
                                  req.diagnose_bounds);
 
   const auto& terms = fitness_term_names();
