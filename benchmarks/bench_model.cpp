@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "core/io/scenario.hpp"
-#include "core/sim/plant_engine.hpp"
 #include "core/model/trajectory.hpp"
+#include "core/sim/plant_engine.hpp"
 
 namespace ismc {
 namespace {

@@ -50,3 +50,11 @@ target_sources(test_verdict_rules PRIVATE
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/claims.cpp
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/reproduction.cpp
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/analysis.cpp)
+
+# Every C++ file is formatted as .clang-format says (clang-format, installed by setup.sh).
+find_program(ISMC_CLANG_FORMAT clang-format)
+if(ISMC_CLANG_FORMAT)
+  add_test(NAME format.clang_format
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR} ${ISMC_CLANG_FORMAT})
+  set_tests_properties(format.clang_format PROPERTIES LABELS unit)
+endif()

@@ -2,11 +2,11 @@
 // and whether each bound binds (an inward step lowers the fitness).
 #include <gtest/gtest.h>
 
+#include "core/design/batch.hpp"
 #include "core/design/bound_diagnostics.hpp"
-#include "core/io/scenario.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
-#include "core/design/batch.hpp"
+#include "core/io/scenario.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/test_functions.hpp"
 

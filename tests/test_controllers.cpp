@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "core/io/scenario.hpp"
-#include "core/sim/scenario.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/control/gains.hpp"
 #include "core/control/sliding_surface.hpp"
+#include "core/io/scenario.hpp"
+#include "core/sim/scenario.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/message_checks.hpp"
 
@@ -22,8 +22,10 @@ TEST(Controllers, RegistryKnowsThePaperControllers) {
 
 TEST(Controllers, UnknownControllerExits2AndListsKnownOnes) {
   test::TempDir dir;
-  const auto r = test::run_cli("simulate --scenario experiments/scenarios/quick.yaml "
-                               "--controller lqr --out " + dir.path.string());
+  const auto r = test::run_cli(
+      "simulate --scenario experiments/scenarios/quick.yaml "
+      "--controller lqr --out " +
+      dir.path.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("'lqr'"), std::string::npos) << r.err;
   for (const char* n : {"pid", "ctc", "smc", "task-ismc", "hybrid-ismc"})
@@ -33,7 +35,8 @@ TEST(Controllers, UnknownControllerExits2AndListsKnownOnes) {
 // The message names the file, the key, the value (as a token outside the key and the allowed
 // text) and what is allowed.
 void expect_refused(const std::string& set, const std::string& key,
-                    const std::vector<std::string>& values, const std::vector<std::string>& allowed) {
+                    const std::vector<std::string>& values,
+                    const std::vector<std::string>& allowed) {
   try {
     load_scenario("experiments/scenarios/quick.yaml", {set});
     FAIL() << set << " was accepted";
@@ -99,11 +102,12 @@ TEST(SlidingSurface, ErrorLinearInTimeGivesTheLeftEndpointIntegral) {
   for (int k = 0; k <= 50; ++k) {
     const double t = k * dt;
     const Vec6 s = surface.update(a + t * b, b, k == 0 ? 0.0 : dt);
-    const Vec6 I2 = Kp.cwiseProduct(a) * t + Kd.cwiseProduct(b) * t +
-                    Kp.cwiseProduct(b) * (t * (t - dt) / 2);
+    const Vec6 I2 =
+        Kp.cwiseProduct(a) * t + Kd.cwiseProduct(b) * t + Kp.cwiseProduct(b) * (t * (t - dt) / 2);
     const Vec6 expected = C2.cwiseProduct(I2);
     for (int i = 0; i < 6; ++i)
-      EXPECT_NEAR(s[i], expected[i], 1e-12 * (1 + std::abs(expected[i]))) << "k=" << k << " i=" << i;
+      EXPECT_NEAR(s[i], expected[i], 1e-12 * (1 + std::abs(expected[i])))
+          << "k=" << k << " i=" << i;
   }
 }
 
@@ -113,15 +117,15 @@ TEST(SlidingSurface, ErrorLinearInTimeGivesTheLeftEndpointIntegral) {
 // dynamics (checked against the Lagrangian reference in test_dynamics.cpp):
 //   e = q_d - q_meas, e_dot = J_X(X_d) X_dot_d - q_dot_meas,
 //   tau0 = ID_N(X_d, X_dot_d, X_ddot_d + J_X(X_d)^-1 (Kp e + Kd e_dot))   (ID linear in X_ddot),
-//   s    = 0 at the first sample, then C1 (e - e0 - dt e_dot0) + C2 (e_dot - e_dot0 + dt (Kp e0 + Kd e_dot0)),
-//   u1   = K s / (|s| + phi).
+//   s    = 0 at the first sample, then C1 (e - e0 - dt e_dot0) + C2 (e_dot - e_dot0 + dt (Kp e0 +
+//   Kd e_dot0)), u1   = K s / (|s| + phi).
 TEST(HybridIsmc, LawAtHandSetStatesMatchesTheFormula) {
-  const Scenario s = load_scenario("experiments/scenarios/quick.yaml",
-                                   {"controllers.hybrid-ismc.Kp=[4e4, 3e4, 2e4, 1e4, 5e3, 6e3]",
-                                    "controllers.hybrid-ismc.Kd=[400, 300, 200, 100, 50, 60]",
-                                    "controllers.hybrid-ismc.C1=[117, 113, 87, 155, 157, 150]",
-                                    "controllers.hybrid-ismc.C2=[1, 2, 3, 1, 0.5, 1]",
-                                    "controllers.hybrid-ismc.phi=0.002"});
+  const Scenario s = load_scenario(
+      "experiments/scenarios/quick.yaml",
+      {"controllers.hybrid-ismc.Kp=[4e4, 3e4, 2e4, 1e4, 5e3, 6e3]",
+       "controllers.hybrid-ismc.Kd=[400, 300, 200, 100, 50, 60]",
+       "controllers.hybrid-ismc.C1=[117, 113, 87, 155, 157, 150]",
+       "controllers.hybrid-ismc.C2=[1, 2, 3, 1, 0.5, 1]", "controllers.hybrid-ismc.phi=0.002"});
   const StewartModel nominal(s.model);
   auto c = make_controller(s, nominal, "hybrid-ismc");
   const double dt = s.simulation.step * s.simulation.control_every;

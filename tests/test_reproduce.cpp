@@ -76,12 +76,12 @@ TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
   const auto r = test::run_cli("reproduce --quick --quiet --out " + dir.file("paper"));
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string md = test::slurp(dir.file("paper/REPORT.md"));
-  for (const char* section : {"## Geometry used", "## Designed gains",
-                              "## Tracking: per-axis mean square error", "## Control effort",
-                              "## Figures", "## The paper's claims",
-                              "## What the paper leaves open: the uncertainty term u_m",
-                              "## Landscape: 1-D fitness slices through the GA design",
-                              "## Deviations from the paper, and why"})
+  for (const char* section :
+       {"## Geometry used", "## Designed gains", "## Tracking: per-axis mean square error",
+        "## Control effort", "## Figures", "## The paper's claims",
+        "## What the paper leaves open: the uncertainty term u_m",
+        "## Landscape: 1-D fitness slices through the GA design",
+        "## Deviations from the paper, and why"})
     EXPECT_NE(md.find(section), std::string::npos) << section;
 
   const auto t = tables(md);
@@ -108,7 +108,8 @@ TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
   EXPECT_GE(claims.rows.size(), 6u);
   // the verdict cell is one of the verdict words, in bold, and nothing else
   const std::set<std::string> verdicts{"**reproduced**", "**partly**", "**not reproduced**"};
-  for (const auto& row : claims.rows) EXPECT_TRUE(verdicts.count(row[3])) << row[1] << ": " << row[3];
+  for (const auto& row : claims.rows)
+    EXPECT_TRUE(verdicts.count(row[3])) << row[1] << ": " << row[3];
   EXPECT_EQ(t.at("What the paper leaves open: the uncertainty term u_m").at(0).rows.size(), 4u);
   EXPECT_EQ(t.at("Landscape: 1-D fitness slices through the GA design").at(0).rows.size(), 12u);
 
@@ -134,14 +135,16 @@ TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
     }
     EXPECT_EQ(mj[1].rows.size(), claims.rows.size());
     for (const auto& row : mj[1].rows)
-      EXPECT_TRUE(std::regex_search(row[3], std::regex("reproduced|partly|not reproduced"))) << row[1];
+      EXPECT_TRUE(std::regex_search(row[3], std::regex("reproduced|partly|not reproduced")))
+          << row[1];
     EXPECT_NE(test::slurp(dir.file("paper/plant.mjcf.xml")).find("<connect"), std::string::npos);
   }
 
   // every figure the report links exists and is a PNG
   const std::regex link("\\]\\(([a-z0-9_]+\\.png)\\)");
   int figures = 0;
-  for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator();
+       ++it) {
     EXPECT_TRUE(is_png(dir.file("paper/" + (*it)[1].str()))) << (*it)[1];
     ++figures;
   }

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "core/util/errors.hpp"
 #include "core/io/scenario.hpp"
-#include "core/sim/plant_engine.hpp"
 #include "core/model/stewart_model.hpp"
+#include "core/sim/plant_engine.hpp"
+#include "core/util/errors.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/message_checks.hpp"
 
@@ -30,9 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using test::CliResult;
 using test::slurp;
 using test::TempDir;
-using test::CliResult;
 
 // Runs `$ISMC_BIN <args>` and captures exit code, stdout and stderr.
 test::CliResult run_ismc(const std::string& args) {
@@ -57,30 +57,53 @@ std::string repo_file(const std::string& rel) {
 struct BadCase {
   const char* name;
   const char* yaml;
-  const char* key;                    // full dotted key the message must name
-  std::vector<std::string> values;    // the message must contain one of these as a token
-  std::vector<std::string> allowed;   // the message must contain all of these
+  const char* key;                   // full dotted key the message must name
+  std::vector<std::string> values;   // the message must contain one of these as a token
+  std::vector<std::string> allowed;  // the message must contain all of these
 };
 
 const BadCase kBadCases[] = {
-    {"UnknownKey", "model:\n  platfrom: 40\n", "model.platfrom", {"40"},
+    {"UnknownKey",
+     "model:\n  platfrom: 40\n",
+     "model.platfrom",
+     {"40"},
      {"allowed", "platform", "platform_radius"}},
-    {"WrongType", "model:\n  platform: {mass: \"heavy\"}\n", "model.platform.mass", {"heavy"},
+    {"WrongType",
+     "model:\n  platform: {mass: \"heavy\"}\n",
+     "model.platform.mass",
+     {"heavy"},
      {"allowed", "number"}},
-    {"NegativeMass", "model:\n  lower_leg: {mass: -4}\n", "model.lower_leg.mass", {"-4"},
+    {"NegativeMass",
+     "model:\n  lower_leg: {mass: -4}\n",
+     "model.lower_leg.mass",
+     {"-4"},
      {"allowed", "> 0"}},
-    {"UnknownPlantEngine", "plant: {engine: bullet}\n", "plant.engine", {"bullet"},
+    {"UnknownPlantEngine",
+     "plant: {engine: bullet}\n",
+     "plant.engine",
+     {"bullet"},
      {"allowed", "closed-form", "mujoco"}},
     {"ZeroStep", "simulation: {step: 0}\n", "simulation.step", {"0"}, {"allowed", "(0, 0.1"}},
-    {"NegativeStep", "simulation: {step: -1e-4}\n", "simulation.step", {"-1e-4", "-0.0001"},
+    {"NegativeStep",
+     "simulation: {step: -1e-4}\n",
+     "simulation.step",
+     {"-1e-4", "-0.0001"},
      {"allowed", "(0, 0.1"}},
-    {"NaNMass", "model:\n  platform: {mass: .nan}\n", "model.platform.mass", {".nan", "nan", "NaN"},
+    {"NaNMass",
+     "model:\n  platform: {mass: .nan}\n",
+     "model.platform.mass",
+     {".nan", "nan", "NaN"},
      {"allowed", "> 0"}},
     // h0 = 0 puts the platform in the base plane: refused, naming trajectory.h0
-    {"StartPoseAtH0Zero", "trajectory: {h0: 0}\n", "trajectory.h0", {"0"},
+    {"StartPoseAtH0Zero",
+     "trajectory: {h0: 0}\n",
+     "trajectory.h0",
+     {"0"},
      {"allowed", "start pose"}},
     // z(0) = h0 + 0.02 sin(pi/24) = 0 exactly: every leg horizontal, J_X singular
-    {"SingularStartPose", "trajectory: {h0: -0.0026105238444010313}\n", "trajectory.h0",
+    {"SingularStartPose",
+     "trajectory: {h0: -0.0026105238444010313}\n",
+     "trajectory.h0",
      {"-0.0026105238444010313", "-0.0026105238444", "-0.00261052384440103"},
      {"allowed", "cond(J_X)", "simulation.max_jacobian_condition"}},
 };
@@ -133,8 +156,8 @@ TEST(Scenario, PlantEngineNotBuiltNamesPackageAndOption) {
     ADD_FAILURE() << "an engine that was not built was accepted";
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    for (const char* part : {"s.yaml", "plant.engine", "'mujoco'", "libmujoco-dev",
-                             "-DISMC_WITH_MUJOCO=ON"})
+    for (const char* part :
+         {"s.yaml", "plant.engine", "'mujoco'", "libmujoco-dev", "-DISMC_WITH_MUJOCO=ON"})
       EXPECT_NE(msg.find(part), std::string::npos) << part << " missing from: " << msg;
   }
   EXPECT_NO_THROW(PlantEngineRegistry::instance().require("closed-form", "s.yaml"));
@@ -226,8 +249,8 @@ TEST(Scenario, SetOverrideChangesStaticLegForces) {
     EXPECT_GT(f1[i], f0[i] + 10.0);
   }
   // massless legs: static force scales with the platform mass, 53.666 N * 40/32
-  const CliResult ml = run_ismc(std::string(kHomeArgs) +
-                                " --massless-legs --set model.platform.mass=40");
+  const CliResult ml =
+      run_ismc(std::string(kHomeArgs) + " --massless-legs --set model.platform.mass=40");
   ASSERT_EQ(ml.code, 0) << ml.err;
   for (double f : forces(ml)) EXPECT_NEAR(f, 53.666 * 40.0 / 32.0, 2e-3);
   // the library applies the same override
@@ -250,7 +273,8 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(m.platform_angles_deg, n.platform_angles_deg);
   EXPECT_EQ(m.platform_mass, n.platform_mass);
   EXPECT_EQ(m.platform_inertia, n.platform_inertia);
-  for (auto [x, y] : {std::pair{&m.lower_leg, &n.lower_leg}, std::pair{&m.upper_leg, &n.upper_leg}}) {
+  for (auto [x, y] :
+       {std::pair{&m.lower_leg, &n.lower_leg}, std::pair{&m.upper_leg, &n.upper_leg}}) {
     EXPECT_EQ(x->mass, y->mass);
     EXPECT_EQ(x->com_offset, y->com_offset);
     EXPECT_EQ(x->inertia_transverse, y->inertia_transverse);
@@ -374,8 +398,8 @@ TEST(Scenario, DynamicsJsonHasDocumentedFields) {
     EXPECT_NEAR(J[i][2], 1.5 / q[i], 1e-12);
   }
   // G_z = dV/dz of the potential energy, by hand. At home every leg leans by the same angle: base
-  // and platform joints 15 deg apart on radii 0.8 and 0.5 m, horizontal run r^2 = 0.89 - 0.8 cos 15,
-  // rise 1.5 m, q^2 = r^2 + 1.5^2. Centre heights: platform z; lower body c_l z/q; upper body
+  // and platform joints 15 deg apart on radii 0.8 and 0.5 m, horizontal run r^2 = 0.89 - 0.8 cos
+  // 15, rise 1.5 m, q^2 = r^2 + 1.5^2. Centre heights: platform z; lower body c_l z/q; upper body
   // z - c_u z/q; d(z/q)/dz = r^2/q^3. So G_z = g (m_p + 6 m_u + 6 (m_l c_l - m_u c_u) r^2/q^3)
   // = 9.81 (32 + 24 + 6 (4 x 0.15 - 4 x 0.75) r^2/q^3) = 544.81 N.
   const double r2 = 0.89 - 0.8 * std::cos(15.0 * kPi / 180.0);

@@ -40,10 +40,10 @@ TEST(Stats, RankSumWithoutTies) {
 }
 
 TEST(Stats, RankSumWithTiesUsesMidranksAndTheTieCorrectedVariance) {
-  // a = {1, 2, 2, 3}, b = {2, 3, 4}. Sorted: 1a 2a 2a 2b 3a 3b 4b; midranks 1, 3, 3, 3, 5.5, 5.5, 7.
-  // R1 = 1 + 3 + 3 + 5.5 = 12.5, U = 12.5 - 10 = 2.5. Ties: t = 3 and t = 2, sum(t^3 - t) = 30;
-  // var = 4 * 3 / 12 * (8 - 30 / 42) = 7.285714, z = (2.5 - 6) / sqrt(var) = -1.296678,
-  // p = 0.194742.
+  // a = {1, 2, 2, 3}, b = {2, 3, 4}. Sorted: 1a 2a 2a 2b 3a 3b 4b; midranks 1, 3, 3,
+  // 3, 5.5, 5.5, 7. R1 = 1 + 3 + 3 + 5.5 = 12.5, U = 12.5 - 10 = 2.5. Ties: t = 3 and t = 2,
+  // sum(t^3 - t) = 30; var = 4 * 3 / 12 * (8 - 30 / 42) = 7.285714, z = (2.5 - 6) / sqrt(var) =
+  // -1.296678, p = 0.194742.
   const RankSum t = rank_sum_test({1, 2, 2, 3}, {2, 3, 4});
   EXPECT_DOUBLE_EQ(t.u, 2.5);
   EXPECT_NEAR(t.z, -1.2966775039, 1e-9);
@@ -116,8 +116,8 @@ void write_run(const std::string& out, const std::string& designer, int seed, do
   j["wall_time_s"] = 1.0;
   j["evaluations"] = 2;
   std::ofstream(dir + "/result.json") << j.dump(2);
-  std::ofstream(dir + "/history.csv") << "index,iteration,x_1,x_2,fitness\n0,0,0,0.5," << f / 2
-                                       << "\n1,0,0,0.5," << f << "\n";
+  std::ofstream(dir + "/history.csv")
+      << "index,iteration,x_1,x_2,fitness\n0,0,0,0.5," << f / 2 << "\n1,0,0,0.5," << f << "\n";
 }
 
 // Three designers that use the seed and one that does not (its run at seed 1 only, plus an
@@ -186,8 +186,8 @@ TEST(SuiteSummary, SeedIndependentDesignerIsOneRunInNoTestAndPValuesAreHolmCorre
   // one of the two variables on a bound in every run
   EXPECT_NE(fixed.find(",1,1,,2\n"), std::string::npos) << fixed;
   const std::string md = test::slurp(out + "/summary.md");
-  for (const char* s : {"p_Holm", "A12", "95 % CI of the median", "(one run)", "0.148604",
-                        "left out of the tests"})
+  for (const char* s :
+       {"p_Holm", "A12", "95 % CI of the median", "(one run)", "0.148604", "left out of the tests"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
   // no p_Holm below 0.05 here: nothing in bold
   EXPECT_EQ(md.find("**0."), std::string::npos) << md;

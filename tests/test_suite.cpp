@@ -2,10 +2,10 @@
 // bad suite files are refused before any run.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <chrono>
 #include <csignal>
 #include <map>
-#include <sys/stat.h>
 #include <thread>
 
 #include "tests/cli_support.hpp"
@@ -21,9 +21,11 @@ seeds: [1, 2, 3]
 threads: 1
 designers: [ga, random, compass]
 problems:
-  - {name: quick, scenario: )" + test::repo_file("experiments/scenarios/quick.yaml") + R"(,
+  - {name: quick, scenario: )" +
+                           test::repo_file("experiments/scenarios/quick.yaml") + R"(,
      set: ["design.ga.population=6"]}
-  - {name: quick-chattering, scenario: )" + test::repo_file("experiments/scenarios/quick.yaml") + R"(,
+  - {name: quick-chattering, scenario: )" +
+                           test::repo_file("experiments/scenarios/quick.yaml") + R"(,
      set: ["design.ga.population=6", "fitness.factors=[c_s, unmatched, chattering]"]}
 )";
 
@@ -53,7 +55,8 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   const char* bin = std::getenv("ISMC_BIN");
   ASSERT_NE(bin, nullptr);
   // uninterrupted
-  auto full = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("full"));
+  auto full = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " +
+                            dir.file("full"));
   ASSERT_EQ(full.code, 0) << full.err;
   // interrupted: start it, kill it once some runs are done but not all, start it again
   const std::string part = dir.file("part");
@@ -71,7 +74,8 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   EXPECT_GE(before, 1);
   EXPECT_LT(before, 14) << "the suite finished before it could be interrupted";
   const auto kept = result_files(part + "/runs");
-  auto resumed = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
+  auto resumed =
+      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   // the runs finished before the interruption were kept, not run again (a rerun would replace
   // result.json by rename: a new inode and a new modification time)
@@ -87,7 +91,8 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   // one run, reported as one (not as 3 copies: issue 11, no pseudo-replication)
   EXPECT_NE(md.find("| compass (1) | 1 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("rerun the command"), std::string::npos) << md;  // not called partial
-  for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
+  for (const char* f :
+       {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
   // no half-written file anywhere
   for (const auto& e : std::filesystem::recursive_directory_iterator(part))
@@ -95,13 +100,16 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
 
   // split in two shards sharing one folder: each takes its own runs, together the same tables
   const std::string sharded = dir.file("sharded");
-  auto first = test::run_cli("bench suite --quiet --no-plots --shard 1/2 --suite " + suite + " --out " + sharded);
+  auto first = test::run_cli("bench suite --quiet --no-plots --shard 1/2 --suite " + suite +
+                             " --out " + sharded);
   ASSERT_EQ(first.code, 0) << first.err;
   EXPECT_EQ(count_results(sharded + "/runs"), 7);
-  auto second = test::run_cli("bench suite --quiet --no-plots --shard 2/2 --suite " + suite + " --out " + sharded);
+  auto second = test::run_cli("bench suite --quiet --no-plots --shard 2/2 --suite " + suite +
+                              " --out " + sharded);
   ASSERT_EQ(second.code, 0) << second.err;
   EXPECT_EQ(count_results(sharded + "/runs"), 14);
-  for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
+  for (const char* f :
+       {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(sharded + "/" + f)) << f;
 }
 
@@ -109,13 +117,15 @@ TEST(Suite, MaxRunsDoesAPartAndTheSummarySaysHowMuchIsFinished) {
   test::TempDir dir;
   const std::string suite = dir.write("suite.yaml", kSuite);
   const std::string out = dir.file("o");
-  auto part = test::run_cli("bench suite --quiet --no-plots --max-runs 2 --suite " + suite + " --out " + out);
+  auto part = test::run_cli("bench suite --quiet --no-plots --max-runs 2 --suite " + suite +
+                            " --out " + out);
   ASSERT_EQ(part.code, 0) << part.err;
   EXPECT_EQ(count_results(out + "/runs"), 2);
   const std::string md = test::slurp(out + "/summary.md");
   EXPECT_NE(md.find("2 of 14 runs finished"), std::string::npos) << md;
   EXPECT_NE(md.find("rerun the command"), std::string::npos) << md;
-  auto none = test::run_cli("bench suite --quiet --no-plots --max-runs 0 --suite " + suite + " --out " + out);
+  auto none = test::run_cli("bench suite --quiet --no-plots --max-runs 0 --suite " + suite +
+                            " --out " + out);
   ASSERT_EQ(none.code, 0) << none.err;
   EXPECT_EQ(count_results(out + "/runs"), 2);  // summarises only
 }
@@ -152,52 +162,69 @@ TEST(Suite, MalformedShardRefusedBeforeAnyRun) {
 void expect_refused(const std::string& text, const std::vector<std::string>& needles) {
   test::TempDir dir;
   const std::string suite = dir.write("suite.yaml", text);
-  const auto r = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("o"));
+  const auto r =
+      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("o"));
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find(suite), std::string::npos) << "the message does not name the file:\n" << r.err;
+  EXPECT_NE(r.err.find(suite), std::string::npos) << "the message does not name the file:\n"
+                                                  << r.err;
   for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("o/runs")));  // refused before any run
 }
 
 TEST(Suite, UnknownDesignerRefusedBeforeAnyRun) {
-  expect_refused("budget: 10\nseeds: [1]\ndesigners: [ga, annealing]\n"
-                 "problems: [{name: q, scenario: " + test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
-                 {"designers[1]", "annealing", "known designers"});
+  expect_refused(
+      "budget: 10\nseeds: [1]\ndesigners: [ga, annealing]\n"
+      "problems: [{name: q, scenario: " +
+          test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
+      {"designers[1]", "annealing", "known designers"});
 }
 TEST(Suite, NegativeBudgetRefused) {
-  expect_refused("budget: -5\nseeds: [1]\ndesigners: [ga]\n"
-                 "problems: [{name: q, scenario: " + test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
-                 {"budget", "-5", ">= 1"});
+  expect_refused(
+      "budget: -5\nseeds: [1]\ndesigners: [ga]\n"
+      "problems: [{name: q, scenario: " +
+          test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
+      {"budget", "-5", ">= 1"});
 }
 TEST(Suite, NoSeedsRefused) {
-  expect_refused("budget: 10\nseeds: []\ndesigners: [ga]\n"
-                 "problems: [{name: q, scenario: " + test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
-                 {"seeds", "non-empty"});
+  expect_refused(
+      "budget: 10\nseeds: []\ndesigners: [ga]\n"
+      "problems: [{name: q, scenario: " +
+          test::repo_file("experiments/scenarios/quick.yaml") + "}]\n",
+      {"seeds", "non-empty"});
 }
 
 // Issue 15 acceptance 5: a suite shows each run's progress (iteration, evaluations, best, ETA)
 // from its first tenth on, and the overall count the summary will use.
 TEST(Suite, ProgressLinesWithinTheFirstTenthOfEveryRun) {
   test::TempDir dir;
-  const std::string suite = dir.write("suite.yaml", "budget: 60\nseeds: [1]\ndesigners: [random, ga]\n"
-                                      "problems:\n  - {name: quick, scenario: " +
-                                      test::repo_file("experiments/scenarios/quick.yaml") +
-                                      ", set: [design.random.batch=5, design.ga.population=5]}\n");
-  const auto r = test::run_cli("bench suite --no-plots --suite " + suite + " --out " + dir.file("o"));
+  const std::string suite =
+      dir.write("suite.yaml",
+                "budget: 60\nseeds: [1]\ndesigners: [random, ga]\n"
+                "problems:\n  - {name: quick, scenario: " +
+                    test::repo_file("experiments/scenarios/quick.yaml") +
+                    ", set: [design.random.batch=5, design.ga.population=5]}\n");
+  const auto r =
+      test::run_cli("bench suite --no-plots --suite " + suite + " --out " + dir.file("o"));
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const std::string run : {"suite: run 1/2 quick random seed 1", "suite: run 2/2 quick ga seed 1"}) {
+  for (const std::string run :
+       {"suite: run 1/2 quick random seed 1", "suite: run 2/2 quick ga seed 1"}) {
     const auto at = r.err.find(run + ": iteration ");
     ASSERT_NE(at, std::string::npos) << run << "\n" << r.err;
     const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
     long used = 0, budget = 0;
     ASSERT_EQ(std::sscanf(line.c_str() + line.find("evaluations "), "evaluations %ld/%ld", &used,
-                          &budget), 2) << line;
+                          &budget),
+              2)
+        << line;
     EXPECT_EQ(budget, 60) << line;
     EXPECT_LE(used, 6) << "first progress line after more than 10 % of the run: " << line;
-    for (const char* part : {"best fitness", "ETA"}) EXPECT_NE(line.find(part), std::string::npos) << line;
+    for (const char* part : {"best fitness", "ETA"})
+      EXPECT_NE(line.find(part), std::string::npos) << line;
   }
-  EXPECT_NE(r.err.find("1 of 2 runs finished, the summary will use them"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("2 of 2 runs finished, the summary will use them"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 of 2 runs finished, the summary will use them"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("2 of 2 runs finished, the summary will use them"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ nlohmann::json run_micro(int repetitions, const std::string& filter) {
     const std::string exe = dir + "/" + bin;
     if (!std::filesystem::exists(exe))
       throw RuntimeFailure(exe + " not found: configure with -DISMC_BUILD_BENCHMARKS=ON and build");
-    const std::string json = (std::filesystem::temp_directory_path() / (std::string(bin) + "-ismc.json")).string();
+    const std::string json =
+        (std::filesystem::temp_directory_path() / (std::string(bin) + "-ismc.json")).string();
     // one repetition has no aggregates: its single value is reported as the median
     std::string cmd = "'" + exe + "' --benchmark_repetitions=" + std::to_string(repetitions) +
                       (repetitions > 1 ? " --benchmark_report_aggregates_only=true" : "") +
@@ -38,7 +39,8 @@ nlohmann::json run_micro(int repetitions, const std::string& filter) {
                        {"repetitions", repetitions}});
   }
   if (out.empty())
-    throw InputError("--filter has value '" + filter + "', which matches no benchmark; allowed: a "
+    throw InputError("--filter has value '" + filter +
+                     "', which matches no benchmark; allowed: a "
                      "regex matching some of the names `bench_model --benchmark_list_tests` lists");
   return out;
 }
@@ -48,8 +50,9 @@ std::string micro_markdown(const nlohmann::json& j) {
   os.precision(4);
   os << "| benchmark | median real time | median CPU time | unit |\n|---|---|---|---|\n";
   for (const auto& b : j)
-    os << "| " << b["name"].get<std::string>() << " | " << b["median_real_time"].get<double>() << " | "
-       << b["median_cpu_time"].get<double>() << " | " << b["unit"].get<std::string>() << " |\n";
+    os << "| " << b["name"].get<std::string>() << " | " << b["median_real_time"].get<double>()
+       << " | " << b["median_cpu_time"].get<double>() << " | " << b["unit"].get<std::string>()
+       << " |\n";
   // one plant step of each engine, side by side
   const nlohmann::json* step[2] = {nullptr, nullptr};
   for (const auto& b : j) {

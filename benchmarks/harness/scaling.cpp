@@ -23,7 +23,8 @@ std::vector<Point> random_points(const DesignSpace& space, int n, std::uint64_t 
   std::vector<Point> pts(n, Point(space.dimension()));
   for (auto& x : pts)
     for (int i = 0; i < space.dimension(); ++i)
-      x[i] = space.variables[i].lower + u(rng) * (space.variables[i].upper - space.variables[i].lower);
+      x[i] =
+          space.variables[i].lower + u(rng) * (space.variables[i].upper - space.variables[i].lower);
   return pts;
 }
 
@@ -60,7 +61,8 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
   bool identical = true;
   const auto same = [&](const std::vector<Evaluation>& ev) {
     for (std::size_t i = 0; i < ev.size(); ++i)
-      identical = identical && ev[i].fitness == reference[i].fitness && ev[i].terms == reference[i].terms;
+      identical =
+          identical && ev[i].fitness == reference[i].fitness && ev[i].terms == reference[i].terms;
   };
   const auto row = [&](int ranks, int t, const std::vector<double>& times) {
     const double rate = o.batch / median(times);
@@ -80,14 +82,16 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
     const BatchEvaluator batch(f, t);
     std::vector<double> times;
     std::vector<Evaluation> ev;
-    for (int r = 0; r < o.repeats; ++r) times.push_back(seconds_of([&] { ev = batch.evaluate_batch(pts); }));
+    for (int r = 0; r < o.repeats; ++r)
+      times.push_back(seconds_of([&] { ev = batch.evaluate_batch(pts); }));
     if (t == 1) reference = ev;
     same(ev);
     out["threads"].push_back(row(1, t, times));
     if (o.ranks > 1) {
       std::unique_ptr<Objective> spread = o.distribute(batch);
       times.clear();
-      for (int r = 0; r < o.repeats; ++r) times.push_back(seconds_of([&] { ev = spread->evaluate_batch(pts); }));
+      for (int r = 0; r < o.repeats; ++r)
+        times.push_back(seconds_of([&] { ev = spread->evaluate_batch(pts); }));
       same(ev);
       out["ranks"].push_back(row(o.ranks, t, times));
     }
@@ -117,9 +121,8 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
     std::vector<double> times;
     for (int r = 0; r < std::max(1, o.repeats / 2); ++r)
       times.push_back(seconds_of([&] { batch.evaluate_batch(gen); }));
-    out["population"].push_back({{"population", n},
-                                 {"threads", o.max_threads},
-                                 {"median_generation_s", median(times)}});
+    out["population"].push_back(
+        {{"population", n}, {"threads", o.max_threads}, {"median_generation_s", median(times)}});
     if (o.progress) std::cerr << "scaling: population " << n << ": " << median(times) << " s\n";
   }
   return out;
@@ -139,7 +142,8 @@ std::string scaling_markdown(const nlohmann::json& j) {
      << (j["identical_across_threads"].get<bool>() ? "yes" : "NO") << "\n\n";
   os << "| trajectory duration (s) | median evaluation (s, 1 thread) |\n|---|---|\n";
   for (const auto& r : j["duration"])
-    os << "| " << r["duration_s"].get<double>() << " | " << r["median_evaluation_s"].get<double>() << " |\n";
+    os << "| " << r["duration_s"].get<double>() << " | " << r["median_evaluation_s"].get<double>()
+       << " |\n";
   os << "\n| population | threads | median generation (s) |\n|---|---|---|\n";
   for (const auto& r : j["population"])
     os << "| " << r["population"].get<int>() << " | " << r["threads"].get<int>() << " | "

@@ -15,8 +15,8 @@ namespace ismc::bench {
 
 struct ScalingOptions {
   int max_threads = 2;
-  int batch = 8;         // points per batch (a multiple of every thread count is fairest)
-  int repeats = 3;       // median over this many batches per thread count
+  int batch = 8;    // points per batch (a multiple of every thread count is fairest)
+  int repeats = 3;  // median over this many batches per thread count
   std::vector<double> durations{1, 2, 5, 10};  // s, cost against trajectory duration
   std::vector<int> populations{10, 20, 40};    // GA generation cost against population size
   bool progress = true;

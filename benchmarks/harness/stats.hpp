@@ -11,9 +11,9 @@ namespace ismc::bench {
 double quantile(std::vector<double> v, double q);
 
 struct RankSum {
-  double u = 0;   // Mann-Whitney U of the first sample
-  double z = 0;   // normal approximation with tie correction
-  double p = 1;   // two-sided p-value
+  double u = 0;  // Mann-Whitney U of the first sample
+  double z = 0;  // normal approximation with tie correction
+  double p = 1;  // two-sided p-value
 };
 // Two-sided Mann-Whitney U test of a against b (normal approximation, no continuity correction,
 // tie-corrected variance).

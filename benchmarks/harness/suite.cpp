@@ -1,6 +1,6 @@
+#include "benchmarks/harness/suite.hpp"
 #include "core/io/scenario.hpp"
 #include "core/util/format.hpp"
-#include "benchmarks/harness/suite.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -69,7 +69,8 @@ std::vector<double> best_so_far(const std::string& history) {
   while (std::getline(in, line)) {
     std::istringstream r(line);
     std::string c;
-    for (long i = 0; i <= col && std::getline(r, c, ','); ++i) {}
+    for (long i = 0; i <= col && std::getline(r, c, ','); ++i) {
+    }
     best = std::max(best, std::strtod(c.c_str(), nullptr));  // (stod throws on subnormals)
     out.push_back(best);
   }
@@ -141,7 +142,8 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     throw InputError("--out has value '" + out + "', which holds " + std::to_string(stale.size()) +
                      " run(s) made with something else than this suite file says:" + list +
                      "\nallowed: the same suite, another --out, or --force to move the stale runs "
-                     "aside (to " + out + "/stale-N/, nothing is deleted)");
+                     "aside (to " +
+                     out + "/stale-N/, nothing is deleted)");
   }
   if (!stale.empty()) {
     const std::string aside = free_stale_name(out + "/stale");
@@ -172,9 +174,9 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
       const std::size_t left = pending.size() - static_cast<std::size_t>(done_now);
       std::cerr << "suite: run " << r.k << "/" << total << " " << spec.problems[r.problem].name
                 << " " << spec.designers[r.designer] << " seed " << r.seed << ": best fitness "
-                << o.fitness << " (" << o.wall_time << " s); " << finished << " of "
-                << runs.size() << " runs finished, the summary will use them; this job: " << left
-                << " to go, ETA " << format_number(wall / done_now * left, 3) << " s\n";
+                << o.fitness << " (" << o.wall_time << " s); " << finished << " of " << runs.size()
+                << " runs finished, the summary will use them; this job: " << left << " to go, ETA "
+                << format_number(wall / done_now * left, 3) << " s\n";
     }
   };
   if (schedule)
@@ -299,7 +301,8 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
           x.push_back(j["best"].value(v["name"].get<std::string>(), 0.0));
         }
         runs[di].dimension = static_cast<int>(x.size());
-        runs[di].on_bounds.push_back(static_cast<double>(find_active_bounds(x, lo, hi).active.size()));
+        runs[di].on_bounds.push_back(
+            static_cast<double>(find_active_bounds(x, lo, hi).active.size()));
         if (j.contains("active_bounds") && j["active_bounds"]["binding"].is_number())
           runs[di].binding.push_back(j["active_bounds"]["binding"].get<double>());
       }

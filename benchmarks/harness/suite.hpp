@@ -14,9 +14,9 @@ namespace ismc::bench {
 
 struct SuiteProblem {
   std::string name;
-  std::string scenario;            // path as the suite file gives it (relative to that file)
-  std::string scenario_file;       // the path to open
-  std::vector<std::string> sets;   // overrides
+  std::string scenario;           // path as the suite file gives it (relative to that file)
+  std::string scenario_file;      // the path to open
+  std::vector<std::string> sets;  // overrides
 };
 
 struct SuiteSpec {

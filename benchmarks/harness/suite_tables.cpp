@@ -77,9 +77,11 @@ void write_rank_sum_tests(std::ostream& md, std::ostream& csv, const std::string
   md << "Pairwise two-sided Mann-Whitney rank-sum tests on the final best fitness, between "
         "designers that use the seed (independent runs only; a designer marked (1) has one run and "
         "is not tested). p_Holm: Holm's step-down correction over the "
-     << rows.size() << " tests of this problem (p_Holm < 0.05 in bold). A12: Vargha-Delaney "
+     << rows.size()
+     << " tests of this problem (p_Holm < 0.05 in bold). A12: Vargha-Delaney "
         "effect size, P(A > B) + P(A = B)/2.\n\n"
-        "| A | B | n_A | n_B | U | p | p_Holm | A12 | better |\n|---|---|---|---|---|---|---|---|---|\n";
+        "| A | B | n_A | n_B | U | p | p_Holm | A12 | better "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto& r = rows[k];
     const auto &A = designers[r.a], &B = designers[r.b];

@@ -13,13 +13,13 @@
 namespace ismc {
 
 struct ControlSignals {
-  Vec6 s = Vec6::Zero();       // sliding variable (zero for controllers without a surface)
-  Vec6 u0 = Vec6::Zero();      // nominal leg forces, N
-  Vec6 u1 = Vec6::Zero();      // switching leg forces, N
-  Vec6 e = Vec6::Zero();       // error the controller sees (task or joint space)
-  Vec6 ed = Vec6::Zero();      // its rate
-  bool has_surface = false;    // s is meaningful
-  double phi = 0;              // boundary layer of the switching function (0: sign law)
+  Vec6 s = Vec6::Zero();     // sliding variable (zero for controllers without a surface)
+  Vec6 u0 = Vec6::Zero();    // nominal leg forces, N
+  Vec6 u1 = Vec6::Zero();    // switching leg forces, N
+  Vec6 e = Vec6::Zero();     // error the controller sees (task or joint space)
+  Vec6 ed = Vec6::Zero();    // its rate
+  bool has_surface = false;  // s is meaningful
+  double phi = 0;            // boundary layer of the switching function (0: sign law)
   // Sliding-surface matrix C = [C1 C2] (diagonal blocks), for the unmatched projection P_C.
   Vec6 C1 = Vec6::Zero();
   Vec6 C2 = Vec6::Ones();
@@ -27,9 +27,9 @@ struct ControlSignals {
 
 // What a controller knows of the loop it runs in (from the scenario's simulation and trajectory).
 struct ControlContext {
-  double control_period = 1e-4;    // s, the sample-and-hold period
-  bool hold_compensation = true;   // feed-forward and model terms over the hold (docs/control.md)
-  double home_heave = 1.5;         // m, heave of the trajectory's centre pose (joint-space gains)
+  double control_period = 1e-4;   // s, the sample-and-hold period
+  bool hold_compensation = true;  // feed-forward and model terms over the hold (docs/control.md)
+  double home_heave = 1.5;        // m, heave of the trajectory's centre pose (joint-space gains)
 };
 
 class Controller {

@@ -15,21 +15,21 @@ struct PdGains {
 
 struct IsmcGains {
   PdGains pd;
-  Vec6 C1 = paper_C1();       // surface gain on the position error
-  Vec6 C2 = Vec6::Ones();     // surface gain on the rate error (paper: identity)
-  Vec6 K = paper_K();         // switching gain: task wrench (N, N m) or leg force (N)
-  double phi = 1.0;           // boundary layer of s/(|s| + phi); 0: the sign law s/|s|
+  Vec6 C1 = paper_C1();    // surface gain on the position error
+  Vec6 C2 = Vec6::Ones();  // surface gain on the rate error (paper: identity)
+  Vec6 K = paper_K();      // switching gain: task wrench (N, N m) or leg force (N)
+  double phi = 1.0;        // boundary layer of s/(|s| + phi); 0: the sign law s/|s|
 };
 
 struct SmcGains {
-  Vec6 Lambda = paper_C1();   // s = e_dot + Lambda e
+  Vec6 Lambda = paper_C1();  // s = e_dot + Lambda e
   Vec6 K = paper_K();
   double phi = 1.0;
 };
 
 struct PidGains {
-  PdGains pd;                 // task-equivalent bandwidth, scaled per leg by the joint inertia
-  double ki_ratio = 20.0;     // Ki = ki_ratio * Kp, 1/s
+  PdGains pd;              // task-equivalent bandwidth, scaled per leg by the joint inertia
+  double ki_ratio = 20.0;  // Ki = ki_ratio * Kp, 1/s
 };
 
 template <class V>

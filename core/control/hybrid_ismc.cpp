@@ -37,8 +37,8 @@ class HybridIsmc : public Controller {
     const Eigen::PartialPivLU<Mat6> lu(jr_.k.JX);
     const Vec6 fb = g_.pd.Kp.cwiseProduct(sig_.e) + g_.pd.Kd.cwiseProduct(sig_.ed);
     const Vec6 task_acc = lu.solve(fb);
-    const Vec6 w = model_.generalized_force(jr_.k, ref.Xd, ref.Xdd) +
-                   model_.mass_matrix(jr_.k) * task_acc;
+    const Vec6 w =
+        model_.generalized_force(jr_.k, ref.Xd, ref.Xdd) + model_.mass_matrix(jr_.k) * task_acc;
     sig_.u0 = jr_.k.JX.transpose().partialPivLu().solve(w);
     sig_.u1 = g_.K.cwiseProduct(switching(sig_.s, g_.phi));
     return sig_.u0 + sig_.u1;

@@ -42,8 +42,8 @@ const Measurement& MeasurementChain::sample(double t, const PlantState& truth,
   // estimator: a few warm-started Newton steps per sample
   // k_hat still holds the kinematics at the warm start (the last estimate) after the first sample
   m_.X_hat = warm_;
-  m_.fk = forward_kinematics(geometry_, m_.q, m_.X_hat, p_.fk_iterations, p_.fk_tolerance,
-                             m_.k_hat, warm_ready_);
+  m_.fk = forward_kinematics(geometry_, m_.q, m_.X_hat, p_.fk_iterations, p_.fk_tolerance, m_.k_hat,
+                             warm_ready_);
   warm_ = m_.X_hat;
   warm_ready_ = true;
   m_.Xd_hat = m_.k_hat.JX.partialPivLu().solve(m_.qd);

@@ -1,7 +1,8 @@
 #pragma once
 // The integral sliding surface of the ISM controllers (paper eq. 41-43,
 // docs/control.md#integral-sliding-surface):
-//   s = C1 (e - e(0) - I1) + C2 (e_dot - e_dot(0) + I2),  I1 = int e_dot, I2 = int (Kp e + Kd e_dot)
+//   s = C1 (e - e(0) - I1) + C2 (e_dot - e_dot(0) + I2),  I1 = int e_dot, I2 = int (Kp e + Kd
+//   e_dot)
 // Integrals by left-endpoint sums over control samples (the same rule in both ISM controllers):
 // the terms of sample k enter at sample k+1, matching the zero-order hold (the command computed
 // from sample k acts over [t_k, t_k+1]). The trapezoidal rule was tried: on the nominal plant it

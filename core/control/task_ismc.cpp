@@ -13,8 +13,7 @@ namespace {
 class TaskIsmc : public Controller {
  public:
   TaskIsmc(const IsmcGains& g, const StewartModel& nominal, const ControlContext& ctx)
-      : g_(g), model_(nominal), dt_(ctx.control_period),
-        hold_(ctx.hold_compensation ? dt_ : 0.0) {
+      : g_(g), model_(nominal), dt_(ctx.control_period), hold_(ctx.hold_compensation ? dt_ : 0.0) {
     surface_.configure(g.C1, g.C2, g.pd.Kp, g.pd.Kd);
     sig_.has_surface = true;
     sig_.phi = g.phi;

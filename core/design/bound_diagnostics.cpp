@@ -80,8 +80,9 @@ nlohmann::json to_json(const BoundDiagnostics& d) {
     j["variables"].push_back(v);
   }
   j["binding"] = probed ? nlohmann::json(binding) : nlohmann::json(nullptr);
-  j["note"] = "on a bound: within tolerance x box width; binds: a step of `step` x box width "
-              "inward lowers the fitness; diagnostic evaluations are not part of `evaluations`";
+  j["note"] =
+      "on a bound: within tolerance x box width; binds: a step of `step` x box width "
+      "inward lowers the fitness; diagnostic evaluations are not part of `evaluations`";
   return j;
 }
 

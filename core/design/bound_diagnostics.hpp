@@ -11,20 +11,20 @@
 namespace ismc {
 
 struct ActiveBound {
-  int index = 0;             // 0-based variable index
+  int index = 0;  // 0-based variable index
   std::string name;
-  std::string side;          // "lower" or "upper"
+  std::string side;  // "lower" or "upper"
   double value = 0, bound = 0;
-  bool probed = false;       // the inward step was evaluated
-  bool binds = false;        // f(inward step) < f(design)
-  double inward_fitness = 0; // f at the inward step (if probed)
+  bool probed = false;        // the inward step was evaluated
+  bool binds = false;         // f(inward step) < f(design)
+  double inward_fitness = 0;  // f at the inward step (if probed)
 };
 
 struct BoundDiagnostics {
-  double tolerance = 1e-3;   // on a bound: within tolerance x box width of it
-  double step = 1e-2;        // inward step, fraction of the box width
+  double tolerance = 1e-3;  // on a bound: within tolerance x box width of it
+  double step = 1e-2;       // inward step, fraction of the box width
   std::vector<ActiveBound> active;
-  long evaluations = 0;      // extra evaluations spent on the inward steps
+  long evaluations = 0;  // extra evaluations spent on the inward steps
 };
 
 // The variables of x within tolerance x width of a bound (no evaluation).

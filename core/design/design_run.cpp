@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
-#include <map>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "core/design/designer_registry.hpp"
@@ -82,9 +82,10 @@ void validate_design_section(const Scenario& s) {
       }
     for (const auto& u : registry.unavailable()) known = known || k == u.family;
     if (!known)
-      throw InputError(s.source + ": unknown key 'design." + k + "' (value '" +
-                       to_yaml(kv.second) + "'); allowed keys in 'design': controller, space, "
-                       "designer, budget, seed, wall_time, " + registry.names_list());
+      throw InputError(s.source + ": unknown key 'design." + k + "' (value '" + to_yaml(kv.second) +
+                       "'); allowed keys in 'design': controller, space, "
+                       "designer, budget, seed, wall_time, " +
+                       registry.names_list());
   }
   const DesignRequest req = design_request_from(s);  // checks designer, budget, seed, wall_time
   const std::string family = req.designer.substr(0, req.designer.find(':'));
@@ -92,8 +93,8 @@ void validate_design_section(const Scenario& s) {
     registry.make(req.designer, s.design[family], s.source);
   } catch (const InputError& e) {
     if (!s.design["designer"].IsDefined()) throw;
-    throw InputError(s.source + ": key 'design.designer' has value '" + req.designer + "': " +
-                     e.what());
+    throw InputError(s.source + ": key 'design.designer' has value '" + req.designer +
+                     "': " + e.what());
   }
 }
 
@@ -112,7 +113,6 @@ DesignRequest design_request_from(const Scenario& s) {
   req.budget.evaluations = static_cast<long>(budget);
   return req;
 }
-
 
 std::string history_csv_header(const std::vector<std::string>& vars,
                                const std::vector<std::string>& terms) {
@@ -169,8 +169,10 @@ std::vector<EvaluationRecord> parse_history_csv(const std::string& text, const s
                                                 const std::vector<std::string>& terms) {
   const std::string header = history_csv_header(vars, terms);
   if (text.compare(0, header.size(), header) != 0)
-    throw InputError(file + ": the header is not the one of this design's variables and terms; "
-                            "expected '" + header.substr(0, header.size() - 1) + "'");
+    throw InputError(file +
+                     ": the header is not the one of this design's variables and terms; "
+                     "expected '" +
+                     header.substr(0, header.size() - 1) + "'");
   std::vector<EvaluationRecord> out;
   std::size_t pos = header.size();
   for (long line = 2;; ++line) {
@@ -228,9 +230,7 @@ class ReplayObjective : public Objective {
   const std::vector<std::string>& term_names() const override { return inner_.term_names(); }
   int residual_count() const override { return inner_.residual_count(); }
   int threads() const override { return inner_.threads(); }
-  const FitnessEvaluator* fitness_evaluator() const override {
-    return inner_.fitness_evaluator();
-  }
+  const FitnessEvaluator* fitness_evaluator() const override { return inner_.fitness_evaluator(); }
   std::vector<Evaluation> evaluate_batch(const std::vector<Point>& points) const override {
     std::vector<Evaluation> out(points.size());
     std::vector<Point> fresh;
@@ -240,8 +240,10 @@ class ReplayObjective : public Objective {
         continue;
       }
       if (points[i] != log_[next_].x)
-        throw RuntimeFailure("designer '" + designer_ + "' cannot be resumed: it asked for "
-                             "another point than evaluation " + std::to_string(next_) +
+        throw RuntimeFailure("designer '" + designer_ +
+                             "' cannot be resumed: it asked for "
+                             "another point than evaluation " +
+                             std::to_string(next_) +
                              " of its log (it does not replay its run); rerun the design instead");
       out[i] = log_[next_++].eval;
     }
@@ -276,7 +278,8 @@ bool DesignRequest::is_valid(std::string* why) const {
 }
 
 DesignProblem::DesignProblem(const Scenario& s, int threads)
-    : space(design_space_from(s.design, s.controller, s.source)), fitness(s, space),
+    : space(design_space_from(s.design, s.controller, s.source)),
+      fitness(s, space),
       batch(fitness, threads) {}
 
 std::unique_ptr<Designer> check_design_request(const Scenario& s, const DesignRequest& req) {
@@ -306,7 +309,8 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
     r.eval.residuals.assign(fitness.weights().size(), 0.0);
     if (!r.eval.reason.empty()) continue;
     for (std::size_t j = 0; j < fitness.weights().size(); ++j) {
-      const auto k = std::find(names.begin(), names.end(), fitness.config().factors[j]) - names.begin();
+      const auto k =
+          std::find(names.begin(), names.end(), fitness.config().factors[j]) - names.begin();
       r.eval.residuals[j] = r.eval.terms[k] / fitness.weights()[j];
     }
   }
@@ -349,8 +353,9 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   j["reason"] = out.result.best.reason;
   j["fitness_factors"] = fitness.config().factors;
   j["fitness_weights"] = fitness.weights();
-  j["weights_note"] = "weights are the factor terms at the scenario's own controller gains "
-                      "unless fitness.weights gives them";
+  j["weights_note"] =
+      "weights are the factor terms at the scenario's own controller gains "
+      "unless fitness.weights gives them";
   j["reference"] = {{"fitness", out.reference.fitness},
                     {"terms", named(terms, out.reference.terms)},
                     {"reason", out.reference.reason}};

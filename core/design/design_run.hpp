@@ -6,8 +6,8 @@
 // evaluations.
 #include <cstdio>
 #include <functional>
-#include <memory>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -26,7 +26,7 @@ struct DesignRequest {
   // Every check of a request in one place (threads, budget): false and `why` naming the key,
   // its value and what is allowed. run_design refuses an invalid request with InputError.
   bool is_valid(std::string* why) const;
-  bool progress = false;                 // progress lines on stderr
+  bool progress = false;                  // progress lines on stderr
   std::string progress_label = "design";  // what starts each progress line
   // If set, history.csv rows are appended to this file as evaluations finish (flushed after each
   // batch), so an interrupted run keeps every evaluation done.
@@ -87,7 +87,7 @@ class DesignLog : public DesignObserver {
 struct DesignOutcome {
   DesignResult result;
   std::vector<EvaluationRecord> history;
-  Evaluation reference;  // the scenario's own gains (the paper's), for comparison
+  Evaluation reference;     // the scenario's own gains (the paper's), for comparison
   BoundDiagnostics bounds;  // where the best design sits in the box
   nlohmann::json result_json;
   std::string history_csv;
@@ -108,7 +108,8 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req);
 // points evaluated in it divided by the box width (0: every point equal).
 std::map<int, double> iteration_diversity(const std::vector<EvaluationRecord>& h,
                                           const std::vector<double>& widths);
-std::string history_csv(const std::vector<EvaluationRecord>& h, const std::vector<std::string>& vars,
+std::string history_csv(const std::vector<EvaluationRecord>& h,
+                        const std::vector<std::string>& vars,
                         const std::vector<std::string>& terms);
 // The header line of history.csv (with its newline).
 std::string history_csv_header(const std::vector<std::string>& vars,

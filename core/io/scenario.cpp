@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "core/control/controller_registry.hpp"
-#include "core/util/format.hpp"
 #include "core/io/scenario_checks.hpp"
 #include "core/sim/plant_engine.hpp"
+#include "core/util/format.hpp"
 
 namespace ismc {
 namespace {
@@ -98,11 +98,11 @@ YAML::Node validate_controllers(const Scenario& s) {
     const std::string n = kv.first.as<std::string>();
     if (std::find(names.begin(), names.end(), n) == names.end())
       throw InputError(s.source + ": unknown key 'controllers." + n + "' (value '" +
-                       to_yaml(kv.second) + "'); allowed keys in 'controllers': " +
-                       reg.names_list());
+                       to_yaml(kv.second) +
+                       "'); allowed keys in 'controllers': " + reg.names_list());
     if (!kv.second.IsMap() && !kv.second.IsNull())
-      throw InputError(s.source + ": key 'controllers." + n + "' has value '" +
-                       to_yaml(kv.second) + "'; allowed: a mapping of parameters");
+      throw InputError(s.source + ": key 'controllers." + n + "' has value '" + to_yaml(kv.second) +
+                       "'; allowed: a mapping of parameters");
   }
   for (const auto& n : names)
     out[n] = reg.get(n).resolve(s.controllers[n], s.source, "controllers." + n + ".");

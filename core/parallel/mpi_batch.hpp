@@ -21,7 +21,9 @@ class MpiBatchEvaluator : public Objective {
   MpiBatchEvaluator& operator=(const MpiBatchEvaluator&) = delete;
 
   int dimension() const override { return local_.dimension(); }
-  const std::vector<std::string>& variable_names() const override { return local_.variable_names(); }
+  const std::vector<std::string>& variable_names() const override {
+    return local_.variable_names();
+  }
   const std::vector<double>& lower() const override { return local_.lower(); }
   const std::vector<double>& upper() const override { return local_.upper(); }
   const std::vector<std::string>& term_names() const override { return local_.term_names(); }

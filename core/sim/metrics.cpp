@@ -23,15 +23,16 @@ void MetricsAccumulator::add(const Sample& x) {
     const Vec6 as = x.s.cwiseAbs();
     for (int i = 0; i < 6; ++i)
       if (as[i] > 0)
-        m.max_abs_s_over_phi[i] = std::max(m.max_abs_s_over_phi[i],
-                                           x.phi > 0 ? as[i] / x.phi : INFINITY);
+        m.max_abs_s_over_phi[i] =
+            std::max(m.max_abs_s_over_phi[i], x.phi > 0 ? as[i] / x.phi : INFINITY);
     outside_ += as.maxCoeff() > x.phi;
   }
   if (have_prev_) {
     m.tv_tau += (x.tau - prev_tau_).cwiseAbs().sum();
     m.tv_u1 += (x.u1 - prev_u1_).cwiseAbs().sum();
     // Unmatched part of the lumped perturbation seen by the controller (docs/fitness.md#unmatched):
-    //   d_hat = (x_{k+1} - x_k)/dt - (f_N + g_N u) with x = [e; e_dot], g_N = [0; -B], B invertible.
+    //   d_hat = (x_{k+1} - x_k)/dt - (f_N + g_N u) with x = [e; e_dot], g_N = [0; -B], B
+    //   invertible.
     // With C = [C1 C2], P_C = I - g (C g)^-1 C = [[I, 0], [-C2^-1 C1, 0]] for any B, so
     //   P_C d_hat = [d1; -C2^-1 C1 d1],  d1 = (e_{k+1} - e_k)/dt - e_dot_k
     // and the model terms cancel exactly: only the first block of d_hat matters.
@@ -81,12 +82,8 @@ nlohmann::json to_json(const Metrics& m) {
   j["tv_u1"] = m.tv_u1;
   j["max_abs_s_over_phi"] = axes(m.max_abs_s_over_phi);  // inf (sign law) is written as null
   j["time_outside_layer"] = m.time_outside_layer;
-  j["terms"] = {{"c_s", m.c_s},
-                {"unmatched", m.unmatched},
-                {"chattering", m.tv_u1},
-                {"effort", m.effort},
-                {"deviation", m.deviation},
-                {"s0_norm", m.s0_norm}};
+  j["terms"] = {{"c_s", m.c_s},       {"unmatched", m.unmatched}, {"chattering", m.tv_u1},
+                {"effort", m.effort}, {"deviation", m.deviation}, {"s0_norm", m.s0_norm}};
   j["samples"] = m.samples;
   return j;
 }

@@ -13,8 +13,8 @@ struct Metrics {
   Vec6 iae = Vec6::Zero(), itae = Vec6::Zero();
   // leg forces
   double force_rms = 0, force_peak = 0;
-  double control_energy = 0;   // int |tau|^2 dt, N^2 s
-  double mechanical_work = 0;  // int sum |tau_i q_dot_i| dt, J
+  double control_energy = 0;     // int |tau|^2 dt, N^2 s
+  double mechanical_work = 0;    // int sum |tau_i q_dot_i| dt, J
   double tv_tau = 0, tv_u1 = 0;  // total variation (chattering), N
   // fitness terms
   double c_s = 0;        // sum |s_k| dt

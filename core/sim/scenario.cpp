@@ -5,11 +5,20 @@
 namespace ismc {
 
 Scenario::Scenario(const Scenario& o)
-    : name(o.name), source(o.source), model(o.model), perturbation(o.perturbation),
-      trajectory(o.trajectory), simulation(o.simulation), measurement(o.measurement), fk(o.fk),
-      controller(o.controller), controllers(YAML::Clone(o.controllers)),
-      fitness(YAML::Clone(o.fitness)), design(YAML::Clone(o.design)),
-      perturbed_plant(o.perturbed_plant), plant(o.plant) {}
+    : name(o.name),
+      source(o.source),
+      model(o.model),
+      perturbation(o.perturbation),
+      trajectory(o.trajectory),
+      simulation(o.simulation),
+      measurement(o.measurement),
+      fk(o.fk),
+      controller(o.controller),
+      controllers(YAML::Clone(o.controllers)),
+      fitness(YAML::Clone(o.fitness)),
+      design(YAML::Clone(o.design)),
+      perturbed_plant(o.perturbed_plant),
+      plant(o.plant) {}
 
 Scenario& Scenario::operator=(const Scenario& o) {
   if (this == &o) return *this;

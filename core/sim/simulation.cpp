@@ -1,5 +1,5 @@
-#include "core/util/format.hpp"
 #include "core/sim/simulation.hpp"
+#include "core/util/format.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -24,8 +24,7 @@ std::string check_state(const PlantState& x, const PoseKinematics& k, const Simu
   // 1-norm condition estimate of J_X (cheap, from its LU factorisation)
   const double rc = Eigen::PartialPivLU<Mat6>(k.JX).rcond();
   if (!(rc > 1.0 / p.max_jacobian_condition))
-    return "Jacobian condition number " + fmt(1.0 / rc) + " above " +
-           fmt(p.max_jacobian_condition);
+    return "Jacobian condition number " + fmt(1.0 / rc) + " above " + fmt(p.max_jacobian_condition);
   return {};
 }
 
@@ -37,7 +36,10 @@ void TimeSeries::reserve(std::size_t n) {
 }
 
 ClosedLoop::ClosedLoop(const Scenario& s)
-    : s_(s), nominal_(s.model), plant_(s.plant_params()), trajectory_(s.trajectory),
+    : s_(s),
+      nominal_(s.model),
+      plant_(s.plant_params()),
+      trajectory_(s.trajectory),
       engine_(make_plant_engine(s)) {}
 
 SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) const {
@@ -49,7 +51,8 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
 
   SimulationResult out;
   MetricsAccumulator acc(dt_control);
-  if (opt.log) out.series.reserve(static_cast<std::size_t>(steps / sp.control_every / sp.log_every + 2));
+  if (opt.log)
+    out.series.reserve(static_cast<std::size_t>(steps / sp.control_every / sp.log_every + 2));
 
   // the plant starts on the trajectory (plus an optional offset)
   TrajectoryPoint ref = trajectory_.at(0.0);

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
-#include "core/sim/scenario.hpp"
 #include "core/model/plant.hpp"
-#include "core/sim/plant_engine.hpp"
 #include "core/sim/metrics.hpp"
+#include "core/sim/plant_engine.hpp"
+#include "core/sim/scenario.hpp"
 
 namespace ismc {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of the closed-loop simulation (step, sampling, stop conditions) and their schema.
-#include "core/util/types.hpp"
 #include "core/util/schema.hpp"
+#include "core/util/types.hpp"
 
 namespace ismc {
 
@@ -11,7 +11,7 @@ struct SimulationParams {
   double leg_length_min = 1.0;  // m, a run stops outside [min, max]
   double leg_length_max = 2.2;  // m
   double max_jacobian_condition = 1e3;
-  int log_every = 10;           // keep every n-th control sample in the time series
+  int log_every = 10;                  // keep every n-th control sample in the time series
   Vec6 initial_offset = Vec6::Zero();  // plant starts at X_d(0) + offset (0: on the trajectory)
   // Sampled-data treatment of the zero-order hold: the feed-forward acceleration is the mean of
   // X_ddot_d over the hold and task-space model terms are evaluated at the predicted mid-hold

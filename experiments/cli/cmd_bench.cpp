@@ -1,10 +1,10 @@
 // `ismc bench micro | scaling | suite`.
 #include <iostream>
 
-#include "core/io/scenario.hpp"
 #include "benchmarks/harness/micro.hpp"
 #include "benchmarks/harness/scaling.hpp"
 #include "benchmarks/harness/suite.hpp"
+#include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/parallel.hpp"
@@ -27,21 +27,26 @@ Runner add_bench(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks: micro, scaling, suite");
   bench->require_subcommand(1);
   CLI::App* micro = bench->add_subcommand("micro", "Google Benchmark micro-benchmarks, medians");
-  micro->add_option("--repetitions", a->repetitions, "repetitions per benchmark")->check(CLI::PositiveNumber);
+  micro->add_option("--repetitions", a->repetitions, "repetitions per benchmark")
+      ->check(CLI::PositiveNumber);
   micro->add_option("--filter", a->filter, "benchmark name regex");
   micro->add_option("--out", a->out, "output directory")->required();
-  CLI::App* scaling = bench->add_subcommand("scaling", "Scaling of the batch evaluator over threads (and MPI ranks under mpirun)");
+  CLI::App* scaling = bench->add_subcommand(
+      "scaling", "Scaling of the batch evaluator over threads (and MPI ranks under mpirun)");
   scaling->add_option("--scenario", a->scenario, "scenario YAML file");
   scaling->add_option("--set", a->sets, "override a scenario key");
   scaling->add_option("--max-threads", a->max_threads, "threads 1..N")->check(CLI::PositiveNumber);
   scaling->add_option("--batch", a->batch, "points per batch")->check(CLI::PositiveNumber);
-  scaling->add_option("--repeats", a->repeats, "batches per thread count (median)")->check(CLI::PositiveNumber);
+  scaling->add_option("--repeats", a->repeats, "batches per thread count (median)")
+      ->check(CLI::PositiveNumber);
   scaling->add_option("--out", a->out, "output directory")->required();
   scaling->add_flag("--quiet", a->quiet, "no progress on stderr");
-  CLI::App* suite = bench->add_subcommand("suite", "Designers x seeds x problems at a fixed budget (resumable)");
+  CLI::App* suite =
+      bench->add_subcommand("suite", "Designers x seeds x problems at a fixed budget (resumable)");
   suite->add_option("--suite", a->suite, "suite YAML file")->required();
   suite->add_option("--out", a->out, "output directory (rerun to resume)")->required();
-  suite->add_option("--max-runs", a->max_runs, "run at most this many new runs, then summarise (run a suite in parts)");
+  suite->add_option("--max-runs", a->max_runs,
+                    "run at most this many new runs, then summarise (run a suite in parts)");
   suite->add_option("--shard", a->shard,
                     "K/N: take every N-th run starting at the K-th, so N processes sharing --out "
                     "split the suite (results do not depend on it)");

@@ -60,7 +60,8 @@ int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bo
               << o.result.evaluations << " of " << req.budget.evaluations
               << " evaluations; best fitness so far " << o.result.best.fitness << "; " << dir
               << "/result.json says termination: interrupted. Continue with: ismc design "
-                 "--resume " << dir << "\n";
+                 "--resume "
+              << dir << "\n";
     return interrupt.exit_code();
   }
   if (!quiet)
@@ -80,11 +81,14 @@ int run_design_cmd(const DesignArgs& a) {
   if (a.seed < 0)
     throw InputError("--seed has value '" + std::to_string(a.seed) + "'; allowed: an integer >= 0");
   if (a.threads < 1)
-    throw InputError("--threads has value '" + std::to_string(a.threads) + "'; allowed: an integer >= 1");
+    throw InputError("--threads has value '" + std::to_string(a.threads) +
+                     "'; allowed: an integer >= 1");
   if (a.budget < 1)
-    throw InputError("--budget has value '" + std::to_string(a.budget) + "'; allowed: an integer >= 1");
+    throw InputError("--budget has value '" + std::to_string(a.budget) +
+                     "'; allowed: an integer >= 1");
   if (a.wall < 0)
-    throw InputError("--wall-time has value '" + std::to_string(a.wall) + "'; allowed: a number >= 0");
+    throw InputError("--wall-time has value '" + std::to_string(a.wall) +
+                     "'; allowed: a number >= 0");
   const Scenario s = load_scenario(a.scenario, a.sets);
   validate_design_section(s);
   DesignRequest req = design_request_from(s);  // the scenario's, unless given on the command line
@@ -103,7 +107,8 @@ int run_design_cmd(const DesignArgs& a) {
   if (writer) {
     bench::claim_run_folder(a.out, bench::design_fingerprint(s, req), a.force, "--out");
     fs::remove(a.out + "/result.json");  // the folder's earlier run of the same design is redone
-    write_file_atomic(a.out + "/scenario.yaml", to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
+    write_file_atomic(a.out + "/scenario.yaml",
+                      to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
     write_plant_model(a.out, *make_plant_engine(s));  // the MuJoCo plant's plant.mjcf.xml
   }
   try {
@@ -118,7 +123,8 @@ int resume_design_cmd(const DesignArgs& a) {
   load_plugins(a.plugins);
   const std::string& dir = a.resume;
   if (!fs::exists(dir + "/fingerprint.json") || !fs::exists(dir + "/scenario.yaml"))
-    throw InputError("--resume has value '" + dir + "': not a design folder (no fingerprint.json "
+    throw InputError("--resume has value '" + dir +
+                     "': not a design folder (no fingerprint.json "
                      "and scenario.yaml); allowed: the --out folder of an `ismc design`");
   const Scenario s = load_scenario(dir + "/scenario.yaml");
   validate_design_section(s);
@@ -127,20 +133,24 @@ int resume_design_cmd(const DesignArgs& a) {
   req.progress = !a.quiet;
   const std::string why = bench::run_folder_conflict(dir, bench::design_fingerprint(s, req));
   if (!why.empty())
-    throw InputError("--resume has value '" + dir + "': its scenario.yaml is not the design its "
-                     "fingerprint.json records (" + why + "); allowed: an unmodified design folder");
+    throw InputError("--resume has value '" + dir +
+                     "': its scenario.yaml is not the design its "
+                     "fingerprint.json records (" +
+                     why + "); allowed: an unmodified design folder");
   if (fs::exists(dir + "/result.json")) {
     const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
     if (j.value("termination", "") != "interrupted") {
       if (world().rank == 0)
-        std::cerr << "design: " << dir << " is finished (termination: "
-                  << j.value("termination", "?") << "); nothing to resume\n";
+        std::cerr << "design: " << dir
+                  << " is finished (termination: " << j.value("termination", "?")
+                  << "); nothing to resume\n";
       return 0;
     }
   }
   const DesignSpace space = design_space_from(s.design, s.controller, s.source);
-  req.replay = parse_history_csv(fs::exists(dir + "/history.csv") ? slurp(dir + "/history.csv")
-                                                                  : history_csv_header(space.names(), fitness_term_names()),
+  req.replay = parse_history_csv(fs::exists(dir + "/history.csv")
+                                     ? slurp(dir + "/history.csv")
+                                     : history_csv_header(space.names(), fitness_term_names()),
                                  dir + "/history.csv", space.names(), fitness_term_names());
   // the log as read (an unfinished last line dropped), before new rows are appended to it
   if (world().rank == 0)
@@ -180,11 +190,14 @@ Runner add_design(CLI::App& app) {
   auto* budget = sub->add_option("--budget", a->budget,
                                  "fitness evaluations, finite differences included (default: "
                                  "design.budget, else 420)");
-  auto* wall = sub->add_option("--wall-time", a->wall,
-                               "wall-time budget, s, 0 for none (default: design.wall_time, else 0)");
+  auto* wall =
+      sub->add_option("--wall-time", a->wall,
+                      "wall-time budget, s, 0 for none (default: design.wall_time, else 0)");
   auto* seed = sub->add_option("--seed", a->seed, "random seed (default: design.seed, else 1)");
-  sub->add_option("--threads", a->threads, "OpenMP threads for batch evaluation (results do not "
-                                           "depend on it)")->capture_default_str();
+  sub->add_option("--threads", a->threads,
+                  "OpenMP threads for batch evaluation (results do not "
+                  "depend on it)")
+      ->capture_default_str();
   auto* sets = sub->add_option("--set", a->sets, "override a scenario key: key.path=value");
   auto* out = sub->add_option("--out", a->out, "output directory");
   auto* resume = sub->add_option("--resume", a->resume,

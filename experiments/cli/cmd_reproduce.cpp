@@ -11,10 +11,13 @@ Runner add_reproduce(CLI::App& app) {
   auto o = std::make_shared<repro::Options>();
   auto no_plots = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
-  CLI::App* sub = app.add_subcommand("reproduce", "Reproduce the paper's tables and figures (REPORT.md)");
-  sub->add_flag("--quick", o->quick, "the same pipeline on a short horizon with tiny budgets (tests)");
+  CLI::App* sub =
+      app.add_subcommand("reproduce", "Reproduce the paper's tables and figures (REPORT.md)");
+  sub->add_flag("--quick", o->quick,
+                "the same pipeline on a short horizon with tiny budgets (tests)");
   sub->add_option("--out", o->out, "output directory")->required();
-  sub->add_option("--scenario", o->scenario, "scenario (default: experiments/scenarios/paper.yaml, or quick.yaml)");
+  sub->add_option("--scenario", o->scenario,
+                  "scenario (default: experiments/scenarios/paper.yaml, or quick.yaml)");
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "GA seed");
   sub->add_option("--plant", o->plant,

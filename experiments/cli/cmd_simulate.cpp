@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "benchmarks/harness/fingerprint.hpp"
-#include "core/io/scenario.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/design/fitness.hpp"
+#include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
@@ -77,12 +77,12 @@ int run(const SimulateArgs& a) {
   if (!a.controller.empty()) sets.insert(sets.begin(), "controller=" + a.controller);
   const bool from_design = !a.design.empty() || (!a.gains.empty() && is_design_result(a.gains));
   if (a.scenario.empty() && a.design.empty())
-    throw InputError("ismc simulate needs --scenario (or --design DIR, whose scenario.yaml it uses)");
+    throw InputError(
+        "ismc simulate needs --scenario (or --design DIR, whose scenario.yaml it uses)");
   Scenario s = load_scenario(a.scenario.empty() ? a.design + "/scenario.yaml" : a.scenario, sets);
   nlohmann::json design_fitness;
   if (from_design) {
-    const DesignPoint d =
-        read_design_point(a.design.empty() ? a.gains : a.design + "/result.json");
+    const DesignPoint d = read_design_point(a.design.empty() ? a.gains : a.design + "/result.json");
     try {
       ControllerRegistry::instance().get(d.space.controller);
     } catch (const InputError& e) {
@@ -180,7 +180,8 @@ Runner add_simulate(CLI::App& app) {
                                 "result.json (its best point)");
   sub->add_option("--design", a->design,
                   "a design folder: its best point as the gains, its scenario.yaml as the "
-                  "scenario unless --scenario is given")->excludes(gains);
+                  "scenario unless --scenario is given")
+      ->excludes(gains);
   sub->add_flag("--force", a->force,
                 "move an --out folder holding a different run aside (to OUT.stale-N)");
   sub->add_option("--set", a->sets, "override a scenario key: key.path=value");

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "benchmarks/harness/suite_mpi.hpp"
-#include "core/util/errors.hpp"
 #include "core/parallel/mpi_batch.hpp"
 #include "core/parallel/mpi_wire.hpp"
+#include "core/util/errors.hpp"
 #include "experiments/cli/parallel.hpp"
 
 namespace ismc::cli {
@@ -84,12 +84,14 @@ std::string parallel_note() {
   MPI_Get_library_version(lib, &len);
   std::string v(lib, static_cast<std::size_t>(len));
   v = v.substr(0, v.find_first_of(",\n"));
-  return "MPI: " + v + (g_initialised ? " (" + std::to_string(g_world.size) + " rank(s) in this job)"
-                                      : " (one process: start under mpirun or srun for ranks)");
+  return "MPI: " + v +
+         (g_initialised ? " (" + std::to_string(g_world.size) + " rank(s) in this job)"
+                        : " (one process: start under mpirun or srun for ranks)");
 }
 
 int report_failure(bool collective, int code, const std::string& message) {
-  const std::string who = g_world.rank == 0 ? "ismc: " : "ismc (rank " + std::to_string(g_world.rank) + "): ";
+  const std::string who =
+      g_world.rank == 0 ? "ismc: " : "ismc (rank " + std::to_string(g_world.rank) + "): ";
   if (!collective || g_world.size == 1) {
     std::cerr << "ismc: " << message << "\n";
     return code;

@@ -20,9 +20,9 @@ struct PhiRow {
 
 // Mean wall time of one control step, microseconds.
 struct StepTiming {
-  double fk_us = 0;          // the task-space estimate: forward kinematics from the legs
-  double task_us = 0;        // task-space ISMC law, given the estimate
-  double hybrid_us = 0;      // hybrid ISMC law (needs no estimate)
+  double fk_us = 0;      // the task-space estimate: forward kinematics from the legs
+  double task_us = 0;    // task-space ISMC law, given the estimate
+  double hybrid_us = 0;  // hybrid ISMC law (needs no estimate)
   long samples = 0;
 };
 

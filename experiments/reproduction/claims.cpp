@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/util/format.hpp"
 #include "core/control/gains.hpp"
+#include "core/util/format.hpp"
 #include "experiments/reproduction/reproduction.hpp"
 #include "experiments/reproduction/verdict_rules.hpp"
 
@@ -68,34 +68,35 @@ std::vector<Claim> assess_claims(const Reproduction& r) {
   for (int i = 0; i < 6; ++i) max_ratio = std::max(max_ratio, hyb.mse[i] / task.mse[i]);
   const int slight = count_axes(hyb.mse, task.mse, at_most_slightly_bigger, d1);
   {  // 3. hybrid: slightly bigger MSE in some directions (rule A on "at most slightly bigger")
-    out.push_back({"The hybrid gives a slightly bigger MSE than the task-space ISMC in some "
-                   "directions",
-                   "abstract", axes_verdict(slight),
-                   "rule A, M: hybrid MSE at most 2x the task-space MSE in " +
-                       std::to_string(slight) + "/6 axes; largest ratio " + g(max_ratio) + " (" +
-                       d1 + ")"});
+    out.push_back(
+        {"The hybrid gives a slightly bigger MSE than the task-space ISMC in some "
+         "directions",
+         "abstract", axes_verdict(slight),
+         "rule A, M: hybrid MSE at most 2x the task-space MSE in " + std::to_string(slight) +
+             "/6 axes; largest ratio " + g(max_ratio) + " (" + d1 + ")"});
   }
   const Switching sh = switching_part(hyb, dt), st = switching_part(task, dt);
-  const int less_effort = smaller(sh.rms, st.rms) + smaller(sh.energy, st.energy) +
-                          smaller(sh.tv, st.tv);
+  const int less_effort =
+      smaller(sh.rms, st.rms) + smaller(sh.energy, st.energy) + smaller(sh.tv, st.tv);
   {  // 4. hybrid needs less control effort (rules B, E: the switching part)
     out.push_back({"The hybrid needs a smaller control effort than the task-space ISMC",
                    "abstract, conclusion", parts_verdict(less_effort, 3),
                    "rules B, E: switching part u1 smaller in " + std::to_string(less_effort) +
-                       "/3: RMS " + g(sh.rms) + " vs " + g(st.rms) + " N, energy " +
-                       g(sh.energy) + " vs " + g(st.energy) + " N^2 s, TV " + g(sh.tv) + " vs " +
-                       g(st.tv) + " N; total leg force (feed-forward included): RMS " +
-                       g(hyb.force_rms) + " vs " + g(task.force_rms) + " N, energy " +
-                       g(hyb.control_energy) + " vs " + g(task.control_energy) + " N^2 s"});
+                       "/3: RMS " + g(sh.rms) + " vs " + g(st.rms) + " N, energy " + g(sh.energy) +
+                       " vs " + g(st.energy) + " N^2 s, TV " + g(sh.tv) + " vs " + g(st.tv) +
+                       " N; total leg force (feed-forward included): RMS " + g(hyb.force_rms) +
+                       " vs " + g(task.force_rms) + " N, energy " + g(hyb.control_energy) + " vs " +
+                       g(task.control_energy) + " N^2 s"});
   }
   {  // 5. ISMC reduces chattering compared to SMC (rule B: TV of tau and of u1)
     const int n = smaller(task.tv_tau, smc.tv_tau) + smaller(task.tv_u1, smc.tv_u1);
-    out.push_back({"The GA-designed ISMC reduces chattering compared to simple SMC (smooth, "
-                   "realisable control signals)",
-                   "introduction, section VI", parts_verdict(n, 2),
-                   "rules B, M: total variation of the leg forces " + g(task.tv_tau) + " vs " +
-                       g(smc.tv_tau) + " N; of the switching part " + g(task.tv_u1) + " vs " +
-                       g(smc.tv_u1) + " N (" + std::to_string(n) + "/2 smaller by > 5 %)"});
+    out.push_back(
+        {"The GA-designed ISMC reduces chattering compared to simple SMC (smooth, "
+         "realisable control signals)",
+         "introduction, section VI", parts_verdict(n, 2),
+         "rules B, M: total variation of the leg forces " + g(task.tv_tau) + " vs " +
+             g(smc.tv_tau) + " N; of the switching part " + g(task.tv_u1) + " vs " + g(smc.tv_u1) +
+             " N (" + std::to_string(n) + "/2 smaller by > 5 %)"});
   }
   {  // 6. the GA finds the paper's gains (rule A over the 12 gains, each within 20 %)
     const Point& x = r.design.result.best_x;
@@ -109,51 +110,61 @@ std::vector<Claim> assess_claims(const Reproduction& r) {
     }
     out.push_back({"A GA with the paper's settings designs the surface gains of eq. 43-44",
                    "section VI.A", axes_verdict(same, 12),
-                   "rule A: " + std::to_string(same) + "/12 GA gains within 20 % of the paper's "
-                       "(largest difference " + g(worst) + "); GA fitness " +
-                       g(r.design.result.best.fitness) + " vs " + g(r.design.reference.fitness) +
+                   "rule A: " + std::to_string(same) +
+                       "/12 GA gains within 20 % of the paper's "
+                       "(largest difference " +
+                       g(worst) + "); GA fitness " + g(r.design.result.best.fitness) + " vs " +
+                       g(r.design.reference.fitness) +
                        " for the paper's gains (the paper's C1_3 = 87 is outside its box)"});
   }
   {  // 7. conclusion: hybrid is the better controller: reasonable tracking and less effort
     const bool reasonable = axes_verdict(slight) == kReproduced;
     const bool effort = smaller(sh.energy, st.energy);
-    out.push_back({"The hybrid results in a better controller: reasonable performance with less "
-                   "control effort",
-                   "conclusion", parts_verdict(reasonable + effort, 2),
-                   "rules B, M: reasonable (MSE at most 2x the task-space one in >= 5/6 axes): " +
-                       std::string(reasonable ? "yes" : "no") + " (" + std::to_string(slight) +
-                       "/6, up to " + g(max_ratio) + "x); switching energy smaller: " +
-                       (effort ? "yes" : "no") + " (" + g(sh.energy) + " vs " + g(st.energy) +
-                       " N^2 s)"});
+    out.push_back(
+        {"The hybrid results in a better controller: reasonable performance with less "
+         "control effort",
+         "conclusion", parts_verdict(reasonable + effort, 2),
+         "rules B, M: reasonable (MSE at most 2x the task-space one in >= 5/6 axes): " +
+             std::string(reasonable ? "yes" : "no") + " (" + std::to_string(slight) + "/6, up to " +
+             g(max_ratio) + "x); switching energy smaller: " + (effort ? "yes" : "no") + " (" +
+             g(sh.energy) + " vs " + g(st.energy) + " N^2 s)"});
   }
   {  // 8. the GA design reduces chattering against the paper's gains
     const int n = smaller(task_ga.tv_u1, task.tv_u1) + smaller(task_ga.tv_tau, task.tv_tau);
-    out.push_back({"The GA design (the fitness's chattering goal) reduces chattering against the "
-                   "paper's gains",
-                   "abstract, section IV", parts_verdict(n, 2),
-                   "rules B, M: TV of u1 " + g(task_ga.tv_u1) + " (GA gains) vs " +
-                       g(task.tv_u1) + " N (paper gains); TV of tau " + g(task_ga.tv_tau) +
-                       " vs " + g(task.tv_tau) + " N (" + std::to_string(n) + "/2 smaller)"});
+    out.push_back(
+        {"The GA design (the fitness's chattering goal) reduces chattering against the "
+         "paper's gains",
+         "abstract, section IV", parts_verdict(n, 2),
+         "rules B, M: TV of u1 " + g(task_ga.tv_u1) + " (GA gains) vs " + g(task.tv_u1) +
+             " N (paper gains); TV of tau " + g(task_ga.tv_tau) + " vs " + g(task.tv_tau) + " N (" +
+             std::to_string(n) + "/2 smaller)"});
   }
   {  // 9. unmatched uncertainty much smaller in the hybrid (measured for both)
-    out.push_back({"The unmatched uncertainty is very much smaller in the joint-space (hybrid) "
-                   "implementation",
-                   "abstract", magnitude_verdict(smaller(hyb.unmatched, task.unmatched),
-                                                 much_smaller(hyb.unmatched, task.unmatched)),
-                   "rules C, M: u_m = sum norm(P_C d_hat) dt " + g(hyb.unmatched) + " (hybrid, leg "
-                       "space, m/s) vs " + g(task.unmatched) + " (task space, m/s and rad/s); "
-                       "ratio " + g(task.unmatched / std::max(hyb.unmatched, 1e-300))});
+    out.push_back(
+        {"The unmatched uncertainty is very much smaller in the joint-space (hybrid) "
+         "implementation",
+         "abstract",
+         magnitude_verdict(smaller(hyb.unmatched, task.unmatched),
+                           much_smaller(hyb.unmatched, task.unmatched)),
+         "rules C, M: u_m = sum norm(P_C d_hat) dt " + g(hyb.unmatched) +
+             " (hybrid, leg "
+             "space, m/s) vs " +
+             g(task.unmatched) +
+             " (task space, m/s and rad/s); "
+             "ratio " +
+             g(task.unmatched / std::max(hyb.unmatched, 1e-300))});
   }
   {  // 10. the hybrid avoids the forward-kinematics cost
     const StepTiming& t = r.timing;
     const bool cheaper = smaller(t.hybrid_us, t.task_us + t.fk_us);
-    out.push_back({"The hybrid avoids the forward-kinematics computation of the task-space "
-                   "controller",
-                   "section V.B", parts_verdict(cheaper, 1),
-                   "rules B, M: mean control step " + g(t.hybrid_us) + " us (hybrid law) vs " +
-                       g(t.task_us + t.fk_us) + " us (task-space law " + g(t.task_us) +
-                       " us + forward kinematics " + g(t.fk_us) + " us), " +
-                       std::to_string(t.samples) + " steps"});
+    out.push_back(
+        {"The hybrid avoids the forward-kinematics computation of the task-space "
+         "controller",
+         "section V.B", parts_verdict(cheaper, 1),
+         "rules B, M: mean control step " + g(t.hybrid_us) + " us (hybrid law) vs " +
+             g(t.task_us + t.fk_us) + " us (task-space law " + g(t.task_us) +
+             " us + forward kinematics " + g(t.fk_us) + " us), " + std::to_string(t.samples) +
+             " steps"});
   }
   {  // 11. the paper's K satisfy eq. 21, K >= |d_m|
     const Vec6 k = paper_K();
@@ -166,7 +177,7 @@ std::vector<Claim> assess_claims(const Reproduction& r) {
     out.push_back({"The paper's switching gains K satisfy the bound of eq. 21, K >= norm(d_m)",
                    "section V.A, eq. 21", axes_verdict(holds),
                    "rule A: K_i >= max_t abs(d_i) (lumped perturbation of the plant against the "
-                       "nominal model along the trajectory, N and N m) in " +
+                   "nominal model along the trajectory, N and N m) in " +
                        std::to_string(holds) + "/6 axes (" + os.str() + "); max_t norm(d) = " +
                        g(r.eq21.max_norm) + " vs min K = " + g(k.minCoeff())});
   }

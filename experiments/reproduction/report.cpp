@@ -3,11 +3,11 @@
 #include <ctime>
 #include <sstream>
 
-#include "core/io/scenario.hpp"
-#include "core/util/format.hpp"
 #include "core/control/gains.hpp"
+#include "core/io/scenario.hpp"
 #include "core/model/stewart_model.hpp"
 #include "core/sim/outputs.hpp"
+#include "core/util/format.hpp"
 #include "core/util/version.hpp"
 #include "experiments/reproduction/reproduction.hpp"
 #include "experiments/reproduction/verdict_rules.hpp"
@@ -20,8 +20,10 @@ std::string g(double v, int p = 4) { return format_number(v, p); }
 std::string slug(const std::string& label) {
   std::string s;
   for (char c : label) {
-    if (std::isalnum(static_cast<unsigned char>(c))) s += c;
-    else if (!s.empty() && s.back() != '_') s += '_';
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      s += c;
+    else if (!s.empty() && s.back() != '_')
+      s += '_';
   }
   while (!s.empty() && s.back() == '_') s.pop_back();
   return s;
@@ -36,23 +38,27 @@ void geometry_section(std::ostream& md, const Scenario& s) {
   md << "## Geometry used\n\nTable I, resolved as in docs/model.md#geometry: base joints on radius "
      << s.model.base_radius << " m, platform joints on radius " << s.model.platform_radius
      << " m; leg i joins b_i to a_i.\n\n"
-     << "| leg | base angle (deg) | b_i x (m) | b_i y (m) | platform angle (deg) | a_i x (m) | a_i y (m) |\n"
+     << "| leg | base angle (deg) | b_i x (m) | b_i y (m) | platform angle (deg) | a_i x (m) | a_i "
+        "y (m) |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (int i = 0; i < kLegs; ++i)
-    md << "| " << i + 1 << " | " << s.model.base_angles_deg[i] << " | " << g(m.geometry().base[i].x())
-       << " | " << g(m.geometry().base[i].y()) << " | " << s.model.platform_angles_deg[i] << " | "
-       << g(m.geometry().platform[i].x()) << " | " << g(m.geometry().platform[i].y()) << " |\n";
-  md << "\nPlatform " << s.model.platform_mass << " kg, inertia diag(" << s.model.platform_inertia.x()
-     << ", " << s.model.platform_inertia.y() << ", " << s.model.platform_inertia.z()
-     << ") kg m^2; lower leg " << s.model.lower_leg.mass << " kg (centre of mass "
-     << s.model.lower_leg.com_offset << " m from the base), upper leg " << s.model.upper_leg.mass
-     << " kg (" << s.model.upper_leg.com_offset << " m from the platform). Home pose (0, 0, "
-     << s.trajectory.h0 << ", 0, 0, 0): legs " << g(k.q[0], 7) << " m. Plant: platform mass and "
+    md << "| " << i + 1 << " | " << s.model.base_angles_deg[i] << " | "
+       << g(m.geometry().base[i].x()) << " | " << g(m.geometry().base[i].y()) << " | "
+       << s.model.platform_angles_deg[i] << " | " << g(m.geometry().platform[i].x()) << " | "
+       << g(m.geometry().platform[i].y()) << " |\n";
+  md << "\nPlatform " << s.model.platform_mass << " kg, inertia diag("
+     << s.model.platform_inertia.x() << ", " << s.model.platform_inertia.y() << ", "
+     << s.model.platform_inertia.z() << ") kg m^2; lower leg " << s.model.lower_leg.mass
+     << " kg (centre of mass " << s.model.lower_leg.com_offset << " m from the base), upper leg "
+     << s.model.upper_leg.mass << " kg (" << s.model.upper_leg.com_offset
+     << " m from the platform). Home pose (0, 0, " << s.trajectory.h0 << ", 0, 0, 0): legs "
+     << g(k.q[0], 7) << " m. Plant: platform mass and "
      << "inertia x" << s.perturbation.platform_mass_factor << ", legs x"
      << s.perturbation.leg_mass_factor << ", friction c_v = " << s.perturbation.friction.viscous
-     << " N s/m, F_c = " << s.perturbation.friction.coulomb << " N. Trajectory eq. 39 with h0 = "
-     << s.trajectory.h0 << " m, gamma0 = " << s.trajectory.gamma0 << " rad, "
-     << s.trajectory.duration << " s at a " << s.simulation.step << " s RK4 step.\n\n";
+     << " N s/m, F_c = " << s.perturbation.friction.coulomb
+     << " N. Trajectory eq. 39 with h0 = " << s.trajectory.h0
+     << " m, gamma0 = " << s.trajectory.gamma0 << " rad, " << s.trajectory.duration << " s at a "
+     << s.simulation.step << " s RK4 step.\n\n";
 }
 
 }  // namespace
@@ -95,8 +101,9 @@ void write_outputs(const Reproduction& r) {
   md << "| fitness | " << g(r.design.reference.fitness) << " | " << g(r.design.result.best.fitness)
      << " |\n\nFitness f = exp(-(c_s/w1)^2) exp(-(u_m/w2)^2) with u_m = unmatched "
         "(docs/fitness.md#unmatched); the "
-        "weights w1 = " << g(r.design.result_json["fitness_weights"][0].get<double>()) << ", w2 = "
-     << g(r.design.result_json["fitness_weights"][1].get<double>())
+        "weights w1 = "
+     << g(r.design.result_json["fitness_weights"][0].get<double>())
+     << ", w2 = " << g(r.design.result_json["fitness_weights"][1].get<double>())
      << " are the terms at the paper's gains, so the paper's design scores exp(-2) = 0.1353 "
         "(evaluated in the extended box, since its C1_3 = 87 is outside the paper's own box).\n\n";
 
@@ -122,14 +129,16 @@ void write_outputs(const Reproduction& r) {
     }
     md << "\n";
     ensure_directory(out + "/design_adaptive");
-    write_file_atomic(out + "/design_adaptive/result.json", r.design_adaptive.result_json.dump(2) + "\n");
+    write_file_atomic(out + "/design_adaptive/result.json",
+                      r.design_adaptive.result_json.dump(2) + "\n");
     write_file_atomic(out + "/design_adaptive/history.csv", r.design_adaptive.history_csv);
   }
 
   // tracking and effort tables
   md << "## Tracking: per-axis mean square error\n\nTrue pose against the desired one over the "
         "whole run (m^2 for x, y, z; rad^2 for alpha, beta, gamma).\n\n"
-     << "| controller | x | y | z | alpha | beta | gamma | status |\n|---|---|---|---|---|---|---|---|\n";
+     << "| controller | x | y | z | alpha | beta | gamma | status "
+        "|\n|---|---|---|---|---|---|---|---|\n";
   mse << "controller,x,y,z,alpha,beta,gamma,status\n";
   for (const auto& c : r.runs) {
     const Metrics& m = c.result.metrics;
@@ -154,7 +163,8 @@ void write_outputs(const Reproduction& r) {
        << g(m.tv_u1) << " |\n";
     effort << c.label << "," << m.force_rms << "," << m.force_peak << "," << m.control_energy << ","
            << m.mechanical_work << "," << m.tv_tau << "," << m.tv_u1 << "\n";
-    write_file_atomic(out + "/timeseries_" + slug(c.label) + ".csv", timeseries_csv(c.result.series));
+    write_file_atomic(out + "/timeseries_" + slug(c.label) + ".csv",
+                      timeseries_csv(c.result.series));
   }
   md << "\nTV = total variation over the run (sum of |change| per control sample, all legs): the "
         "chattering measure.\n\nThe switching part u1 alone (what the controllers change; the "
@@ -172,7 +182,8 @@ void write_outputs(const Reproduction& r) {
         "outside = fraction of control samples with some |s_i| > phi. A ratio far below 1 "
         "means the switching term never saturates: the controller is then a linear loop of gain "
         "K/phi on s, not a sliding mode.\n\n| controller | phi | MSE x | MSE y | MSE z | MSE alpha "
-        "| MSE beta | MSE gamma | RMS of u1 (N) | TV of u1 (N) | max abs(s_i)/phi | outside | status "
+        "| MSE beta | MSE gamma | RMS of u1 (N) | TV of u1 (N) | max abs(s_i)/phi | outside | "
+        "status "
         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream phi_csv;
   phi_csv << "controller,phi,mse_x,mse_y,mse_z,mse_alpha,mse_beta,mse_gamma,u1_rms,tv_u1,"
@@ -205,8 +216,10 @@ void write_outputs(const Reproduction& r) {
     md << "- Fig. " << 4 + a << ": tracking in " << axes[a]
        << ", task-space ISMC vs simple SMC vs PID: ![fig" << 4 + a << "](fig0" << 4 + a << "_"
        << kAxisNames[a] << ".png)\n";
-  md << "- Fig. 10: leg forces of the task-space ISMC, legs 1-3: ![fig10](fig10_forces_legs_1_3.png)\n"
-     << "- Fig. 11: leg forces of the task-space ISMC, legs 4-6: ![fig11](fig11_forces_legs_4_6.png)\n";
+  md << "- Fig. 10: leg forces of the task-space ISMC, legs 1-3: "
+        "![fig10](fig10_forces_legs_1_3.png)\n"
+     << "- Fig. 11: leg forces of the task-space ISMC, legs 4-6: "
+        "![fig11](fig11_forces_legs_4_6.png)\n";
   for (int a = 0; a < 6; ++a)
     md << "- Fig. " << 15 + a << ": tracking in " << axes[a] << ", task-space vs hybrid ISMC: ![fig"
        << 15 + a << "](fig" << 15 + a << "_" << kAxisNames[a] << ".png)\n";
@@ -236,12 +249,13 @@ void write_outputs(const Reproduction& r) {
        << (binding == static_cast<long>(v.bounds.active.size()) && binding > 0
                ? ", so the vertex is a local maximum in every coordinate"
                : "")
-       << ". This run's GA design has "
-       << gb.active.size() << " variables on a bound (" << ga_binding
+       << ". This run's GA design has " << gb.active.size() << " variables on a bound ("
+       << ga_binding
        << " binding). The designer suite (results/suites/default/summary.md, column \"on a "
           "bound\") shows the same for the designers that reach the highest fitness: COBYLA, "
           "SBPLX, PSO, xNES and MLSL end with 9 to 11 of 12 variables on the same vertex.\n\n"
-          "The mechanism, from the logged evaluations: with exact states the C1 block of the surface, e - e(0) - int e_dot, is "
+          "The mechanism, from the logged evaluations: with exact states the C1 block of the "
+          "surface, e - e(0) - int e_dot, is "
           "identically zero; it is non-zero only through leg-length quantisation, so u_m "
           "(computed from the measured error's rate against its model) is C1 times differentiated "
           "quantisation noise and grows linearly with C1, independent of K. Inside the boundary "
@@ -256,13 +270,15 @@ void write_outputs(const Reproduction& r) {
   md << "## Verdict rules\n\nEvery claim below is judged by these rules, applied by the "
         "program to the claim's own numbers:\n\n";
   for (const auto& rule : verdict_rule_text()) md << "- " << rule << "\n";
-  md << "\n## The paper's claims\n\n| # | claim | where | verdict | numbers |\n|---|---|---|---|---|\n";
+  md << "\n## The paper's claims\n\n| # | claim | where | verdict | numbers "
+        "|\n|---|---|---|---|---|\n";
   claims_csv << "claim,source,verdict,evidence\n";
   int k = 0;
   for (const auto& c : assess_claims(r)) {
     md << "| " << ++k << " | " << c.text << " | " << c.source << " | **" << c.verdict << "** | "
        << c.evidence << " |\n";
-    claims_csv << "\"" << c.text << "\",\"" << c.source << "\"," << c.verdict << ",\"" << c.evidence << "\"\n";
+    claims_csv << "\"" << c.text << "\",\"" << c.source << "\"," << c.verdict << ",\"" << c.evidence
+               << "\"\n";
   }
 
   // the comparison and the claims on the MuJoCo plant
@@ -310,7 +326,8 @@ void write_outputs(const Reproduction& r) {
   // the fitness-definition study
   md << "\n## What the paper leaves open: the uncertainty term u_m\n\nThe paper multiplies a "
         "sliding-variable term and an uncertainty term but does not define the latter. A GA design "
-        "for each choice (" << r.study_note << "):\n\n| u_m | fitness |";
+        "for each choice ("
+     << r.study_note << "):\n\n| u_m | fitness |";
   study << "u_m,fitness";
   for (int i = 0; i < 12; ++i) {
     const std::string name = (i < 6 ? "C1_" : "K_") + std::to_string(i % 6 + 1);
@@ -335,8 +352,10 @@ void write_outputs(const Reproduction& r) {
   // slices
   md << "\n## Landscape: 1-D fitness slices through the GA design\n\nEach variable swept over its "
         "box with the others at the GA's design. A slice whose fitness varies by less than 1 % of "
-        "its maximum is called flat. Each fitness factor is shown beside it (its value at the lowest "
-        "and highest end of the variable's range): the factor that moves is the one that decides.\n\n"
+        "its maximum is called flat. Each fitness factor is shown beside it (its value at the "
+        "lowest "
+        "and highest end of the variable's range): the factor that moves is the one that "
+        "decides.\n\n"
         "| variable | min fitness | max fitness | relative range | flat |";
   for (const auto& name : r.slice_factors) md << " " << name << " at lower | at upper |";
   md << "\n|---|---|---|---|---|";
@@ -380,14 +399,15 @@ void write_outputs(const Reproduction& r) {
         "ISMC and a leg-force gain (N) in the hybrid.\n"
      << "5. **Plant.** SimMechanics is replaced by a rigid-body model with two-body legs (spin "
         "about the leg axis neglected), checked against an independent Lagrangian and a power "
-        "balance. The paper gives no perturbation: platform x" << s.perturbation.platform_mass_factor
-     << ", legs x" << s.perturbation.leg_mass_factor << ", actuator friction c_v = "
-     << s.perturbation.friction.viscous << " N s/m and F_c = " << s.perturbation.friction.coulomb
-     << " N.\n"
+        "balance. The paper gives no perturbation: platform x"
+     << s.perturbation.platform_mass_factor << ", legs x" << s.perturbation.leg_mass_factor
+     << ", actuator friction c_v = " << s.perturbation.friction.viscous
+     << " N s/m and F_c = " << s.perturbation.friction.coulomb << " N.\n"
      << "6. **Measurement chain.** Leg lengths quantised at " << s.measurement.length_quantization
      << " m and the task-space estimate by " << s.measurement.fk_iterations
      << " warm-started Newton iterations per sample: this is where unmatched uncertainty enters.\n"
-     << "7. **Sampled-data control.** Control is held over each step; the feed-forward acceleration "
+     << "7. **Sampled-data control.** Control is held over each step; the feed-forward "
+        "acceleration "
         "is the mean over the hold and the task-space model terms are evaluated at the predicted "
         "mid-hold state (scenario key simulation.hold_compensation), so that with an exact model "
         "and measurement s stays below 1e-6 as the theory says. Surface integrals use the left "
@@ -398,7 +418,8 @@ void write_outputs(const Reproduction& r) {
         "at the desired pose, kp_i = D_ii Kp, kd_i = D_ii Kd, ki = 20 kp with D_N the joint-space "
         "inertia at the home pose.\n"
      << "10. **Boundary layer.** s/(|s| + phi) with phi = "
-     << "1.0 (docs/control.md#boundary-layer); the paper's ||s + phi|| is read as |s| + phi. The study above shows how "
+     << "1.0 (docs/control.md#boundary-layer); the paper's ||s + phi|| is read as |s| + phi. The "
+        "study above shows how "
         "far from the layer's edge the controllers stay.\n"
      << "11. **GA mutation.** \"Mutation rate 0.01\" is read as uniform mutation (each gene "
         "redrawn in its bounds with probability 0.01, MATLAB's mutationuniform); MATLAB's own "
@@ -406,7 +427,8 @@ void write_outputs(const Reproduction& r) {
         "design.ga.mutation=adaptive_feasible.\n\n";
 
   md << "## Files\n\n`mse.csv`, `effort.csv`, `gains.csv`, `claims.csv`, `study.csv`, "
-        "`slices.csv` (each factor beside the fitness), `phi_study.csv`, `timeseries_*.csv` (decimated time series of every run), `design/` (the GA's "
+        "`slices.csv` (each factor beside the fitness), `phi_study.csv`, `timeseries_*.csv` "
+        "(decimated time series of every run), `design/` (the GA's "
         "result.json and history.csv), `scenario.yaml` (the resolved scenario), and the PNG "
         "figures drawn by `experiments/plots/plot_reproduction.py`.\n";
 

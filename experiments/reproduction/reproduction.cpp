@@ -1,5 +1,5 @@
-#include "core/io/scenario.hpp"
 #include "experiments/reproduction/reproduction.hpp"
+#include "core/io/scenario.hpp"
 
 #include <chrono>
 #include <iostream>
@@ -13,8 +13,10 @@ namespace {
 
 YAML::Node gains_node(const Point& x, const DesignSpace& space, const std::string& controller,
                       const Scenario& s) {
-  YAML::Node params = ControllerRegistry::instance().get(controller).resolve(
-      s.controllers[controller], s.source, "controllers." + controller + ".");
+  YAML::Node params =
+      ControllerRegistry::instance()
+          .get(controller)
+          .resolve(s.controllers[controller], s.source, "controllers." + controller + ".");
   space.apply(x, params);
   return params;
 }
@@ -90,8 +92,10 @@ Reproduction run(const Options& o) {
             {"ctc", "ctc", YAML::Node(YAML::NodeType::Map), {}},
             {"smc", "smc", YAML::Node(YAML::NodeType::Map), {}},
             {"task-ismc (paper gains)", "task-ismc", paper_ismc_gains(), {}},
-            {"task-ismc (GA gains)", "task-ismc",
-             gains_node(r.design.result.best_x, space, "task-ismc", s), {}},
+            {"task-ismc (GA gains)",
+             "task-ismc",
+             gains_node(r.design.result.best_x, space, "task-ismc", s),
+             {}},
             {"hybrid-ismc (paper gains)", "hybrid-ismc", paper_ismc_gains(), {}}};
   Scenario logged = s;
   const long samples = std::lround(s.trajectory.duration / s.simulation.control_period());
@@ -152,7 +156,8 @@ Reproduction run(const Options& o) {
     std::vector<Point> pts;
     for (int k = 0; k < n; ++k) {
       Point x = r.design.result.best_x;
-      x[v] = space.variables[v].lower + (space.variables[v].upper - space.variables[v].lower) * k / (n - 1);
+      x[v] = space.variables[v].lower +
+             (space.variables[v].upper - space.variables[v].lower) * k / (n - 1);
       sl.values.push_back(x[v]);
       pts.push_back(x);
     }

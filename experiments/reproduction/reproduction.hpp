@@ -50,8 +50,8 @@ struct Slice {
 struct Reproduction {
   Options options;
   Scenario scenario;
-  DesignOutcome design;            // the GA, uniform mutation at rate 0.01 (the default reading)
-  DesignOutcome design_adaptive;   // the same GA with MATLAB's adaptive-feasible mutation
+  DesignOutcome design;           // the GA, uniform mutation at rate 0.01 (the default reading)
+  DesignOutcome design_adaptive;  // the same GA with MATLAB's adaptive-feasible mutation
   std::vector<ControllerRun> runs;
   // The same comparison runs on the MuJoCo plant (empty when this build has no MuJoCo plant, or
   // when the comparison already ran on it).

@@ -3,10 +3,10 @@
 // times aside), and an MPI suite killed part-way and resumed ends with the tables of an
 // uninterrupted 1-process suite. Built and registered only with ISMC_WITH_MPI (label `mpi`).
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <thread>
@@ -37,7 +37,8 @@ test::CliResult run(int ranks, const std::string& args) {
   if (ranks == 1) return test::run_cli(args);
   test::TempDir tmp;
   test::CliResult r;
-  const std::string cmd = mpirun(ranks) + " " + args + " >" + tmp.file("out") + " 2>" + tmp.file("err");
+  const std::string cmd =
+      mpirun(ranks) + " " + args + " >" + tmp.file("out") + " 2>" + tmp.file("err");
   const int status = std::system(cmd.c_str());
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = test::slurp(tmp.file("out"));
@@ -62,21 +63,25 @@ nlohmann::json result_without_wall_time(const std::string& path) {
 void expect_same_design_on_three_ranks(const std::string& designer, const std::string& sets) {
   SCOPED_TRACE(designer);
   test::TempDir dir;
-  const std::string args = "design --quiet --scenario experiments/scenarios/quick.yaml --budget 18 "
-                           "--seed 3 --designer " + designer + " " + sets + " --out ";
+  const std::string args =
+      "design --quiet --scenario experiments/scenarios/quick.yaml --budget 18 "
+      "--seed 3 --designer " +
+      designer + " " + sets + " --out ";
   const auto one = run(1, args + dir.file("one"));
   ASSERT_EQ(one.code, 0) << one.err;
   const auto three = run(3, args + dir.file("three"));
   ASSERT_EQ(three.code, 0) << three.err;
   const std::string h1 = test::slurp(dir.file("one/history.csv"));
   const std::string h3 = test::slurp(dir.file("three/history.csv"));
-  const long evaluations = nlohmann::json::parse(test::slurp(dir.file("one/result.json")))["evaluations"];
+  const long evaluations =
+      nlohmann::json::parse(test::slurp(dir.file("one/result.json")))["evaluations"];
   EXPECT_GE(evaluations, 14);  // two generations at least
   EXPECT_EQ(std::count(h1.begin(), h1.end(), '\n'), evaluations + 1) << h1;  // and the header
   EXPECT_EQ(without_wall_times(h1), without_wall_times(h3));
   EXPECT_EQ(result_without_wall_time(dir.file("one/result.json")),
             result_without_wall_time(dir.file("three/result.json")));
-  EXPECT_EQ(test::slurp(dir.file("one/scenario.yaml")), test::slurp(dir.file("three/scenario.yaml")));
+  EXPECT_EQ(test::slurp(dir.file("one/scenario.yaml")),
+            test::slurp(dir.file("three/scenario.yaml")));
 }
 
 TEST(MpiDesign, GaOnThreeRanksGivesTheOneProcessHistory) {
@@ -93,13 +98,16 @@ TEST(MpiDesign, PagmoOnThreeRanksGivesTheOneProcessHistory) {
 
 TEST(MpiDesign, BadInputOnEveryRankIsReportedOnceWithExitCode2) {
   test::TempDir dir;
-  const auto r = run(3, "design --quiet --scenario experiments/scenarios/quick.yaml --budget 0 "
-                        "--out " + dir.file("o"));
+  const auto r = run(3,
+                     "design --quiet --scenario experiments/scenarios/quick.yaml --budget 0 "
+                     "--out " +
+                         dir.file("o"));
   EXPECT_EQ(r.code, 2) << r.err;
   const std::string needle = "--budget has value '0'";
   const auto first = r.err.find(needle);
   ASSERT_NE(first, std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find(needle, first + 1), std::string::npos) << "printed more than once:\n" << r.err;
+  EXPECT_EQ(r.err.find(needle, first + 1), std::string::npos) << "printed more than once:\n"
+                                                              << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("o/history.csv")));
 }
 
@@ -111,7 +119,8 @@ seeds: [1, 2, 3, 4, 5]
 threads: 1
 designers: [ga, random, compass]
 problems:
-  - {name: quick, scenario: )" + test::repo_file("experiments/scenarios/quick.yaml") + R"(,
+  - {name: quick, scenario: )" +
+                           test::repo_file("experiments/scenarios/quick.yaml") + R"(,
      set: ["design.ga.population=4"]}
 )";
 
@@ -166,7 +175,8 @@ TEST(MpiSuite, KilledAndResumedOnThreeRanksGivesTheTablesOfAnUninterruptedProces
   const auto resumed = run(3, args + part);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(count_results(part + "/runs"), total);
-  for (const char* f : {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
+  for (const char* f :
+       {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
   for (const auto& e : std::filesystem::recursive_directory_iterator(part))
     EXPECT_NE(e.path().extension(), ".tmp") << e.path();
