@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "tests/cli_support.hpp"
+#include "tests/run_files.hpp"
 
 namespace ismc {
 namespace {
@@ -29,13 +30,7 @@ problems:
      set: ["design.ga.population=6", "fitness.factors=[c_s, unmatched, chattering]"]}
 )";
 
-int count_results(const std::filesystem::path& dir) {
-  int n = 0;
-  if (!std::filesystem::exists(dir)) return 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    n += e.path().filename() == "result.json";
-  return n;
-}
+using test::count_results;
 
 // Every result.json under `dir` with its inode and modification time (ns).
 std::map<std::string, std::pair<ino_t, long long>> result_files(const std::filesystem::path& dir) {

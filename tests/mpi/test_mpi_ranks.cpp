@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "tests/cli_support.hpp"
+#include "tests/run_files.hpp"
 
 extern char** environ;
 
@@ -124,13 +125,7 @@ problems:
      set: ["design.ga.population=4"]}
 )";
 
-int count_results(const std::filesystem::path& dir) {
-  int n = 0;
-  if (!std::filesystem::exists(dir)) return 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    n += e.path().filename() == "result.json";
-  return n;
-}
+using test::count_results;
 
 // Start `cmd` (through sh, exec'ed so the pid is mpirun's own) in a process group of its own, so
 // that mpirun and its ranks can be killed at once, as a lost job is.
