@@ -186,6 +186,34 @@ TEST_F(QuickFitness, PerturbationListChangesTheTermsMeanAndWorstAggregateThem) {
   }
 }
 
+// A plant of the list may carry its own measurement chain: the same plant seen through 10 um
+// quantisation is a different evaluation (more chattering) from the scenario's 1 um, and the
+// entry without one keeps the scenario's; an unknown measurement key is refused with its path.
+TEST_F(QuickFitness, PerturbationEntryMeasurementReplacesTheScenariosChain) {
+  const Point x = paper_point();
+  auto terms = [&](const std::string& perturbations) {
+    s.fitness = YAML::Load("{perturbations: " + perturbations + ", weights: [0.02, 0.6]}");
+    const Evaluation e = FitnessEvaluator(s, extended_box("task-ismc")).evaluate(x);
+    EXPECT_TRUE(e.ok()) << perturbations << ": " << e.reason;
+    return e.terms;
+  };
+  const auto fine = terms("[{platform_mass_factor: 1.0}]");
+  const auto same = terms("[{platform_mass_factor: 1.0, measurement: {length_quantization: 1.0e-6}}]");
+  const auto coarse = terms("[{platform_mass_factor: 1.0, measurement: {length_quantization: 1.0e-5}}]");
+  EXPECT_EQ(fine, same);
+  // chattering (TV of u1) grows with the quantisation step
+  EXPECT_GT(coarse[2], 2.0 * fine[2]);
+  s.fitness = YAML::Load("{perturbations: [{measurement: {length_quantisation: 1.0e-5}}]}");
+  try {
+    FitnessEvaluator(s, extended_box("task-ismc"));
+    ADD_FAILURE() << "an unknown measurement key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fitness.perturbations[0].measurement.length_quantisation"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 std::string expect_exit2(const std::string& args, const std::vector<std::string>& needles) {
   test::TempDir dir;
   const auto r = test::run_cli(args + " --out " + dir.file("o") + " --quiet");

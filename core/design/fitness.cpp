@@ -75,10 +75,21 @@ FitnessConfig fitness_config_from(const Scenario& s) {
                        "'; allowed: a non-empty list of perturbation mappings");
     for (std::size_t i = 0; i < pert.size(); ++i) {
       Perturbation p = s.perturbation;
-      SchemaReader pr(pert[i], f, "fitness.perturbations[" + std::to_string(i) + "].");
+      const std::string at = "fitness.perturbations[" + std::to_string(i) + "].";
+      SchemaReader pr(pert[i], f, at);
+      YAML::Node meas;
+      pr.raw("measurement", meas);
       visit(pr, p);
       pr.finish();
+      MeasurementParams m = s.measurement;
+      if (meas.IsDefined() && !meas.IsNull()) {
+        if (!meas.IsMap()) pr.fail("measurement", to_yaml(meas), "a mapping of measurement keys");
+        SchemaReader mr(meas, f, at + "measurement.");
+        visit(mr, m);
+        mr.finish();
+      }
       c.perturbations.push_back(p);
+      c.measurements.push_back(m);
     }
   }
   return c;
@@ -109,13 +120,15 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
     bound_.push_back(found);
   }
   // one closed loop per perturbation (the plant differs, the nominal model does not)
-  const std::vector<Perturbation> perts = config_.perturbations.empty()
-                                              ? std::vector<Perturbation>{s.perturbation}
-                                              : config_.perturbations;
-  for (const auto& p : perts) {
-    Scenario sp = s;
-    sp.perturbation = p;
-    loops_.push_back(std::make_unique<ClosedLoop>(sp));
+  if (config_.perturbations.empty()) {
+    loops_.push_back(std::make_unique<ClosedLoop>(s));
+  } else {
+    for (std::size_t i = 0; i < config_.perturbations.size(); ++i) {
+      Scenario sp = s;
+      sp.perturbation = config_.perturbations[i];
+      if (i < config_.measurements.size()) sp.measurement = config_.measurements[i];
+      loops_.push_back(std::make_unique<ClosedLoop>(sp));
+    }
   }
   const auto& names = fitness_term_names();
   for (const auto& f : config_.factors)

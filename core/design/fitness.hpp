@@ -22,6 +22,9 @@ struct FitnessConfig {
   std::string aggregate = "mean";           // over perturbations: mean | worst
   double s0_limit = 1e-6;                   // |s(0)| above this is penalised (f = 0)
   std::vector<Perturbation> perturbations;  // empty: the scenario's perturbation
+  // one per perturbation: that plant's measurement chain (the scenario's unless the entry has a
+  // `measurement` mapping), so a set of plants can differ in quantisation as well
+  std::vector<MeasurementParams> measurements;
 };
 
 // Names of every term an evaluation reports, in order.
