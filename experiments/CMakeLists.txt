@@ -7,6 +7,8 @@ add_executable(ismc
   cli/cmd_dynamics.cpp
   cli/cmd_simulate.cpp
   cli/cmd_design.cpp
+  cli/cmd_landscape.cpp
+  cli/design_point.cpp
   cli/cmd_bench.cpp
   cli/plots.cpp
   cli/cmd_reproduce.cpp

@@ -3,6 +3,7 @@
 // The check must be able to fail: designers that do use the seed give different evaluations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,10 @@ bool uses_seed(const std::string& name) {
 }
 
 // Every evaluated point and its fitness, in order, on the quick scenario.
-std::vector<std::vector<double>> evaluations(const std::string& name, std::uint64_t seed) {
-  static const Scenario sc = load_scenario("experiments/scenarios/quick.yaml");
+std::vector<std::vector<double>> evaluations(const std::string& name, std::uint64_t seed,
+                                             const std::string& design_section = "{}") {
+  Scenario sc = load_scenario("experiments/scenarios/quick.yaml");
+  sc.design = YAML::Load(design_section);
   DesignRequest req;
   req.designer = name;
   req.budget = {40, 0};
@@ -52,6 +55,40 @@ TEST(SeedIndependence, TheCheckTellsSeedUsersApart) {
   for (const char* name : {"ga", "random"}) {
     ASSERT_TRUE(uses_seed(name)) << name;
     EXPECT_NE(evaluations(name, 1), evaluations(name, 977)) << name;
+  }
+}
+
+// random_start (issue 11: each seed an independent run): a local designer then draws its start
+// point from the box by the seed, says it uses the seed, and two seeds give different runs while
+// one seed gives the same run twice; a fixed start with random_start is refused.
+TEST(SeedIndependence, RandomStartMakesLocalDesignersSeedDependent) {
+  const std::string section =
+      "{compass: {random_start: true}, nlopt: {random_start: true}, ipopt: {random_start: true}, "
+      "ceres: {random_start: true}}";
+  int checked = 0;
+  for (const auto& name : every_designer()) {
+    if (uses_seed(name)) continue;
+    const std::string family = name.substr(0, name.find(':'));
+    if (family == "analytic") continue;  // no start point: deterministic by nature
+    ++checked;
+    const YAML::Node options = YAML::Load(section)[family];
+    ASSERT_TRUE(options.IsDefined()) << name << ": a seed-independent family without random_start";
+    EXPECT_TRUE(DesignerRegistry::instance().make(name, options, "test")->uses_seed()) << name;
+    const auto a = evaluations(name, 1, section), b = evaluations(name, 977, section);
+    ASSERT_FALSE(a.empty()) << name;
+    EXPECT_NE(a.front(), b.front()) << name << ": the start point does not follow the seed";
+    EXPECT_EQ(a, evaluations(name, 1, section)) << name << ": one seed, two different runs";
+  }
+  EXPECT_GE(checked, 1);  // compass at least, with ipopt, ceres, nlopt:LN_* if built
+  Scenario sc = load_scenario("experiments/scenarios/quick.yaml");
+  sc.design =
+      YAML::Load("{compass: {random_start: true}, nlopt: {random_start: true, start: [1]}}");
+  DesignRequest req;
+  req.designer = "nlopt:LN_COBYLA";
+  req.budget = {10, 0};
+  const auto names = every_designer();
+  if (std::find(names.begin(), names.end(), req.designer) != names.end()) {
+    EXPECT_THROW(run_design(sc, req), InputError);
   }
 }
 

@@ -20,9 +20,12 @@ struct ActiveBound {
   double inward_fitness = 0;  // f at the inward step (if probed)
 };
 
+// on a bound: within this fraction of the box width of it
+inline constexpr double kBoundTolerance = 1e-3;
+
 struct BoundDiagnostics {
-  double tolerance = 1e-3;  // on a bound: within tolerance x box width of it
-  double step = 1e-2;       // inward step, fraction of the box width
+  double tolerance = kBoundTolerance;  // on a bound: within tolerance x box width of it
+  double step = 1e-2;                  // inward step, fraction of the box width
   std::vector<ActiveBound> active;
   long evaluations = 0;  // extra evaluations spent on the inward steps
 };

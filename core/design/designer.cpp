@@ -15,6 +15,13 @@ DesignContext::DesignContext(const Objective& objective, Budget budget, std::uin
       observer_(observer),
       start_(std::chrono::steady_clock::now()) {}
 
+Point DesignContext::uniform_point() {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Point x(dimension());
+  for (int i = 0; i < dimension(); ++i) x[i] = lower()[i] + u01(rng_) * (upper()[i] - lower()[i]);
+  return x;
+}
+
 double DesignContext::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }

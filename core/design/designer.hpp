@@ -73,6 +73,8 @@ class DesignContext {
   const std::vector<double>& upper() const { return objective_.upper(); }
   Rng& rng() { return rng_; }
   std::uint64_t seed() const { return seed_; }
+  // a point drawn uniformly from the box with rng(), one coordinate after the other
+  Point uniform_point();
 
   // Evaluate a batch (in parallel through the objective). If the budget cannot cover the whole
   // batch, only the first `remaining()` points are evaluated and returned, and the next call

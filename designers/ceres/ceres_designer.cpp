@@ -35,7 +35,8 @@ namespace ismc {
 namespace {
 
 struct CeresOptions {
-  std::vector<double> start;                         // start point (empty: the box centre)
+  std::vector<double> start;  // start point (empty: the box centre)
+  bool random_start = false;  // draw the start point from the box by the seed
   std::string trust_region = "levenberg_marquardt";  // levenberg_marquardt | dogleg
   std::string dogleg_type = "traditional";           // traditional | subspace
   std::string fd_scheme = "central";                 // central | forward
@@ -50,6 +51,7 @@ struct CeresOptions {
 template <class V>
 void visit(V& v, CeresOptions& o) {
   v.vector_field("start", o.start, -1, any_finite());
+  v.field("random_start", o.random_start);
   v.field("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});
   v.field("dogleg_type", o.dogleg_type, {"traditional", "subspace"});
   v.field("fd_scheme", o.fd_scheme, {"central", "forward"});
@@ -171,12 +173,13 @@ class CeresDesigner : public Designer {
     o_.file = args.file;
     o_.path = args.path;
   }
-  bool uses_seed() const override { return false; }  // deterministic from its start point
+  // deterministic from its start point, which the seed draws only with random_start
+  bool uses_seed() const override { return o_.random_start; }
 
  private:
   void run(DesignContext& ctx) override {
     const int n = ctx.dimension();
-    Point x = designers::start_point(ctx, o_.start, o_.file, o_.path + "start");
+    Point x = designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
     SolveState state;
     state.ctx = &ctx;
     state.fd.scheme = o_.fd_scheme;

@@ -26,6 +26,15 @@ std::vector<double> bounded_residuals(const Evaluation& e, int m) {
   return std::vector<double>(m, std::sqrt(kNegLogFitnessCap / std::max(1, m)));
 }
 
+Point start_point(DesignContext& ctx, const std::vector<double>& start, bool random_start,
+                  const std::string& file, const std::string& key) {
+  if (!random_start) return start_point(ctx, start, file, key);
+  if (!start.empty())
+    throw InputError(file + ": key '" + key + "' is given with random_start: true; allowed: one " +
+                     "of them (a fixed start point, or one drawn from the box by the seed)");
+  return ctx.uniform_point();
+}
+
 Point start_point(const DesignContext& ctx, const std::vector<double>& start,
                   const std::string& file, const std::string& key) {
   const int d = ctx.dimension();

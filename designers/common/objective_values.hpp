@@ -32,6 +32,11 @@ std::vector<double> bounded_residuals(const Evaluation& e, int m);
 Point start_point(const DesignContext& ctx, const std::vector<double>& start,
                   const std::string& file, const std::string& key);
 
+// The same with `random_start`: a point drawn uniformly from the box by the run's seed (so each
+// seed is an independent run, as COCO's instances), which `start` must then leave empty.
+Point start_point(DesignContext& ctx, const std::vector<double>& start, bool random_start,
+                  const std::string& file, const std::string& key);
+
 // x clipped into the box (a guard against a library stepping an ulp outside its bounds).
 Point clip_to_box(const Point& x, const std::vector<double>& lo, const std::vector<double>& hi);
 

@@ -1,7 +1,7 @@
 // `compass`: compass (coordinate pattern) search, the worked example of designers/README.md.
-// From the box centre, try +-step along every axis as one parallel batch; move to the best
-// neighbour if it improves the fitness, otherwise halve the step. Stops when the step (relative
-// to the box) falls below `min_step` or the budget is spent.
+// From the box centre (or a point drawn by the seed, random_start), try +-step along every axis as
+// one parallel batch; move to the best neighbour if it improves the fitness, otherwise halve the
+// step. Stops when the step (relative to the box) falls below `min_step` or the budget is spent.
 #include "core/design/designer_registry.hpp"
 
 namespace ismc {
@@ -10,23 +10,27 @@ namespace {
 struct CompassOptions {
   double initial_step = 0.25;  // fraction of each variable's range
   double min_step = 1e-6;
+  bool random_start = false;  // start at a point drawn from the box by the seed, not the centre
 };
 template <class V>
 void visit(V& v, CompassOptions& o) {
   v.field("initial_step", o.initial_step, Range{0.0, 1.0, true, false});
   v.field("min_step", o.min_step, positive());
+  v.field("random_start", o.random_start);
 }
 
 class CompassSearch : public Designer {
  public:
   explicit CompassSearch(const CompassOptions& o) : o_(o) {}
-  bool uses_seed() const override { return false; }  // deterministic from its start point
+  // deterministic from its start point, which the seed draws only with random_start
+  bool uses_seed() const override { return o_.random_start; }
 
  private:
   void run(DesignContext& ctx) override {
     const int d = ctx.dimension();
     Point x(d);
     for (int i = 0; i < d; ++i) x[i] = 0.5 * (ctx.lower()[i] + ctx.upper()[i]);
+    if (o_.random_start) x = ctx.uniform_point();
     double fx = ctx.evaluate_one(x, 0).fitness;
     double step = o_.initial_step;
     for (int it = 1; step >= o_.min_step; ++it) {

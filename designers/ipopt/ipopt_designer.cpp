@@ -30,6 +30,7 @@ using designers::kNegLogFitnessCap;
 
 struct IpoptOptions {
   std::vector<double> start;          // start point (empty: the box centre)
+  bool random_start = false;          // draw the start point from the box by the seed
   std::string fd_scheme = "central";  // central | forward
   double fd_step = 1e-3;              // relative to each variable's range (h_i = fd_step (hi - lo))
   // Ipopt's derivative checker (none | first-order): compares this gradient with Ipopt's own
@@ -46,6 +47,7 @@ struct IpoptOptions {
 template <class V>
 void visit(V& v, IpoptOptions& o) {
   v.vector_field("start", o.start, -1, any_finite());
+  v.field("random_start", o.random_start);
   v.field("fd_scheme", o.fd_scheme, {"central", "forward"});
   v.field("fd_step", o.fd_step, Range{0.0, 0.25, true, false});
   v.field("derivative_test", o.derivative_test, {"none", "first-order"});
@@ -232,11 +234,13 @@ class IpoptDesigner : public Designer {
     o_.file = args.file;
     o_.path = args.path;
   }
-  bool uses_seed() const override { return false; }  // deterministic from its start point
+  // deterministic from its start point, which the seed draws only with random_start
+  bool uses_seed() const override { return o_.random_start; }
 
  private:
   void run(DesignContext& ctx) override {
-    const Point x0 = designers::start_point(ctx, o_.start, o_.file, o_.path + "start");
+    const Point x0 =
+        designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
     Ipopt::SmartPtr<Nlp> nlp = new Nlp(ctx, o_, x0);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     auto opts = app->Options();

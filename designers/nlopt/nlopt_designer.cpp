@@ -51,6 +51,7 @@ const std::vector<std::string> kLocalAlgorithms{"LN_BOBYQA", "LN_COBYLA", "LN_SB
 
 struct NloptOptions {
   std::vector<double> start;  // start point (empty: the box centre)
+  bool random_start = false;  // draw the start point from the box by the seed
   double initial_step = 0;    // local: initial step as a fraction of each range (0: NLopt's own)
   double xtol_rel = 1e-8;     // stopping tolerances (0: off); the budget always stops the run
   double ftol_rel = 0;
@@ -67,6 +68,7 @@ struct NloptOptions {
 template <class V>
 void visit(V& v, NloptOptions& o) {
   v.vector_field("start", o.start, -1, any_finite());
+  v.field("random_start", o.random_start);
   v.field("initial_step", o.initial_step, closed(0, 1));
   v.field("xtol_rel", o.xtol_rel, nonnegative());
   v.field("ftol_rel", o.ftol_rel, nonnegative());
@@ -143,7 +145,7 @@ class NloptDesigner : public Designer {
     o_.path = args.path;
   }
   // local algorithms start at a fixed point and draw no random numbers; global ones do
-  bool uses_seed() const override { return a_.global; }
+  bool uses_seed() const override { return a_.global || o_.random_start; }
 
  private:
   void run(DesignContext& ctx) override {
@@ -152,8 +154,8 @@ class NloptDesigner : public Designer {
     // local: the box centre or `start`; global: `start`, else a uniform point of the box (the
     // algorithms that use x0, CRS2 and ISRES, put it in their first population: the centre would
     // hand them a point no other global method gets)
-    Point x = designers::start_point(ctx, o_.start, o_.file, o_.path + "start");
-    if (a_.global && o_.start.empty()) {
+    Point x = designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
+    if (a_.global && o_.start.empty() && !o_.random_start) {
       std::uniform_real_distribution<double> u01(0.0, 1.0);
       for (int i = 0; i < d; ++i)
         x[i] = ctx.lower()[i] + u01(ctx.rng()) * (ctx.upper()[i] - ctx.lower()[i]);

@@ -15,6 +15,7 @@
 #include "core/sim/outputs.hpp"
 #include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/design_point.hpp"
 
 namespace ismc::cli {
 namespace {
@@ -25,49 +26,6 @@ struct SimulateArgs {
   double duration = -1;
   bool quiet = false, force = false;
 };
-
-// A design's best point: its controller and design space, as its result.json records them.
-struct DesignPoint {
-  std::string file;
-  DesignSpace space;
-  Point x;
-  nlohmann::json result;
-};
-
-bool is_design_result(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
-  return !j.is_discarded() && j.is_object() && j.contains("best") && j.contains("space") &&
-         j.contains("designer");
-}
-
-DesignPoint read_design_point(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open design result");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  DesignPoint d;
-  d.file = path;
-  try {
-    d.result = nlohmann::json::parse(ss.str());
-    d.space.controller = d.result.at("controller").get<std::string>();
-    for (const auto& v : d.result.at("space")) {
-      const std::string name = v.at("name").get<std::string>();
-      d.space.variables.push_back(
-          parse_variable(name, v.at("lower").get<double>(), v.at("upper").get<double>()));
-      if (!d.result.at("best").contains(name))
-        throw InputError(path + ": key 'best' has no value for design variable '" + name +
-                         "' (the design found no point)");
-      d.x.push_back(d.result.at("best").at(name).get<double>());
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not a design result.json (" + e.what() +
-                     "); allowed: the result.json of `ismc design`");
-  }
-  return d;
-}
 
 int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateArgs& a,
                   const nlohmann::json& design_fitness);

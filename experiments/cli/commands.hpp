@@ -13,5 +13,6 @@ Runner add_design(CLI::App& app);
 Runner add_designers(CLI::App& app);
 Runner add_bench(CLI::App& app);
 Runner add_reproduce(CLI::App& app);
+Runner add_landscape(CLI::App& app);
 
 }  // namespace ismc::cli

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   add(ismc::cli::add_designers);
   add(ismc::cli::add_bench);
   add(ismc::cli::add_reproduce);
+  add(ismc::cli::add_landscape);
   // every rank parses the same command line; only rank 0 prints what parsing says
   try {
     app.parse(argc, argv);

@@ -5,7 +5,7 @@
 # optimum is inside the box; C1 only feeds measurement noise into s and ends at its lower bound.
 # The weights are the terms at C1 = 0 with the paper's K and phi = 1 (the `controllers` entry),
 # so that reference scores exp(-2) and the paper's C1 (40x the chattering) scores about 0.
-# Horizon 1 s (one period of the x-y circle) at the paper's 1e-4 s step, so that a 10-seed suite
+# Local designers start at a point drawn by the seed (random_start). Horizon 1 s (one period of the x-y circle) at the paper's 1e-4 s step, so that a 10-seed suite
 # of every designer fits on two cores; benchmarks/suites/interior.yaml and
 # results/suites/interior/README.md check that designer rankings agree with the 10 s horizon.
 name: tracking-chattering
@@ -18,6 +18,12 @@ controllers:
 fitness:
   factors: [deviation, chattering]
 design:
+  # local designers start from a point drawn from the box by the seed, so every seed is an
+  # independent run (docs/designers.md#start-points)
+  compass: {random_start: true}
+  nlopt: {random_start: true}
+  ipopt: {random_start: true}
+  ceres: {random_start: true}
   space:
     - {name: C1_1, lower: 0, upper: 400}
     - {name: C1_2, lower: 0, upper: 400}

@@ -1,0 +1,24 @@
+// A design's best point, read back from its result.json: the controller, the design space and
+// the point, as `ismc design` records them (used by simulate --design and landscape).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/design/design_space.hpp"
+
+namespace ismc::cli {
+
+struct DesignPoint {
+  std::string file;
+  DesignSpace space;
+  Point x;
+  nlohmann::json result;
+};
+
+// True when `path` is a JSON object with best, space and designer (a design's result.json).
+bool is_design_result(const std::string& path);
+// InputError naming the file and what is wrong when it is not a design result.
+DesignPoint read_design_point(const std::string& path);
+
+}  // namespace ismc::cli
