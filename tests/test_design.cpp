@@ -198,8 +198,10 @@ TEST_F(QuickFitness, PerturbationEntryMeasurementReplacesTheScenariosChain) {
     return e.terms;
   };
   const auto fine = terms("[{platform_mass_factor: 1.0}]");
-  const auto same = terms("[{platform_mass_factor: 1.0, measurement: {length_quantization: 1.0e-6}}]");
-  const auto coarse = terms("[{platform_mass_factor: 1.0, measurement: {length_quantization: 1.0e-5}}]");
+  const auto same =
+      terms("[{platform_mass_factor: 1.0, measurement: {length_quantization: 1.0e-6}}]");
+  const auto coarse =
+      terms("[{platform_mass_factor: 1.0, measurement: {length_quantization: 1.0e-5}}]");
   EXPECT_EQ(fine, same);
   // chattering (TV of u1) grows with the quantisation step
   EXPECT_GT(coarse[2], 2.0 * fine[2]);
@@ -208,8 +210,9 @@ TEST_F(QuickFitness, PerturbationEntryMeasurementReplacesTheScenariosChain) {
     FitnessEvaluator(s, extended_box("task-ismc"));
     ADD_FAILURE() << "an unknown measurement key was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fitness.perturbations[0].measurement.length_quantisation"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("fitness.perturbations[0].measurement.length_quantisation"),
+        std::string::npos)
         << e.what();
   }
 }
