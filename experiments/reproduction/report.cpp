@@ -1,4 +1,5 @@
 // REPORT.md of `ismc reproduce`, with its CSV files.
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <sstream>
@@ -379,6 +380,55 @@ void write_outputs(const Reproduction& r) {
     for (std::size_t k = 0; k < r.slice_factors.size(); ++k)
       md << " " << g(sl.factors.front()[k]) << " | " << g(sl.factors.back()[k]) << " |";
     md << "\n";
+  }
+
+  // the two-block map and the fits of each factor
+  md << "\n## Landscape: the common C1 scale against the common K scale\n\nThe GA design with "
+        "every C1_i times the row scale and every K_i times the column scale (1, 1: the design; "
+        "the scales span the box along that ray). `ismc landscape --design DIR` draws the same map "
+        "around any design.\n\n";
+  if (r.map.evaluations.empty()) {
+    md << "No map: " << r.map.note << ".\n";
+  } else {
+    md << "| C1 scale \\ K scale |";
+    for (double c : r.map.column_scales) md << " " << g(c, 3) << " |";
+    md << "\n|---|";
+    for (std::size_t c = 0; c < r.map.column_scales.size(); ++c) md << "---|";
+    md << "\n";
+    for (std::size_t i = 0; i < r.map.row_scales.size(); ++i) {
+      md << "| " << g(r.map.row_scales[i], 3) << " |";
+      for (const auto& e : r.map.evaluations[i]) md << " " << g(e.fitness, 4) << " |";
+      md << "\n";
+    }
+  }
+  md << "\n## Fits of each factor against the variables\n\nLeast squares over the GA's "
+        "successful evaluations: `linear` is an intercept and each variable, "
+        "`linear+reciprocal` adds 1/x_i for every variable with a positive lower bound (the K_i: "
+        "inside the boundary layer the switching part is K/phi times s, so s and c_s scale as "
+        "1/K). The last column lists the three features whose coefficient times its range over the "
+        "box is largest: the variables that move the factor.\n\n| factor | model | R^2 | "
+        "evaluations | largest coefficients (scaled by the "
+        "box width) |\n|---|---|---|---|---|\n";
+  for (const auto& fit : r.fits) {
+    // each coefficient times its feature's range over the box: what moving that feature across
+    // the box does to the factor
+    std::vector<std::pair<double, std::string>> effect;
+    for (std::size_t k = 1; k < fit.features.size(); ++k) {
+      const std::string& name = fit.features[k];
+      const bool reciprocal = name.rfind("1/", 0) == 0;
+      const std::string var = reciprocal ? name.substr(2) : name;
+      for (const auto& v : r.design_space.variables)
+        if (v.name == var) {
+          const double span = reciprocal ? 1.0 / v.lower - 1.0 / v.upper : v.upper - v.lower;
+          effect.push_back({std::abs(fit.coefficients[k] * span), name});
+        }
+    }
+    std::sort(effect.rbegin(), effect.rend());
+    md << "| " << fit.term << " | " << fit.model << " | " << g(fit.r2, 4) << " | " << fit.rows
+       << " |";
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, effect.size()); ++k)
+      md << (k ? "," : "") << " " << effect[k].second << " " << g(effect[k].first, 3);
+    md << " |\n";
   }
 
   // deviations

@@ -174,6 +174,10 @@ Reproduction run(const Options& o) {
                sl.variable + ") done");
   }
   r.slice_factors = f.config().factors;
+  say(o, "the map over the common C1 and K scales");
+  r.design_space = space;
+  r.map = scale_map(f, r.design.result.best_x, "C1", "K", o.quick ? 3 : 7, o.threads);
+  r.fits = term_fits(r.design.history, space, f.config().factors);
 
   // 5. where the optimum lies: the box's vertex, probed inward along every variable
   say(o, "the paper box's vertex");

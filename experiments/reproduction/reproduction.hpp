@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/design/design_run.hpp"
+#include "core/design/landscape.hpp"
 #include "core/sim/simulation.hpp"
 #include "experiments/reproduction/analysis.hpp"
 
@@ -60,6 +61,9 @@ struct Reproduction {
   std::string study_note;
   std::vector<Slice> slices;
   std::vector<std::string> slice_factors;  // names of the factors in Slice::factors
+  DesignSpace design_space;                // of the GA design (the paper box)
+  ScaleMap map;                            // the common C1 scale x the common K scale
+  std::vector<TermFit> fits;               // each factor over the GA's logged evaluations
   VertexCheck vertex;                      // the paper box's vertex C1 = lower, K = upper
   std::vector<PhiRow> phi;                 // the boundary-layer study at the paper's gains
   StepTiming timing;                       // control-step timings
