@@ -144,8 +144,7 @@ TEST(SuiteSummary, SeedIndependentDesignerIsOneRunInNoTestAndPValuesAreHolmCorre
   spec.budget = 2;
   spec.seeds = {1, 2, 3};
   spec.designers = {"ga", "random", "compass", "de"};
-  spec.uses_seed = {true, true, false, true};
-  spec.problems = {{"p", "none.yaml", {}}};
+  spec.problems = {{"p", "none.yaml", {}, {}, {true, true, false, true}}};
   summarise_suite(spec, out);
 
   const std::string ranks = test::slurp(out + "/ranksum.csv");

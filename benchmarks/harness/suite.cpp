@@ -41,8 +41,9 @@ std::string run_dir(const std::string& out, const SuiteProblem& p, const std::st
 
 // A designer that does not use the seed has one run per problem, at the first seed, which stands
 // for every seed.
-bool has_own_run(const SuiteSpec& spec, std::size_t designer, std::uint64_t seed) {
-  return spec.uses_seed[designer] || seed == spec.seeds.front();
+bool has_own_run(const SuiteSpec& spec, const SuiteProblem& p, std::size_t designer,
+                 std::uint64_t seed) {
+  return p.uses_seed[designer] || seed == spec.seeds.front();
 }
 
 std::string slurp(const std::string& path) {
@@ -111,21 +112,22 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
   std::vector<Scenario> scenarios;
   std::vector<Run> runs;
   std::size_t k = 0;
-  for (std::size_t pi = 0; pi < spec.problems.size(); ++pi) {
-    const SuiteProblem& p = spec.problems[pi];
+  for (const SuiteProblem& p : spec.problems)
     scenarios.push_back(load_scenario(p.scenario_file, p.sets));
-    for (std::uint64_t seed : spec.seeds)
+  for (std::uint64_t seed : spec.seeds)
+    for (std::size_t pi = 0; pi < spec.problems.size(); ++pi) {
+      const SuiteProblem& p = spec.problems[pi];
       for (std::size_t di = 0; di < spec.designers.size(); ++di) {
         ++k;
-        if (!has_own_run(spec, di, seed)) continue;  // the first seed's run stands for it
+        if (!has_own_run(spec, p, di, seed)) continue;  // the first seed's run stands for it
         DesignRequest req;
         req.designer = spec.designers[di];
         req.budget = {spec.budget, 0};
         req.seed = seed;
         runs.push_back({k, pi, di, seed, run_dir(out, p, spec.designers[di], seed),
-                        design_fingerprint(scenarios.back(), req)});
+                        design_fingerprint(scenarios[pi], req)});
       }
-  }
+    }
   const std::size_t total = k;
 
   // Before any run: the folders of other runs (every shard's) are refused or moved aside.
@@ -242,7 +244,7 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   for (const auto& p : spec.problems)
     for (std::size_t di = 0; di < spec.designers.size(); ++di)
       for (std::uint64_t seed : spec.seeds) {
-        if (!has_own_run(spec, di, seed)) continue;
+        if (!has_own_run(spec, p, di, seed)) continue;
         ++total;
         finished += fs::exists(run_dir(out, p, spec.designers[di], seed) + "/result.json");
       }
@@ -274,13 +276,13 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
       const std::string& d = spec.designers[di];
       runs[di].name = d;
-      runs[di].uses_seed = spec.uses_seed[di];
+      runs[di].uses_seed = p.uses_seed[di];
       const std::string first = run_dir(out, p, d, spec.seeds.front());
       for (std::uint64_t seed : spec.seeds) {
         const std::string dir = run_dir(out, p, d, seed);
         if (!fs::exists(dir + "/result.json")) continue;
         const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
-        if (!has_own_run(spec, di, seed)) {  // a real run at this seed too: the same result?
+        if (!has_own_run(spec, p, di, seed)) {  // a real run at this seed too: the same result?
           if (fs::exists(first + "/result.json")) {
             const auto jf = nlohmann::json::parse(slurp(first + "/result.json"));
             if (jf["fitness"] != j["fitness"] || jf["best"] != j["best"])
@@ -327,7 +329,7 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
              << quantile(at, 0.5) << "," << quantile(at, 0.75) << "\n";
       }
     }
-    if (std::find(spec.uses_seed.begin(), spec.uses_seed.end(), false) != spec.uses_seed.end())
+    if (std::find(p.uses_seed.begin(), p.uses_seed.end(), false) != p.uses_seed.end())
       md << "\n(1) does not use the seed (a fixed start, no random numbers): one run, at seed "
          << spec.seeds.front() << ", reported as one run and left out of the tests.\n";
     md << "\n";

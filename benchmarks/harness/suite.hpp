@@ -17,6 +17,9 @@ struct SuiteProblem {
   std::string scenario;           // path as the suite file gives it (relative to that file)
   std::string scenario_file;      // the path to open
   std::vector<std::string> sets;  // overrides
+  // per designer of the suite: false if, with this problem's designer options, it does not use
+  // the seed (Designer::uses_seed), so its run at the first seed stands for every seed
+  std::vector<bool> uses_seed;
 };
 
 struct SuiteSpec {
@@ -26,9 +29,6 @@ struct SuiteSpec {
   std::vector<std::uint64_t> seeds;
   int threads = 1;
   std::vector<std::string> designers;
-  // per designer: false if it does not use the seed (Designer::uses_seed), so its run at the
-  // first seed stands for every seed
-  std::vector<bool> uses_seed;
   std::vector<SuiteProblem> problems;
   std::vector<std::string> plugins;  // designer plugins, resolved against the suite file's folder
 };

@@ -88,7 +88,7 @@ SuiteSpec load_suite(const std::string& path) {
       throw InputError(path + ": " + entry(key, d) +
                        ", a designer listed twice; allowed: distinct designers");
     try {
-      s.uses_seed.push_back(DesignerRegistry::instance().make(d, YAML::Node(), path)->uses_seed());
+      DesignerRegistry::instance().make(d, YAML::Node(), path);
     } catch (const InputError& e) {
       throw InputError(path + ": " + entry(key, d) + ": " + e.what());
     }
@@ -133,10 +133,13 @@ SuiteSpec load_suite(const std::string& path) {
       validate_design_section(sc);
       fitness_config_from(sc);
       design_space_from(sc.design, sc.controller, sc.source);
+      // with the problem's options, which decide whether it uses the seed (random_start)
+      p.uses_seed.clear();
       for (const auto& d : s.designers) {
         const std::string family = d.substr(0, d.find(':'));
         try {
-          DesignerRegistry::instance().make(d, sc.design[family], sc.source);
+          p.uses_seed.push_back(
+              DesignerRegistry::instance().make(d, sc.design[family], sc.source)->uses_seed());
         } catch (const InputError& e) {
           throw InputError("designer '" + d + "': " + e.what());
         }
