@@ -80,7 +80,11 @@ Block block_of(const DesignSpace& space, const Point& x, const std::string& para
 
 std::vector<double> scales(const Block& b, int n, int* at) {
   std::vector<double> s;
-  for (int k = 0; k < n; ++k) s.push_back(b.lo + (b.hi - b.lo) * k / std::max(1, n - 1));
+  for (int k = 0; k < n; ++k) {
+    double v = b.lo + (b.hi - b.lo) * k / std::max(1, n - 1);
+    if (std::abs(v - 1.0) < 1e-12) v = 1.0;  // a range ending at the design itself
+    s.push_back(v);
+  }
   if (std::find(s.begin(), s.end(), 1.0) == s.end()) s.push_back(1.0);
   std::sort(s.begin(), s.end());
   *at = static_cast<int>(std::find(s.begin(), s.end(), 1.0) - s.begin());
