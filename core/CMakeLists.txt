@@ -29,7 +29,7 @@ ismc_add_layer(sim SOURCES sim/scenario.cpp sim/metrics.cpp sim/simulation.cpp s
   DEPS ismc_control)
 ismc_add_layer(design SOURCES design/design_space.cpp design/fitness.cpp design/batch.cpp
   design/designer.cpp design/designer_registry.cpp design/design_run.cpp
-  design/bound_diagnostics.cpp design/landscape.cpp
+  design/bound_diagnostics.cpp design/landscape.cpp design/termination.cpp
   DEPS ismc_sim OpenMP::OpenMP_CXX)
 ismc_add_layer(io SOURCES io/scenario.cpp io/scenario_checks.cpp io/plugins.cpp
   DEPS ismc_design ${CMAKE_DL_LIBS})

@@ -39,7 +39,7 @@ TEST_F(Ceres, StopsCleanlyWhenTheBudgetRunsOutAndKeepsTheReport) {
   for (long budget : {1L, 30L, 100L}) {
     const auto r = test::run_designer("ceres", f, budget, 1);
     test::expect_budget_and_bounds(r, f, budget, "ceres");
-    EXPECT_EQ(r.result.termination, "budget") << r.result.message;
+    EXPECT_EQ(r.result.termination, Termination::budget) << r.result.message;
     EXPECT_FALSE(r.result.best_x.empty());
     ASSERT_TRUE(r.result.details.contains("ceres_report"));
     EXPECT_NE(r.result.details["ceres_report"].get<std::string>().find("Ceres Solver Report"),

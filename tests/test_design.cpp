@@ -74,7 +74,7 @@ TEST(Design, WallTimeBudgetStopsTheDesign) {
   const auto f = test::shifted_sphere();
   auto designer = DesignerRegistry::instance().make("random", YAML::Load("{batch: 1}"), "test");
   const DesignResult r = designer->design(f, Budget{100000000, 0.05}, 3);
-  EXPECT_EQ(r.termination, "wall_time");
+  EXPECT_EQ(r.termination, Termination::wall_time);
   EXPECT_LT(r.evaluations, 100000000);
 }
 

@@ -106,7 +106,7 @@ TEST(Ga, PaperSettingsUseExactly420Evaluations) {
   auto ga = DesignerRegistry::instance().make("ga", YAML::Node(), "test");
   const DesignResult r = ga->design(f, Budget{100000, 0}, 1);
   EXPECT_EQ(r.evaluations, 420);
-  EXPECT_EQ(r.termination, "max_generations");
+  EXPECT_EQ(r.termination, Termination::max_generations);
 }
 
 // Against random search at the GA's budget of 420 evaluations over 20 fixed seeds: a one-sided

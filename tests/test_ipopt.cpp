@@ -39,7 +39,7 @@ TEST_F(Ipopt, StopsCleanlyWhenTheBudgetRunsOut) {
   for (long budget : {1L, 30L, 100L}) {
     const auto r = test::run_designer("ipopt", f, budget, 1);
     test::expect_budget_and_bounds(r, f, budget, "ipopt");
-    EXPECT_EQ(r.result.termination, "budget") << r.result.message;
+    EXPECT_EQ(r.result.termination, Termination::budget) << r.result.message;
     EXPECT_FALSE(r.result.best_x.empty());
     EXPECT_TRUE(r.result.details.contains("ipopt_status"));
   }

@@ -73,7 +73,7 @@ TEST(Nlopt, BudgetStopsTheRunAndNloptResultIsReported) {
     const auto r = test::run_designer("nlopt:GN_CRS2_LM", f, budget, 2);
     test::expect_budget_and_bounds(r, f, budget, "GN_CRS2_LM");
     EXPECT_EQ(r.result.evaluations, budget);
-    EXPECT_EQ(r.result.termination, "budget");
+    EXPECT_EQ(r.result.termination, Termination::budget);
     EXPECT_NE(r.result.message.find("MAXEVAL_REACHED"), std::string::npos) << r.result.message;
     EXPECT_EQ(r.result.details.value("nlopt_result", ""), "MAXEVAL_REACHED");
   }

@@ -44,7 +44,7 @@ TEST_P(Pagmo, UsesTheBudgetInOneBatchPerGeneration) {
   std::cout << name() << ": " << r.result.message << "\n";
   test::expect_budget_and_bounds(r, f, 420, name());
   EXPECT_GT(r.result.evaluations, 420 - 2 * 20) << r.result.message;
-  EXPECT_EQ(r.result.termination, "budget") << r.result.message;
+  EXPECT_EQ(r.result.termination, Termination::budget) << r.result.message;
   std::set<int> seen;
   for (std::size_t i = 0; i < r.log.records.size(); ++i) {
     const int it = r.log.records[i].iteration;
@@ -86,7 +86,7 @@ TEST(PagmoFamily, SmallBudgetsAreRespected) {
   for (long budget : {1L, 15L, 37L}) {
     const auto r = test::run_designer("pagmo:de", f, budget, 2);
     test::expect_budget_and_bounds(r, f, budget, "pagmo:de");
-    EXPECT_EQ(r.result.termination, "budget") << r.result.message;
+    EXPECT_EQ(r.result.termination, Termination::budget) << r.result.message;
     EXPECT_FALSE(r.result.best_x.empty());
   }
 }
@@ -98,7 +98,7 @@ TEST(PagmoFamily, GenerationsOptionAndInvalidSettings) {
   const auto r = test::run_designer("pagmo:sga", f, 10000, 2, "{population: 10, generations: 3}");
   EXPECT_LE(r.result.evaluations, 40);
   EXPECT_GT(r.result.evaluations, 10);
-  EXPECT_EQ(r.result.termination, "max_generations");
+  EXPECT_EQ(r.result.termination, Termination::max_generations);
   // pagmo's own check: CMA-ES needs at least 5 individuals
   EXPECT_THROW(test::run_designer("pagmo:cmaes", f, 100, 1, "{population: 3}"), InputError);
   EXPECT_THROW(test::run_designer("pagmo:de", f, 100, 1, "{de: {F: 2}}"), InputError);

@@ -4,12 +4,13 @@
 For a sample of a suite's finished runs (one seed of every designer, per problem), the best point
 of each run is evaluated again on the same problem with a longer trajectory (`ismc simulate
 --design RUN --set trajectory.duration=T`: the fitness of the point on that scenario, its weights
-normalised there). The designers' ranks by the suite's fitness and by the long-horizon fitness
+normalised there; the problem's scenario and overrides come from the suite file). The designers' ranks by the suite's fitness and by the long-horizon fitness
 are compared with Spearman's rho and Kendall's tau-b, and the table is written as CSV and
 Markdown.
 
   python3 benchmarks/suites/horizon_check.py --ismc build/release/experiments/ismc \
-      --suite-out results/suites/interior --seed 1 --duration 10 --out results/suites/interior/horizon
+      --suite benchmarks/suites/interior.yaml --suite-out results/suites/interior --seed 1 \
+      --duration 10 --out results/suites/interior/horizon
 """
 import argparse
 import csv
@@ -19,6 +20,8 @@ import os
 import subprocess
 import sys
 import tempfile
+
+import yaml
 
 
 def ranks(values):
@@ -68,6 +71,7 @@ def kendall_tau_b(a, b):
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--ismc", required=True)
+    p.add_argument("--suite", required=True, help="the suite file (its problems' scenarios and overrides)")
     p.add_argument("--suite-out", required=True, help="the suite's --out folder")
     p.add_argument("--seed", type=int, default=1, help="the sampled seed (seed-independent designers: their one run)")
     p.add_argument("--duration", type=float, default=10.0, help="the long horizon, s")
@@ -77,13 +81,25 @@ def main():
     if not os.path.isdir(runs_dir):
         sys.exit(f"{runs_dir}: no runs (not a suite --out folder)")
     os.makedirs(a.out, exist_ok=True)
+    with open(a.suite) as fh:
+        suite = yaml.safe_load(fh)
+    problems = {}
+    for q in suite["problems"]:
+        scenario = q["scenario"]
+        if not os.path.isabs(scenario):
+            scenario = os.path.normpath(os.path.join(os.path.dirname(a.suite), scenario))
+        problems[q["name"]] = (scenario, list(q.get("set", [])))
     rows = []
     lines = ["# Horizon check", "",
              f"Seed {a.seed} of every designer (a seed-independent designer: its one run); each run's best "
-             f"point evaluated again with the trajectory lasting {a.duration:g} s (`ismc simulate --design RUN "
-             f"--set trajectory.duration={a.duration:g}`, weights normalised at that horizon). Ranks: 1 = best.", ""]
+             f"point evaluated again with the trajectory lasting {a.duration:g} s (`ismc simulate --gains RUN/result.json "
+             f"--scenario S --set ... --set trajectory.duration={a.duration:g}` with the problem's scenario and overrides, "
+             f"weights normalised at that horizon). Ranks: 1 = best.", ""]
     for problem in sorted(os.listdir(runs_dir)):
         pdir = os.path.join(runs_dir, problem)
+        if problem not in problems:
+            sys.exit(f"{a.suite}: no problem named '{problem}' (a folder of {runs_dir})")
+        scenario, sets = problems[problem]
         sample = []
         for designer in sorted(os.listdir(pdir)):
             ddir = os.path.join(pdir, designer)
@@ -98,9 +114,11 @@ def main():
             result = json.load(open(os.path.join(run, "result.json")))
             with tempfile.TemporaryDirectory() as tmp:
                 out = os.path.join(tmp, "sim")
-                subprocess.run([a.ismc, "simulate", "--design", run, "--set",
-                                f"trajectory.duration={a.duration:g}", "--out", out, "--quiet"],
-                               check=True)
+                args = [a.ismc, "simulate", "--gains", os.path.join(run, "result.json"),
+                        "--scenario", scenario]
+                for x in sets + [f"trajectory.duration={a.duration:g}"]:
+                    args += ["--set", x]
+                subprocess.run(args + ["--out", out, "--quiet"], check=True)
                 metrics = json.load(open(os.path.join(out, "metrics.json")))
             f_long = metrics["design"]["fitness"]
             short.append(result["fitness"])

@@ -345,7 +345,7 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   j["threads"] = req.threads;
   j["budget"] = req.budget.evaluations;
   j["evaluations"] = out.result.evaluations;
-  j["termination"] = out.result.termination;
+  j["termination"] = to_string(out.result.termination);
   j["message"] = out.result.message;
   j["best"] = named(vars, out.result.best_x);
   j["fitness"] = out.result.best.fitness;

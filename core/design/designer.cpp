@@ -1,10 +1,21 @@
 #include "core/design/designer.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "core/util/errors.hpp"
 
 namespace ismc {
+
+std::string DesignResult::brief(const std::string& designer) const {
+  std::ostringstream os;
+  os.precision(6);
+  os << designer << ": best fitness " << best.fitness << " after " << evaluations
+     << " evaluations in " << wall_time << " s, ended by " << termination;
+  if (!message.empty()) os << " (" << message << ")";
+  if (best_x.empty()) os << "; no point was evaluated";
+  return os.str();
+}
 
 DesignContext::DesignContext(const Objective& objective, Budget budget, std::uint64_t seed,
                              DesignObserver* observer)
@@ -27,10 +38,10 @@ double DesignContext::elapsed() const {
 }
 
 std::vector<Evaluation> DesignContext::evaluate(const std::vector<Point>& points, int iteration) {
-  if (remaining() <= 0) throw BudgetExhausted{"budget"};
+  if (remaining() <= 0) throw BudgetExhausted{Termination::budget};
   if (budget_.wall_seconds > 0 && elapsed() >= budget_.wall_seconds)
-    throw BudgetExhausted{"wall_time"};
-  if (budget_.stop && budget_.stop->load()) throw BudgetExhausted{"interrupted"};
+    throw BudgetExhausted{Termination::wall_time};
+  if (budget_.stop && budget_.stop->load()) throw BudgetExhausted{Termination::interrupted};
   const std::size_t n = std::min<std::size_t>(points.size(), static_cast<std::size_t>(remaining()));
   std::vector<Point> batch(points.begin(), points.begin() + static_cast<long>(n));
   // the wrapper checks dimensions; bounds and finiteness are the evaluator's (f = 0, a reason)
@@ -93,9 +104,9 @@ DesignResult Designer::design(const Objective& objective, Budget budget, std::ui
   } catch (const BudgetExhausted& b) {
     ctx.termination = b.why;
     if (ctx.message.empty())
-      ctx.message = b.why == "wall_time"     ? "wall-time budget spent"
-                    : b.why == "interrupted" ? "interrupted before the budget was spent"
-                                             : "evaluation budget spent";
+      ctx.message = b.why == Termination::wall_time     ? "wall-time budget spent"
+                    : b.why == Termination::interrupted ? "interrupted before the budget was spent"
+                                                        : "evaluation budget spent";
   }
   DesignResult r;
   r.best_x = ctx.best_x();

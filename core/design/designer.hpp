@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/design/evaluation.hpp"
+#include "core/design/termination.hpp"
 #include "core/util/rng.hpp"
 
 namespace ismc {
@@ -49,17 +50,21 @@ class DesignObserver {
 struct DesignResult {
   Point best_x;
   Evaluation best;
-  std::string termination;  // budget | wall_time | converged | max_iterations | stalled | ...
+  Termination termination = Termination::finished;
   std::string message;
   long evaluations = 0;
   double wall_time = 0;
   std::uint64_t seed = 0;
   nlohmann::json details = nlohmann::json::object();  // designer-specific (e.g. solver report)
+
+  // One paragraph for people (the CLI and suite progress): the best fitness, the evaluations and
+  // time spent, why it ended and the designer's own message.
+  std::string brief(const std::string& designer) const;
 };
 
 // Thrown by DesignContext::evaluate when the budget is spent; Designer::design catches it.
 struct BudgetExhausted {
-  std::string why;
+  Termination why;  // budget, wall_time or interrupted
 };
 
 class DesignContext {
@@ -95,7 +100,7 @@ class DesignContext {
   bool has_best() const { return !best_x_.empty(); }
 
   // set by the designer before returning
-  std::string termination = "finished";
+  Termination termination = Termination::finished;
   std::string message;
   nlohmann::json details = nlohmann::json::object();
 

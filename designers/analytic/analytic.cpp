@@ -59,7 +59,7 @@ class AnalyticDesign : public Designer {
   void run(DesignContext& ctx) override {
     const FitnessEvaluator* f = ctx.objective().fitness_evaluator();
     if (!f) {
-      ctx.termination = "unsupported";
+      ctx.termination = Termination::unsupported;
       ctx.message = "analytic needs the closed-loop fitness (its model and perturbation bounds)";
       return;
     }
@@ -82,7 +82,7 @@ class AnalyticDesign : public Designer {
     ctx.details["margin"] = o_.margin;
     ctx.evaluate_one(proj, 0);
     ctx.end_iteration(0);
-    ctx.termination = "finished";
+    ctx.termination = Termination::finished;
     ctx.message = "Castanos-Fridman point " + note.str() +
                   (proj == x ? "" : "; it lies outside the box, so its projection was evaluated");
   }

@@ -70,7 +70,7 @@ struct SolveState {
   int m = 0;
   int iteration = 0;
   bool stopped = false;  // the budget or the wall time is spent
-  std::string why;
+  Termination why = Termination::budget;
   std::exception_ptr error;
   long jacobians = 0;
   std::map<Point, Evaluation> cache;
@@ -242,21 +242,21 @@ class CeresDesigner : public Designer {
     } else {
       switch (summary.termination_type) {
         case ceres::CONVERGENCE:
-          ctx.termination = "converged";
+          ctx.termination = Termination::converged;
           break;
         case ceres::NO_CONVERGENCE:
-          ctx.termination = "max_iterations";
+          ctx.termination = Termination::max_iterations;
           break;
         default:
-          ctx.termination = "failed";
+          ctx.termination = Termination::failed;
           break;
       }
     }
     ctx.message = "Ceres " + o_.trust_region + " returned " + tname + " (" + summary.message +
                   ") after " + std::to_string(ctx.used()) + " evaluations";
     if (state.stopped)
-      ctx.message +=
-          state.why == "wall_time" ? "; wall-time budget spent" : "; evaluation budget spent";
+      ctx.message += state.why == Termination::wall_time ? "; wall-time budget spent"
+                                                         : "; evaluation budget spent";
   }
   CeresOptions o_;
 };

@@ -90,7 +90,7 @@ Derivatives jacobian(DesignContext& ctx, const Point& x, const Evaluation* at_x,
   if (!batch.empty()) {
     ev = ctx.evaluate(batch, iteration);
     d.evaluations = static_cast<long>(ev.size());
-    if (ev.size() < batch.size()) throw BudgetExhausted{"budget"};
+    if (ev.size() < batch.size()) throw BudgetExhausted{Termination::budget};
   }
   std::size_t first = 0;
   if (evaluate_centre) {

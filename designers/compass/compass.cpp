@@ -55,7 +55,7 @@ class CompassSearch : public Designer {
       }
       ctx.end_iteration(it);
     }
-    ctx.termination = "converged";
+    ctx.termination = Termination::converged;
     ctx.message = "step below min_step";
   }
   CompassOptions o_;

@@ -110,14 +110,14 @@ class GeneticAlgorithm : public Designer {
         const double now = best_history.back();
         const double then = best_history[best_history.size() - 1 - o_.stall_generations];
         if (std::abs(now - then) / std::max(1.0, std::abs(now)) <= o_.function_tolerance) {
-          ctx.termination = "stalled";
+          ctx.termination = Termination::stalled;
           ctx.message = "best fitness changed by less than function_tolerance over " +
                         std::to_string(o_.stall_generations) + " generations";
           return;
         }
       }
     }
-    ctx.termination = "max_generations";
+    ctx.termination = Termination::max_generations;
     ctx.message = "generation limit " + std::to_string(o_.generations) + " reached";
   }
 

@@ -111,7 +111,7 @@ class Nlp : public Ipopt::TNLP {
   }
 
   bool stopped = false;  // the budget or the wall time is spent
-  std::string why;
+  Termination why = Termination::budget;
   std::exception_ptr error;
   int iterations = 0;
   long gradients = 0;
@@ -282,24 +282,24 @@ class IpoptDesigner : public Designer {
       switch (status) {
         case Ipopt::Solve_Succeeded:
         case Ipopt::Solved_To_Acceptable_Level:
-          ctx.termination = "converged";
+          ctx.termination = Termination::converged;
           break;
         case Ipopt::Maximum_Iterations_Exceeded:
-          ctx.termination = "max_iterations";
+          ctx.termination = Termination::max_iterations;
           break;
         case Ipopt::Search_Direction_Becomes_Too_Small:
-          ctx.termination = "stalled";
+          ctx.termination = Termination::stalled;
           break;
         default:
-          ctx.termination = "failed";
+          ctx.termination = Termination::failed;
           break;
       }
     }
     ctx.message = "Ipopt returned " + sname + " after " + std::to_string(nlp->iterations) +
                   " iterations, " + std::to_string(ctx.used()) + " evaluations";
     if (nlp->stopped)
-      ctx.message +=
-          nlp->why == "wall_time" ? "; wall-time budget spent" : "; evaluation budget spent";
+      ctx.message += nlp->why == Termination::wall_time ? "; wall-time budget spent"
+                                                        : "; evaluation budget spent";
   }
   IpoptOptions o_;
 };

@@ -95,9 +95,9 @@ std::string result_name(nlopt::result r) {
 struct CallbackState {
   DesignContext* ctx = nullptr;
   nlopt::opt* opt = nullptr;
-  bool stopped = false;      // the budget or the wall time is spent
-  std::string why;           // BudgetExhausted::why
-  std::exception_ptr error;  // any other exception, rethrown after optimize()
+  bool stopped = false;                   // the budget or the wall time is spent
+  Termination why = Termination::budget;  // BudgetExhausted::why
+  std::exception_ptr error;               // any other exception, rethrown after optimize()
   long calls = 0;
   long clipped = 0;  // points NLopt proposed outside the box (clipped; should be 0)
 };
@@ -217,19 +217,19 @@ class NloptDesigner : public Designer {
         case nlopt::STOPVAL_REACHED:
         case nlopt::FTOL_REACHED:
         case nlopt::XTOL_REACHED:
-          ctx.termination = "converged";
+          ctx.termination = Termination::converged;
           break;
         case nlopt::MAXEVAL_REACHED:
-          ctx.termination = "budget";
+          ctx.termination = Termination::budget;
           break;
         case nlopt::MAXTIME_REACHED:
-          ctx.termination = "wall_time";
+          ctx.termination = Termination::wall_time;
           break;
         case nlopt::ROUNDOFF_LIMITED:
-          ctx.termination = "stalled";
+          ctx.termination = Termination::stalled;
           break;
         default:
-          ctx.termination = "failed";
+          ctx.termination = Termination::failed;
           break;
       }
     }
@@ -237,8 +237,8 @@ class NloptDesigner : public Designer {
                   std::to_string(static_cast<int>(r)) + ") after " + std::to_string(ctx.used()) +
                   " evaluations";
     if (state.stopped)
-      ctx.message +=
-          state.why == "wall_time" ? "; wall-time budget spent" : "; evaluation budget spent";
+      ctx.message += state.why == Termination::wall_time ? "; wall-time budget spent"
+                                                         : "; evaluation budget spent";
     if (!thrown.empty() && r != nlopt::FORCED_STOP) ctx.message += " (" + thrown + ")";
   }
 

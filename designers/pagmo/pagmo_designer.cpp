@@ -251,7 +251,7 @@ class PagmoDesigner : public Designer {
     ReplayOracle oracle(one_by_one ? 1 : n);
     pagmo_bridge::PassResult pass;
     bool finished = false;
-    std::string stop;
+    Termination stop = Termination::budget;
     std::string stop_detail = "evaluation budget spent";
     long windows = 0;
     try {
@@ -264,7 +264,7 @@ class PagmoDesigner : public Designer {
         }
         const std::vector<Point>& miss = oracle.misses();
         if (ctx.used() > 0 && static_cast<long>(miss.size()) > ctx.remaining()) {
-          stop = "budget";
+          stop = Termination::budget;
           if (ctx.remaining() > 0)
             stop_detail = "the remaining " + std::to_string(ctx.remaining()) +
                           " evaluations cannot cover the next generation (" +
@@ -281,7 +281,7 @@ class PagmoDesigner : public Designer {
         ++windows;
         ctx.end_iteration(iteration);
         if (ev.size() < miss.size()) {
-          stop = "budget";
+          stop = Termination::budget;
           break;
         }
       }
@@ -308,13 +308,13 @@ class PagmoDesigner : public Designer {
     if (finished) {
       ctx.details["pagmo_champion_f"] = pass.champion_f;
       const bool early = oracle.requests() < planned;
-      ctx.termination = early ? "converged" : "max_generations";
+      ctx.termination = early ? Termination::converged : Termination::max_generations;
       what = early ? "stopped by its own tolerances (ftol/xtol)"
                    : "ran its " + std::to_string(s.generations) + " generations";
     } else {
       ctx.termination = stop;
-      what =
-          "stopped: " + (stop == "wall_time" ? std::string("wall-time budget spent") : stop_detail);
+      what = "stopped: " +
+             (stop == Termination::wall_time ? std::string("wall-time budget spent") : stop_detail);
     }
     ctx.message = "pagmo " + algorithm_ + " (population " + std::to_string(n) + ") " + what + "; " +
                   std::to_string(ctx.used()) + " evaluations in " + std::to_string(windows) +

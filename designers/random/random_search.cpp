@@ -29,7 +29,7 @@ class RandomSearch : public Designer {
       ctx.evaluate(pts, it);
       ctx.end_iteration(it);
     }
-    ctx.termination = "budget";
+    ctx.termination = Termination::budget;
     ctx.message = "evaluation budget spent";
   }
   RandomOptions o_;

@@ -53,7 +53,7 @@ class OnePlusLambda : public ismc::Designer {
       step = std::clamp(step * (success ? 1.5 : 0.82), 1e-6, 0.5);
       ctx.end_iteration(g);
     }
-    ctx.termination = "budget";
+    ctx.termination = ismc::Termination::budget;
     ctx.message = "evaluation budget spent";
   }
   EsOptions o_;

@@ -55,7 +55,7 @@ int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bo
   o = std::move(*found);
   write_file_atomic(dir + "/history.csv", o.history_csv);
   write_file_atomic(dir + "/result.json", o.result_json.dump(2) + "\n");
-  if (o.result.termination == "interrupted") {
+  if (o.result.termination == Termination::interrupted) {
     std::cerr << "design: interrupted by signal " << interrupt.signal() << " after "
               << o.result.evaluations << " of " << req.budget.evaluations
               << " evaluations; best fitness so far " << o.result.best.fitness << "; " << dir
@@ -65,9 +65,7 @@ int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bo
     return interrupt.exit_code();
   }
   if (!quiet)
-    std::cerr << "design: " << req.designer << " best fitness " << o.result.best.fitness
-              << " after " << o.result.evaluations << " evaluations (" << o.result.termination
-              << "), " << o.result.wall_time << " s"
+    std::cerr << "design: " << o.result.brief(req.designer)
               << (world().size > 1 ? " on " + std::to_string(world().size) + " MPI ranks" : "")
               << "; results in " << dir << "\n";
   // printed even with --quiet: a design decided by the box is a result the user must see
