@@ -51,6 +51,19 @@ TEST(SeedIndependence, DesignersThatDoNotUseTheSeedGiveTheSameEvaluationsAtTwoSe
   EXPECT_GE(checked, 4);  // analytic and compass at least, with ipopt, ceres, nlopt:LN_* if built
 }
 
+// The converse: a designer that says it uses the seed gives different evaluations at two seeds
+// (a deterministic designer counted once per seed would be pseudo-replication in the suite
+// statistics; GN_DIRECT_L was one).
+TEST(SeedIndependence, DesignersThatUseTheSeedGiveDifferentEvaluationsAtTwoSeeds) {
+  int checked = 0;
+  for (const auto& name : every_designer()) {
+    if (!uses_seed(name)) continue;
+    ++checked;
+    EXPECT_NE(evaluations(name, 1), evaluations(name, 977)) << name << " says it uses the seed";
+  }
+  EXPECT_GE(checked, 2);  // ga and random at least
+}
+
 TEST(SeedIndependence, TheCheckTellsSeedUsersApart) {
   for (const char* name : {"ga", "random"}) {
     ASSERT_TRUE(uses_seed(name)) << name;
@@ -68,8 +81,9 @@ TEST(SeedIndependence, RandomStartMakesLocalDesignersSeedDependent) {
   int checked = 0;
   for (const auto& name : every_designer()) {
     if (uses_seed(name)) continue;
+    // no start point: deterministic by nature, one run in a suite whatever the options
+    if (name == "analytic" || name == "nlopt:GN_DIRECT_L") continue;
     const std::string family = name.substr(0, name.find(':'));
-    if (family == "analytic") continue;  // no start point: deterministic by nature
     ++checked;
     const YAML::Node options = YAML::Load(section)[family];
     ASSERT_TRUE(options.IsDefined()) << name << ": a seed-independent family without random_start";

@@ -31,14 +31,18 @@ struct AlgorithmEntry {
   const char* name;
   nlopt::algorithm algorithm;
   bool global;
+  bool random = true;  // draws random numbers (DIRECT_L is deterministic: it never uses x0 or rand)
 };
 const std::vector<AlgorithmEntry>& algorithms() {
-  static const std::vector<AlgorithmEntry> list{
-      {"LN_BOBYQA", nlopt::LN_BOBYQA, false},    {"LN_COBYLA", nlopt::LN_COBYLA, false},
-      {"LN_SBPLX", nlopt::LN_SBPLX, false},      {"LN_NELDERMEAD", nlopt::LN_NELDERMEAD, false},
-      {"GN_CRS2_LM", nlopt::GN_CRS2_LM, true},   {"GN_ISRES", nlopt::GN_ISRES, true},
-      {"GN_DIRECT_L", nlopt::GN_DIRECT_L, true}, {"GN_ESCH", nlopt::GN_ESCH, true},
-      {"G_MLSL_LDS", nlopt::G_MLSL_LDS, true}};
+  static const std::vector<AlgorithmEntry> list{{"LN_BOBYQA", nlopt::LN_BOBYQA, false},
+                                                {"LN_COBYLA", nlopt::LN_COBYLA, false},
+                                                {"LN_SBPLX", nlopt::LN_SBPLX, false},
+                                                {"LN_NELDERMEAD", nlopt::LN_NELDERMEAD, false},
+                                                {"GN_CRS2_LM", nlopt::GN_CRS2_LM, true},
+                                                {"GN_ISRES", nlopt::GN_ISRES, true},
+                                                {"GN_DIRECT_L", nlopt::GN_DIRECT_L, true, false},
+                                                {"GN_ESCH", nlopt::GN_ESCH, true},
+                                                {"G_MLSL_LDS", nlopt::G_MLSL_LDS, true}};
   return list;
 }
 std::vector<std::string> algorithm_names() {
@@ -144,8 +148,9 @@ class NloptDesigner : public Designer {
     o_.file = args.file;
     o_.path = args.path;
   }
-  // local algorithms start at a fixed point and draw no random numbers; global ones do
-  bool uses_seed() const override { return a_.global || o_.random_start; }
+  // local algorithms start at a fixed point (unless random_start) and draw no random numbers;
+  // the global ones do, but for DIRECT_L, which ignores x0 and is deterministic
+  bool uses_seed() const override { return a_.global ? a_.random : o_.random_start; }
 
  private:
   void run(DesignContext& ctx) override {

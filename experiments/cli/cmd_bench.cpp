@@ -1,4 +1,5 @@
 // `ismc bench micro | scaling | suite`.
+#include <filesystem>
 #include <iostream>
 
 #include "benchmarks/harness/micro.hpp"
@@ -17,7 +18,7 @@ struct BenchArgs {
   std::string out, scenario = "experiments/scenarios/paper.yaml", suite, filter, shard = "1/1";
   std::vector<std::string> sets;
   int repetitions = 5, max_threads = 2, batch = 8, repeats = 3, max_runs = -1, threads = 0;
-  bool quiet = false, no_plots = false, force = false;
+  bool quiet = false, no_plots = false, force = false, summary_only = false;
 };
 
 }  // namespace
@@ -57,6 +58,13 @@ Runner add_bench(CLI::App& app) {
                   "aside (to OUT/stale-N/) instead of refusing them");
   suite->add_flag("--quiet", a->quiet, "no progress on stderr");
   suite->add_flag("--no-plots", a->no_plots, "skip the matplotlib figures");
+  suite
+      ->add_flag("--summary-only", a->summary_only,
+                 "run nothing and check no fingerprint: summarise the finished runs in --out "
+                 "again (e.g. runs made by an older ismc, with today's statistics)")
+      ->excludes("--max-runs")
+      ->excludes("--shard")
+      ->excludes("--force");
 
   return [a, micro, scaling, suite]() {
     if (micro->parsed()) {
@@ -83,6 +91,16 @@ Runner add_bench(CLI::App& app) {
       bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
       const bench::SuiteShard shard = bench::parse_shard(a->shard, "option '--shard'");
       if (a->threads > 0) spec.threads = a->threads;
+      if (a->summary_only) {
+        if (world().rank != 0) return 0;
+        if (!std::filesystem::is_directory(a->out + "/runs"))
+          throw InputError("option '--out' has value '" + a->out +
+                           "', which holds no runs/ folder; allowed: the --out of a suite run");
+        bench::summarise_suite(spec, a->out);
+        if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
+        std::cout << "suite summary: " << a->out << "/summary.md\n";
+        return 0;
+      }
       if (!run_suite_on_ranks(spec, a->out, !a->quiet, a->max_runs, shard, a->force)) return 0;
       if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
       std::cout << "suite summary: " << a->out << "/summary.md\n";
