@@ -9,6 +9,17 @@
 
 namespace ismc {
 
+std::vector<double> factor_terms(const FitnessEvaluator& f, const Evaluation& e) {
+  const auto& names = fitness_term_names();
+  std::vector<double> out;
+  for (const auto& name : f.config().factors) {
+    const auto t =
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    out.push_back(t < e.terms.size() ? e.terms[t] : 0.0);
+  }
+  return out;
+}
+
 std::vector<LandscapeSlice> slices_through(const FitnessEvaluator& f, const Point& x, int n,
                                            int threads) {
   const DesignSpace& space = f.space();
@@ -35,14 +46,15 @@ std::vector<LandscapeSlice> slices_through(const FitnessEvaluator& f, const Poin
   // one batch for every slice, so the threads stay busy
   const std::vector<Evaluation> ev = batch.evaluate_batch(points);
   std::size_t next = 0;
-  for (auto& s : out) {
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    LandscapeSlice& s = out[v];
     s.evaluations.assign(ev.begin() + next, ev.begin() + next + s.values.size());
     next += s.values.size();
     for (std::size_t k = 1; k < s.evaluations.size(); ++k)
       if (s.evaluations[k].fitness > s.evaluations[s.argmax].fitness)
         s.argmax = static_cast<int>(k);
     // inside: farther from both bounds than active_bounds' tolerance (bound_diagnostics.hpp)
-    const DesignVariable& var = space.variables[&s - out.data()];
+    const DesignVariable& var = space.variables[v];
     const double tol = kBoundTolerance * (var.upper - var.lower);
     auto inside = [&](int k) {
       return s.values[k] - var.lower > tol && var.upper - s.values[k] > tol;

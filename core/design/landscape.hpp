@@ -24,6 +24,9 @@ struct LandscapeSlice {
   bool interior_max = false;
 };
 
+// The terms of an evaluation that are the evaluator's fitness factors, in factor order.
+std::vector<double> factor_terms(const FitnessEvaluator& f, const Evaluation& e);
+
 // `n` >= 2 values per variable, evaluated on `threads` threads (bit-identical for any count).
 std::vector<LandscapeSlice> slices_through(const FitnessEvaluator& f, const Point& x, int n,
                                            int threads);

@@ -36,15 +36,6 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-std::vector<double> factor_terms(const FitnessEvaluator& f, const Evaluation& e) {
-  std::vector<double> out;
-  const auto& names = fitness_term_names();
-  for (const auto& name : f.config().factors)
-    for (std::size_t t = 0; t < names.size(); ++t)
-      if (names[t] == name) out.push_back(t < e.terms.size() ? e.terms[t] : 0.0);
-  return out;
-}
-
 int run(const LandscapeArgs& a) {
   const DesignPoint d = read_design_point(a.design + "/result.json");
   const Scenario s =

@@ -163,11 +163,7 @@ Reproduction run(const Options& o) {
     }
     for (const auto& e : batch.evaluate_batch(pts)) {
       sl.fitness.push_back(e.fitness);
-      std::vector<double> fac;
-      for (const auto& name : f.config().factors)
-        for (std::size_t t = 0; t < fitness_term_names().size(); ++t)
-          if (fitness_term_names()[t] == name) fac.push_back(t < e.terms.size() ? e.terms[t] : 0.0);
-      sl.factors.push_back(fac);
+      sl.factors.push_back(factor_terms(f, e));
     }
     r.slices.push_back(sl);
     say(o, "slice " + std::to_string(v + 1) + "/" + std::to_string(space.dimension()) + " (" +
