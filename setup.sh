@@ -11,7 +11,7 @@ job="${1:-run}"
 
 packages=(cmake make g++ pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev coinor-libipopt-dev
           libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libpagmo-dev libopenmpi-dev openmpi-bin libmujoco-dev python3 python3-matplotlib python3-yaml
+          libpagmo-dev libxsimd-dev libopenmpi-dev openmpi-bin libmujoco-dev python3 python3-matplotlib python3-yaml
           python3-numpy clang-format clang-tidy)
 missing=()
 for p in "${packages[@]}"; do

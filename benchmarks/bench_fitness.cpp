@@ -17,6 +17,45 @@ void BM_PaperFitnessEvaluation(benchmark::State& st) {
 }
 BENCHMARK(BM_PaperFitnessEvaluation)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The same work per evaluation on both paths, side by side in one run: 8 different candidates of
+// the paper box on one thread, one by one on the scalar path and as one pack on the lock-step
+// path (its widest instruction set here). Time is per batch of 8; `ismc bench micro` reports the
+// ratio (docs/performance.md#lock-step-evaluation).
+std::vector<Point> paper_batch() {
+  std::vector<Point> xs;
+  for (int i = 0; i < 8; ++i) {
+    Point x;
+    for (int j = 0; j < 6; ++j) x.push_back(110 + 30 * ((i + j) % 5));
+    for (int j = 0; j < 6; ++j) x.push_back(6000 + 1500 * ((i * 3 + j) % 7));
+    xs.push_back(x);
+  }
+  return xs;
+}
+void BM_PaperBatchOf8(benchmark::State& st) {
+  const Scenario s = load_scenario("experiments/scenarios/paper.yaml");
+  const FitnessEvaluator f(s, paper_box("task-ismc"));
+  const std::vector<Point> xs = paper_batch();
+  const bool lockstep = st.range(0) == 1;
+  if (lockstep && f.evaluator().rfind("lock-step", 0) != 0) {
+    st.SkipWithError(f.evaluator().c_str());
+    return;
+  }
+  for (auto _ : st) {
+    if (lockstep) {
+      benchmark::DoNotOptimize(f.evaluate_batch(xs, 1));
+    } else {
+      for (const Point& x : xs) benchmark::DoNotOptimize(f.evaluate(x));
+    }
+  }
+  st.SetLabel(lockstep ? f.evaluator() : "scalar");
+}
+BENCHMARK(BM_PaperBatchOf8)
+    ->ArgName("lockstep")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+
 // Candidate to controller, the per-evaluation overhead outside the simulation: the typed path
 // (copy the parsed parameters, write the bound doubles) against the YAML round trip it replaced
 // (parse the parameters' YAML text, write the variables into the tree, validate and build).

@@ -25,8 +25,19 @@ ismc_add_layer(control SOURCES control/measurement.cpp control/controller_regist
   control/pid.cpp control/ctc.cpp control/smc.cpp control/task_ismc.cpp control/hybrid_ismc.cpp
   DEPS ismc_model)
 ismc_add_layer(sim SOURCES sim/scenario.cpp sim/metrics.cpp sim/simulation.cpp sim/outputs.cpp
-  sim/plant_engine.cpp
+  sim/plant_engine.cpp sim/lockstep.cpp
   DEPS ismc_control)
+# The lock-step kernels, one translation unit per instruction set with that set's flags; which one
+# runs is chosen at run time (core/sim/lockstep.cpp). No floating-point contraction: a lane's
+# result must not depend on the instruction set.
+if(ISMC_HAVE_LOCKSTEP)
+  target_sources(ismc_sim PRIVATE sim/lockstep_sse2.cpp sim/lockstep_avx2.cpp sim/lockstep_avx512.cpp)
+  set_source_files_properties(sim/lockstep_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  set_source_files_properties(sim/lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  set_source_files_properties(sim/lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-uninitialized")
+  target_compile_definitions(ismc_sim PRIVATE ISMC_HAVE_LOCKSTEP)
+  target_include_directories(ismc_sim PRIVATE ${ISMC_XSIMD_INCLUDE})
+endif()
 ismc_add_layer(design SOURCES design/design_space.cpp design/fitness.cpp design/batch.cpp
   design/designer.cpp design/designer_registry.cpp design/design_run.cpp
   design/bound_diagnostics.cpp design/landscape.cpp design/termination.cpp

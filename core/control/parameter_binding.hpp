@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "core/control/controller.hpp"
@@ -59,7 +60,18 @@ class ControllerPrototype {
   virtual std::unique_ptr<Controller> make(const std::vector<int>& bound, const double* values,
                                            const StewartModel& nominal, const ControlContext& ctx,
                                            std::string* error) const = 0;
+  // The parameter struct itself with the bound values written, for an evaluator that runs the
+  // control law without a Controller object (core/sim/lockstep.hpp): false if `type` is not the
+  // struct's type, or (with `error` set) if a value is outside its parameter's range.
+  virtual bool parameters(const std::vector<int>& bound, const double* values,
+                          const std::type_info& type, void* out, std::string* error) const = 0;
 };
+
+template <class P>
+bool parameters_as(const ControllerPrototype& proto, const std::vector<int>& bound,
+                   const double* values, P& out, std::string* error) {
+  return proto.parameters(bound, values, typeid(P), &out, error);
+}
 
 template <class P, class C>
 class TypedPrototype final : public ControllerPrototype {
@@ -73,7 +85,18 @@ class TypedPrototype final : public ControllerPrototype {
   std::unique_ptr<Controller> make(const std::vector<int>& bound, const double* values,
                                    const StewartModel& nominal, const ControlContext& ctx,
                                    std::string* error) const override {
-    P p = base_;
+    P p;
+    if (!fill(bound, values, p, error)) return nullptr;
+    return std::make_unique<C>(p, nominal, ctx);
+  }
+  bool parameters(const std::vector<int>& bound, const double* values, const std::type_info& type,
+                  void* out, std::string* error) const override {
+    return type == typeid(P) && fill(bound, values, *static_cast<P*>(out), error);
+  }
+
+ private:
+  bool fill(const std::vector<int>& bound, const double* values, P& p, std::string* error) const {
+    p = base_;
     char* raw = reinterpret_cast<char*>(&p);
     for (std::size_t i = 0; i < bound.size(); ++i) {
       const ParameterSlot& s = slots_[bound[i]];
@@ -81,14 +104,13 @@ class TypedPrototype final : public ControllerPrototype {
         if (error)
           *error = "key '" + path_ + s.name + "' has value '" + format_number(values[i], 10) +
                    "'; allowed: " + s.range.describe();
-        return nullptr;
+        return false;
       }
       *reinterpret_cast<double*>(raw + s.offset) = values[i];
     }
-    return std::make_unique<C>(p, nominal, ctx);
+    return true;
   }
 
- private:
   P base_;
   std::string path_;
   std::vector<ParameterSlot> slots_;

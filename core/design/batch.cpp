@@ -39,10 +39,7 @@ BatchEvaluator::BatchEvaluator(const FitnessEvaluator& f, int threads)
 }
 
 std::vector<Evaluation> BatchEvaluator::evaluate_batch(const std::vector<Point>& points) const {
-  std::vector<Evaluation> out(points.size());
-  parallel_for(static_cast<int>(points.size()), threads_,
-               [&](int i) { out[i] = f_.evaluate(points[i]); });
-  return out;
+  return f_.evaluate_batch(points, threads_);
 }
 
 }  // namespace ismc

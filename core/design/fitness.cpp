@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/control/controller_registry.hpp"
+#include "core/design/batch.hpp"
 
 namespace ismc {
 namespace {
@@ -130,6 +131,15 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
       loops_.push_back(std::make_unique<ClosedLoop>(sp));
     }
   }
+  // the lock-step evaluator, when it serves every loop of this problem
+  simd_ = simd_set();
+  for (const auto& loop : loops_) {
+    const std::string why = lockstep_unsupported(loop->scenario(), space_.controller);
+    if (!why.empty() && scalar_why_.empty()) scalar_why_ = why;
+  }
+  if (simd_ == SimdSet::none && scalar_why_.empty()) scalar_why_ = "ISMC_SIMD is none";
+  if (scalar_why_.empty())
+    for (const auto& loop : loops_) lockstep_.push_back(std::make_unique<LockstepLoop>(*loop));
   const auto& names = fitness_term_names();
   for (const auto& f : config_.factors)
     factor_index_.push_back(
@@ -154,8 +164,8 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
 }
 
 Evaluation FitnessEvaluator::run(const Point& x) const {
-  Evaluation e;
-  std::vector<std::vector<double>> per_loop;
+  std::vector<SimulationResult> results;
+  results.reserve(loops_.size());
   static const std::vector<int> kNone;
   for (const auto& loop : loops_) {
     std::string error;
@@ -163,17 +173,29 @@ Evaluation FitnessEvaluator::run(const Point& x) const {
         prototype_->make(x.empty() ? kNone : bound_, x.data(), loop->nominal(),
                          control_context(loop->scenario()), &error);
     if (!c) {
+      Evaluation e;
       e.reason = "invalid controller parameters: " + error;
       return e;
     }
-    const SimulationResult r = loop->run(*c);
-    e.t_end = r.t_end;
-    if (!r.ok) {
-      e.reason = "run failed: " + r.reason;
-      e.terms = terms_of(r.metrics);
+    results.push_back(loop->run(*c));
+    if (!results.back().ok) break;  // the later plants are not run
+  }
+  std::vector<const SimulationResult*> runs;
+  for (const auto& r : results) runs.push_back(&r);
+  return combine(runs);
+}
+
+Evaluation FitnessEvaluator::combine(const std::vector<const SimulationResult*>& runs) const {
+  Evaluation e;
+  std::vector<std::vector<double>> per_loop;
+  for (const SimulationResult* r : runs) {
+    e.t_end = r->t_end;
+    if (!r->ok) {
+      e.reason = "run failed: " + r->reason;
+      e.terms = terms_of(r->metrics);
       return e;
     }
-    per_loop.push_back(terms_of(r.metrics));
+    per_loop.push_back(terms_of(r->metrics));
   }
   // aggregate over perturbations
   e.terms.assign(per_loop.front().size(), 0.0);
@@ -237,6 +259,73 @@ Evaluation FitnessEvaluator::evaluate(const Point& x) const {
   score(e);
   e.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return e;
+}
+
+std::string FitnessEvaluator::evaluator() const {
+  if (lockstep_.empty()) return "scalar (lock-step not used: " + scalar_why_ + ")";
+  return "lock-step (" + to_string(simd_) + ", " + std::to_string(lanes_of(simd_)) + " lanes)";
+}
+
+std::vector<Evaluation> FitnessEvaluator::evaluate_batch(const std::vector<Point>& xs,
+                                                         int threads) const {
+  std::vector<Evaluation> out(xs.size());
+  const int n = static_cast<int>(xs.size());
+  if (lockstep_.empty()) {
+    parallel_for(n, threads, [&](int i) { out[i] = evaluate(xs[i]); });
+    return out;
+  }
+  // candidates that simulate go to the lanes; the rest (non-finite, out of bounds, parameters
+  // out of range) are scored by evaluate, which refuses them without a run
+  std::vector<int> lanes;
+  std::vector<IsmcGains> gains;
+  for (int i = 0; i < n; ++i) {
+    const Point& x = xs[i];
+    bool valid = static_cast<int>(x.size()) == space_.dimension() && space_.contains(x);
+    for (double v : x) valid = valid && std::isfinite(v);
+    IsmcGains g;
+    if (valid && parameters_as(*prototype_, bound_, x.data(), g, nullptr)) {
+      lanes.push_back(i);
+      gains.push_back(g);
+    } else {
+      out[i] = evaluate(x);
+    }
+  }
+  const int width = lanes_of(simd_);
+  const int groups = (static_cast<int>(lanes.size()) + width - 1) / width;
+  parallel_for(groups, threads, [&](int gi) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t begin = static_cast<std::size_t>(gi) * width;
+    const std::size_t end = std::min(lanes.size(), begin + width);
+    const std::vector<IsmcGains> group(gains.begin() + begin, gains.begin() + end);
+    std::vector<std::vector<SimulationResult>> per_loop;
+    std::string error;
+    try {
+      for (const auto& loop : lockstep_) per_loop.push_back(loop->run(group, simd_));
+    } catch (const std::exception& err) {
+      error = std::string("evaluation failed: ") + err.what();
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+        static_cast<double>(end - begin);
+    for (std::size_t j = 0; j < end - begin; ++j) {
+      Evaluation e;
+      if (error.empty()) {
+        std::vector<const SimulationResult*> runs;
+        for (const auto& results : per_loop) {
+          runs.push_back(&results[j]);
+          if (!results[j].ok) break;
+        }
+        e = combine(runs);
+      } else {
+        e.reason = error;
+      }
+      if (e.terms.empty()) e.terms.assign(fitness_term_names().size(), 0.0);
+      score(e);
+      e.wall_time = wall;
+      out[lanes[begin + j]] = e;
+    }
+  });
+  return out;
 }
 
 Evaluation FitnessEvaluator::evaluate_reference() const {

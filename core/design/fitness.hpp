@@ -12,6 +12,7 @@
 #include "core/control/parameter_binding.hpp"
 #include "core/design/design_space.hpp"
 #include "core/design/evaluation.hpp"
+#include "core/sim/lockstep.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace ismc {
@@ -37,6 +38,12 @@ class FitnessEvaluator {
   FitnessEvaluator(const Scenario& s, DesignSpace space);
 
   Evaluation evaluate(const Point& x) const;
+  // Many candidates on `threads` OpenMP threads, in input order: on the lock-step evaluator
+  // when it serves this problem (a group of candidates per SIMD pack), else one by one. Either
+  // way each evaluation is evaluate(x)'s (tests/test_lockstep.cpp), apart from wall times.
+  std::vector<Evaluation> evaluate_batch(const std::vector<Point>& xs, int threads) const;
+  // Which evaluator evaluate_batch uses: "lock-step (avx512, 8 lanes)" or "scalar (why)".
+  std::string evaluator() const;
   // The scenario's own gains (no design variable applied): the weights' reference point.
   Evaluation evaluate_reference() const;
 
@@ -51,12 +58,18 @@ class FitnessEvaluator {
   // One closed-loop run per perturbation with the design variables at `x` (empty: the
   // scenario's own gains).
   Evaluation run(const Point& x) const;
+  // One evaluation from its runs on each perturbation's loop (in order; a failed run ends it).
+  Evaluation combine(const std::vector<const SimulationResult*>& runs) const;
   void score(Evaluation& e) const;
 
   Scenario scenario_;
   DesignSpace space_;
   FitnessConfig config_;
   std::vector<std::unique_ptr<ClosedLoop>> loops_;  // one per perturbation
+  // the same loops on the lock-step evaluator (empty when it does not serve this problem)
+  std::vector<std::unique_ptr<LockstepLoop>> lockstep_;
+  SimdSet simd_ = SimdSet::none;
+  std::string scalar_why_;
   // the controller's parsed parameters, with each design variable bound to one of its doubles
   std::unique_ptr<ControllerPrototype> prototype_;
   std::vector<int> bound_;  // slot of variable i

@@ -13,22 +13,40 @@ std::string fmt(double v) { return format_number(v, 6); }
 // an estimate) is checked every `kConditionEvery` steps: it changes slowly, the rest every step.
 constexpr long kConditionEvery = 10;
 std::string check_state(const PlantState& x, const PoseKinematics& k, const SimulationParams& p,
-                        bool check_condition) {
-  if (!x.X.allFinite() || !x.Xd.allFinite()) return "non-finite plant state";
+                        bool check_condition, double t_end) {
+  if (!x.X.allFinite() || !x.Xd.allFinite()) return failure::nonfinite_state(t_end);
   for (int i = 0; i < kLegs; ++i) {
     if (!(k.q[i] >= p.leg_length_min && k.q[i] <= p.leg_length_max))
-      return "leg " + std::to_string(i + 1) + " length " + fmt(k.q[i]) + " m outside [" +
-             fmt(p.leg_length_min) + ", " + fmt(p.leg_length_max) + "] m";
+      return failure::leg_length(i, k.q[i], p, t_end);
   }
   if (!check_condition) return {};
   // 1-norm condition estimate of J_X (cheap, from its LU factorisation)
   const double rc = Eigen::PartialPivLU<Mat6>(k.JX).rcond();
-  if (!(rc > 1.0 / p.max_jacobian_condition))
-    return "Jacobian condition number " + fmt(1.0 / rc) + " above " + fmt(p.max_jacobian_condition);
+  if (!(rc > 1.0 / p.max_jacobian_condition)) return failure::condition(1.0 / rc, p, t_end);
   return {};
 }
 
 }  // namespace
+
+namespace failure {
+std::string fk_failed(double t, double residual) {
+  return "forward kinematics failed at t = " + fmt(t) + " s (residual " + fmt(residual) + " m)";
+}
+std::string nonfinite_force(double t) {
+  return "controller produced a non-finite leg force at t = " + fmt(t) + " s";
+}
+std::string nonfinite_state(double t_end) {
+  return "non-finite plant state at t = " + fmt(t_end) + " s";
+}
+std::string leg_length(int leg, double q, const SimulationParams& p, double t_end) {
+  return "leg " + std::to_string(leg + 1) + " length " + fmt(q) + " m outside [" +
+         fmt(p.leg_length_min) + ", " + fmt(p.leg_length_max) + "] m at t = " + fmt(t_end) + " s";
+}
+std::string condition(double condition_number, const SimulationParams& p, double t_end) {
+  return "Jacobian condition number " + fmt(condition_number) + " above " +
+         fmt(p.max_jacobian_condition) + " at t = " + fmt(t_end) + " s";
+}
+}  // namespace failure
 
 void TimeSeries::reserve(std::size_t n) {
   t.reserve(n);
@@ -79,8 +97,7 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
       const Measurement& m = sensors.sample(t, *x, k, q_true, qd_true);
       if (m.fk.residual > s_.measurement.fk_failure_residual || !m.X_hat.allFinite()) {
         out.ok = false;
-        out.reason = "forward kinematics failed at t = " + fmt(t) + " s (residual " +
-                     fmt(m.fk.residual) + " m)";
+        out.reason = failure::fk_failed(t, m.fk.residual);
         break;
       }
       if (!reset_done) {
@@ -90,7 +107,7 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
       tau = controller.control(t, m, ref);
       if (!tau.allFinite()) {
         out.ok = false;
-        out.reason = "controller produced a non-finite leg force at t = " + fmt(t) + " s";
+        out.reason = failure::nonfinite_force(t);
         break;
       }
       const ControlSignals& sig = controller.signals();
@@ -111,10 +128,10 @@ SimulationResult ClosedLoop::run(Controller& controller, const RunOptions& opt) 
     }
     x = &plant->step(tau, t, h, k, opt.disturbance);
     out.t_end = t + h;
-    const std::string why = check_state(*x, k, sp, n % kConditionEvery == 0);
+    const std::string why = check_state(*x, k, sp, n % kConditionEvery == 0, out.t_end);
     if (!why.empty()) {
       out.ok = false;
-      out.reason = why + " at t = " + fmt(out.t_end) + " s";
+      out.reason = why;
       break;
     }
   }

@@ -35,6 +35,16 @@ struct RunOptions {
   const Disturbance* disturbance = nullptr;  // extra generalised force on the plant
 };
 
+// Why a run stopped, as both the scalar loop and the lock-step kernels report it
+// (docs/simulation.md#failures).
+namespace failure {
+std::string fk_failed(double t, double residual);
+std::string nonfinite_force(double t);
+std::string nonfinite_state(double t_end);
+std::string leg_length(int leg, double q, const SimulationParams& p, double t_end);
+std::string condition(double condition_number, const SimulationParams& p, double t_end);
+}  // namespace failure
+
 class ClosedLoop {
  public:
   explicit ClosedLoop(const Scenario& s);
@@ -44,6 +54,7 @@ class ClosedLoop {
   const StewartModel& plant() const { return plant_; }
   // The engine that simulates the plant (scenario key plant.engine).
   const PlantEngine& engine() const { return *engine_; }
+  const PaperTrajectory& trajectory() const { return trajectory_; }
   // Thread-safe: all per-run state lives in the controller and in locals.
   SimulationResult run(Controller& controller, const RunOptions& opt = {}) const;
 

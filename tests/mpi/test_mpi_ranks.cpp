@@ -115,7 +115,7 @@ TEST(MpiDesign, BadInputOnEveryRankIsReportedOnceWithExitCode2) {
 // (scenario paths in a suite file are relative to it: the repository's quick scenario by
 // absolute path)
 const std::string kSuite = R"(name: mpi-resume-test
-budget: 20
+budget: 80
 seeds: [1, 2, 3, 4, 5]
 threads: 1
 designers: [ga, random, compass]

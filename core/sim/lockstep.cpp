@@ -1,0 +1,269 @@
+#include "core/sim/lockstep.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/util/errors.hpp"
+
+namespace ismc {
+namespace {
+
+lockstep::BodyModel body_model(const StewartModel& m) {
+  const ModelParams& P = m.params();
+  lockstep::BodyModel b{};
+  for (int i = 0; i < kLegs; ++i)
+    for (int c = 0; c < 3; ++c) {
+      b.base[i][c] = m.geometry().base[i][c];
+      b.platform[i][c] = m.geometry().platform[i][c];
+    }
+  b.platform_mass = P.platform_mass;
+  for (int c = 0; c < 3; ++c) b.platform_inertia[c] = P.platform_inertia[c];
+  b.m1 = P.lower_leg.mass;
+  b.c1 = P.lower_leg.com_offset;
+  b.m2 = P.upper_leg.mass;
+  b.c2 = P.upper_leg.com_offset;
+  b.inertia_transverse = P.lower_leg.inertia_transverse + P.upper_leg.inertia_transverse;
+  b.massless_legs = P.massless_legs;
+  b.gravity = P.gravity;
+  b.viscous = P.friction.viscous;
+  b.coulomb = P.friction.coulomb;
+  b.coulomb_velocity = P.friction.coulomb_velocity;
+  return b;
+}
+
+// The scalar loop's condition estimate (ClosedLoop::run checks it every 10 steps).
+double rcond(const double* matrix) {
+  return Eigen::PartialPivLU<Mat6>(Eigen::Map<const Mat6>(matrix)).rcond();
+}
+
+bool built(SimdSet s) {
+#ifdef ISMC_HAVE_LOCKSTEP
+  return s != SimdSet::none;
+#else
+  (void)s;
+  return false;
+#endif
+}
+
+bool runs_here(SimdSet s) {
+  switch (s) {
+    case SimdSet::none:
+      return true;
+    case SimdSet::sse2:
+      return true;  // every x86-64 processor
+    case SimdSet::avx2:
+      return __builtin_cpu_supports("avx2");
+    case SimdSet::avx512:
+      return __builtin_cpu_supports("avx512f");
+  }
+  return false;
+}
+
+lockstep::Kernel kernel(SimdSet s) {
+#ifdef ISMC_HAVE_LOCKSTEP
+  switch (s) {
+    case SimdSet::sse2:
+      return &lockstep::run_sse2;
+    case SimdSet::avx2:
+      return &lockstep::run_avx2;
+    case SimdSet::avx512:
+      return &lockstep::run_avx512;
+    case SimdSet::none:
+      break;
+  }
+#endif
+  (void)s;
+  return nullptr;
+}
+
+SimulationResult to_result(const lockstep::LaneResult& r, const SimulationParams& sp) {
+  SimulationResult out;
+  out.t_end = r.t_end;
+  Metrics& m = out.metrics;
+  for (int a = 0; a < 6; ++a) {
+    m.mse[a] = r.mse[a];
+    m.rmse[a] = r.rmse[a];
+    m.max_abs_error[a] = r.max_abs_error[a];
+    m.iae[a] = r.iae[a];
+    m.itae[a] = r.itae[a];
+    m.max_abs_s_over_phi[a] = r.max_abs_s_over_phi[a];
+  }
+  m.force_rms = r.force_rms;
+  m.force_peak = r.force_peak;
+  m.control_energy = r.control_energy;
+  m.mechanical_work = r.mechanical_work;
+  m.tv_tau = r.tv_tau;
+  m.tv_u1 = r.tv_u1;
+  m.c_s = r.c_s;
+  m.unmatched = r.unmatched;
+  m.effort = r.effort;
+  m.deviation = r.deviation;
+  m.s0_norm = r.s0_norm;
+  m.time_outside_layer = r.time_outside_layer;
+  m.samples = r.samples;
+  using lockstep::Status;
+  out.ok = r.status == Status::ok;
+  switch (r.status) {
+    case Status::ok:
+      break;
+    case Status::fk_failed:
+      out.reason = failure::fk_failed(r.t_fail, r.value);
+      break;
+    case Status::nonfinite_force:
+      out.reason = failure::nonfinite_force(r.t_fail);
+      break;
+    case Status::nonfinite_state:
+      out.reason = failure::nonfinite_state(r.t_end);
+      break;
+    case Status::leg_length:
+      out.reason = failure::leg_length(r.leg, r.value, sp, r.t_end);
+      break;
+    case Status::condition:
+      out.reason = failure::condition(r.value, sp, r.t_end);
+      break;
+  }
+  return out;
+}
+
+lockstep::Gains lane_gains(const IsmcGains& g) {
+  lockstep::Gains l{};
+  for (int i = 0; i < 6; ++i) {
+    l.Kp[i] = g.pd.Kp[i];
+    l.Kd[i] = g.pd.Kd[i];
+    l.C1[i] = g.C1[i];
+    l.C2[i] = g.C2[i];
+    l.K[i] = g.K[i];
+  }
+  l.phi = g.phi;
+  return l;
+}
+
+}  // namespace
+
+std::string to_string(SimdSet s) {
+  switch (s) {
+    case SimdSet::none:
+      return "none";
+    case SimdSet::sse2:
+      return "sse2";
+    case SimdSet::avx2:
+      return "avx2";
+    case SimdSet::avx512:
+      return "avx512";
+  }
+  return "?";
+}
+
+int lanes_of(SimdSet s) {
+  switch (s) {
+    case SimdSet::none:
+      return 1;
+    case SimdSet::sse2:
+      return 2;
+    case SimdSet::avx2:
+      return 4;
+    case SimdSet::avx512:
+      return 8;
+  }
+  return 1;
+}
+
+SimdSet simd_set() {
+  SimdSet best = SimdSet::none;
+  for (SimdSet s : {SimdSet::sse2, SimdSet::avx2, SimdSet::avx512})
+    if (built(s) && runs_here(s)) best = s;
+  const char* env = std::getenv("ISMC_SIMD");
+  if (!env || !*env) return best;
+  for (SimdSet s : {SimdSet::none, SimdSet::sse2, SimdSet::avx2, SimdSet::avx512}) {
+    if (to_string(s) != env) continue;
+    if (static_cast<int>(s) > static_cast<int>(best))
+      throw InputError("environment variable ISMC_SIMD has value '" + std::string(env) +
+                       "'; allowed on this machine and build: none up to " + to_string(best));
+    return s;
+  }
+  throw InputError("environment variable ISMC_SIMD has value '" + std::string(env) +
+                   "'; allowed: none, sse2, avx2, avx512");
+}
+
+std::string lockstep_unsupported(const Scenario& s, const std::string& controller) {
+#ifndef ISMC_HAVE_LOCKSTEP
+  return "this ismc was built without the lock-step evaluator (install the Debian package "
+         "libxsimd-dev and configure with -DISMC_WITH_LOCKSTEP=ON)";
+#endif
+  if (controller != "task-ismc") return "it serves task-ismc, not " + controller;
+  if (s.plant.engine != "closed-form")
+    return "it simulates the closed-form plant, not plant.engine " + s.plant.engine;
+  const MeasurementParams& m = s.measurement;
+  if (m.exact) return "it needs the measurement chain (measurement.exact is true)";
+  if (m.length_noise > 0 || m.rate_noise > 0)
+    return "it has no sensor noise (measurement.length_noise or rate_noise is set)";
+  return {};
+}
+
+LockstepLoop::LockstepLoop(const ClosedLoop& loop) : sim_(loop.scenario().simulation) {
+  const Scenario& s = loop.scenario();
+  const SimulationParams& sp = s.simulation;
+  const double h = sp.step;
+  const long steps = std::lround(s.trajectory.duration / h);
+  const double dt_control = h * sp.control_every;
+  // the reference of every control sample, as ClosedLoop::run computes it
+  const long samples = (steps + sp.control_every - 1) / sp.control_every;
+  reference_.resize(static_cast<std::size_t>(18 * (samples + 1)));
+  for (long k = 0; k <= samples; ++k) {
+    const long n = k * sp.control_every;
+    TrajectoryPoint ref = loop.trajectory().at(static_cast<double>(n) * h);
+    if (sp.hold_compensation) {
+      const TrajectoryPoint next =
+          loop.trajectory().at(static_cast<double>(n + sp.control_every) * h);
+      ref.Xdd = (next.Xd - ref.Xd) / dt_control;
+    }
+    for (int i = 0; i < 6; ++i) {
+      reference_[18 * k + i] = ref.X[i];
+      reference_[18 * k + 6 + i] = ref.Xd[i];
+      reference_[18 * k + 12 + i] = ref.Xdd[i];
+    }
+  }
+  lockstep::Setup& u = setup_;
+  u.plant = body_model(loop.plant());
+  u.nominal = body_model(loop.nominal());
+  u.step = h;
+  u.steps = steps;
+  u.control_every = sp.control_every;
+  u.control_period = dt_control;
+  u.hold = control_context(s).hold_compensation ? dt_control : 0.0;
+  u.leg_length_min = sp.leg_length_min;
+  u.leg_length_max = sp.leg_length_max;
+  u.max_jacobian_condition = sp.max_jacobian_condition;
+  u.quantization = s.measurement.length_quantization;
+  u.fk_iterations = s.measurement.fk_iterations;
+  u.fk_tolerance = s.measurement.fk_tolerance;
+  u.fk_failure_residual = s.measurement.fk_failure_residual;
+  u.reference = reference_.data();
+  for (int i = 0; i < 6; ++i) u.initial_offset[i] = sp.initial_offset[i];
+  u.rcond = &rcond;
+}
+
+std::vector<SimulationResult> LockstepLoop::run(const std::vector<IsmcGains>& gains,
+                                                SimdSet set) const {
+  const lockstep::Kernel widest = kernel(set);
+  if (!widest)
+    throw InputError("the lock-step evaluator is not available (" + to_string(set) + ")");
+  const int width = lanes_of(set);
+  std::vector<SimulationResult> out;
+  out.reserve(gains.size());
+  std::vector<lockstep::Gains> lanes(static_cast<std::size_t>(width));
+  std::vector<lockstep::LaneResult> results(static_cast<std::size_t>(width));
+  for (std::size_t begin = 0; begin < gains.size(); begin += width) {
+    const int n = static_cast<int>(std::min<std::size_t>(width, gains.size() - begin));
+    // the narrowest set that holds the group (a lane's result does not depend on the set)
+    SimdSet use = set;
+    for (SimdSet s : {SimdSet::avx2, SimdSet::sse2})
+      if (lanes_of(s) >= n && static_cast<int>(s) < static_cast<int>(use)) use = s;
+    for (int i = 0; i < n; ++i) lanes[i] = lane_gains(gains[begin + i]);
+    kernel(use)(setup_, lanes.data(), n, results.data());
+    for (int i = 0; i < n; ++i) out.push_back(to_result(results[i], sim_));
+  }
+  return out;
+}
+
+}  // namespace ismc

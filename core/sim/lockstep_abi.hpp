@@ -1,0 +1,65 @@
+#pragma once
+// What the lock-step kernels (core/sim/lockstep_kernel.hpp) take and return: plain doubles only.
+// Each kernel is compiled once per instruction set with that set's flags; no Eigen or library
+// type may cross into those translation units, or the linker could keep an AVX-512 copy of an
+// inline function for the whole program (docs/performance.md#lock-step-evaluation).
+
+namespace ismc::lockstep {
+
+// The closed-form model of one body set (the plant's or the nominal one).
+struct BodyModel {
+  double base[6][3];      // b_i, world frame
+  double platform[6][3];  // a_i, platform frame
+  double platform_mass;
+  double platform_inertia[3];
+  double m1, c1, m2, c2, inertia_transverse;  // legs: lower mass and offset, upper, I1t + I2t
+  bool massless_legs;
+  double gravity;  // along -z
+  double viscous, coulomb, coulomb_velocity;
+};
+
+struct Setup {
+  BodyModel plant, nominal;
+  double step;  // RK4 step h
+  long steps;
+  int control_every;
+  double control_period;
+  double hold;  // hold interval of the controller's model terms (0: at the sample)
+  double leg_length_min, leg_length_max, max_jacobian_condition;
+  double quantization;  // 0: none
+  int fk_iterations;
+  double fk_tolerance, fk_failure_residual;
+  // per control sample k (t = k control_every step): X_d, X_dot_d, X_ddot_d (hold-compensated)
+  const double* reference;
+  double initial_offset[6];
+  // reciprocal 1-norm condition of a 6x6 column-major matrix, as the scalar loop estimates it
+  double (*rcond)(const double* matrix);
+};
+
+// task-ismc parameters of one candidate (docs/control.md#task-ismc).
+struct Gains {
+  double Kp[6], Kd[6], C1[6], C2[6], K[6], phi;
+};
+
+enum class Status { ok, fk_failed, nonfinite_force, nonfinite_state, leg_length, condition };
+
+// One candidate's run: the Metrics fields (core/sim/metrics.hpp) and how it ended.
+struct LaneResult {
+  Status status = Status::ok;
+  int leg = 0;        // leg_length: which leg (0-based)
+  double value = 0;   // fk residual, leg length or condition number
+  double t_fail = 0;  // control time of an fk or force failure
+  double t_end = 0;   // simulated time reached
+  double mse[6], rmse[6], max_abs_error[6], iae[6], itae[6], max_abs_s_over_phi[6];
+  double force_rms, force_peak, control_energy, mechanical_work, tv_tau, tv_u1;
+  double c_s, unmatched, effort, deviation, s0_norm, time_outside_layer;
+  long samples;
+};
+
+// One kernel per instruction set: `lanes` candidates (at most the kernel's width) in lock-step.
+using Kernel = void (*)(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
+void run_sse2(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
+void run_avx2(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
+void run_avx512(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
+
+}  // namespace ismc::lockstep

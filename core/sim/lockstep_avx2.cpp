@@ -1,0 +1,12 @@
+// The lock-step kernel for avx2 (flags set in core/CMakeLists.txt).
+#define ISMC_LOCKSTEP_ARCH avx2
+#define ISMC_LOCKSTEP_NS isa_avx2
+#include "core/sim/lockstep_kernel.hpp"
+
+namespace ismc::lockstep {
+
+void run_avx2(const Setup& setup, const Gains* gains, int lanes, LaneResult* out) {
+  isa_avx2::run(setup, gains, lanes, out);
+}
+
+}  // namespace ismc::lockstep

@@ -1,0 +1,12 @@
+// The lock-step kernel for avx512 (flags set in core/CMakeLists.txt).
+#define ISMC_LOCKSTEP_ARCH avx512f
+#define ISMC_LOCKSTEP_NS isa_avx512
+#include "core/sim/lockstep_kernel.hpp"
+
+namespace ismc::lockstep {
+
+void run_avx512(const Setup& setup, const Gains* gains, int lanes, LaneResult* out) {
+  isa_avx512::run(setup, gains, lanes, out);
+}
+
+}  // namespace ismc::lockstep

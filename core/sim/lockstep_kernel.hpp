@@ -1,0 +1,767 @@
+#pragma once
+// The closed loop of core/sim/simulation.cpp with task-ismc, for a pack of candidates in
+// lock-step: one SIMD lane per candidate (docs/performance.md#lock-step-evaluation). Every step
+// is the same for every candidate (same trajectory, same step count, a fixed number of Newton
+// iterations), so only values differ between lanes; where the scalar code branches on a value
+// (pivots, converged Newton iterations, failed runs) the lanes are masked.
+//
+// Included by one translation unit per instruction set, which defines ISMC_LOCKSTEP_ARCH (an
+// xsimd architecture) and ISMC_LOCKSTEP_NS (a namespace of its own, so that no function here is
+// shared between instruction sets). Operations are IEEE additions, multiplications, divisions and
+// square roots in a fixed order, compiled with -ffp-contract=off, so a lane's result does not
+// depend on the lane, the pack width or the instruction set. Sines, cosines and tanh are the C
+// library's, per lane, as in the scalar path.
+#include <math.h>
+
+#include <cmath>
+#include <limits>
+#include <xsimd/xsimd.hpp>
+
+#include "core/sim/lockstep_abi.hpp"
+
+namespace ismc::lockstep::ISMC_LOCKSTEP_NS {
+
+using Arch = xsimd::ISMC_LOCKSTEP_ARCH;
+using B = xsimd::batch<double, Arch>;
+using Mask = xsimd::batch_bool<double, Arch>;
+constexpr int W = static_cast<int>(B::size);
+
+struct V3 {
+  B x, y, z;
+};
+inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(const B& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline V3 operator/(const V3& a, const B& s) { return {a.x / s, a.y / s, a.z / s}; }
+inline B dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross(const V3& a, const V3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline B norm(const V3& a) { return xsimd::sqrt(dot(a, a)); }
+// Sums in the order Eigen's reductions use for the scalar path's fixed sizes (so that the two
+// paths round alike): a strided 3-term dot product (a coefficient of a 3x3 product) as
+// x0 + (x1 + x2), a contiguous 6-vector as (x0 + (x2 + x4)) + (x1 + (x3 + x5)) (SSE2 pairs).
+inline B sum3(const B& a, const B& b, const B& c) { return a + (b + c); }
+inline B sum6(const B (&x)[6]) { return (x[0] + (x[2] + x[4])) + (x[1] + (x[3] + x[5])); }
+// An unvectorised reduction of x[from..from+n): halves, recursively (Eigen's unroller).
+inline B tree(const B* x, int n) {
+  if (n == 1) return x[0];
+  const int half = n / 2;
+  return tree(x, half) + tree(x + half, n - half);
+}
+// 3x3 products: Eigen computes rows 0-1 as one SSE2 pair, left to right, and row 2 alone as a
+// reduction (found by comparing the two paths bit for bit, tests/test_lockstep.cpp).
+inline B row_sum(int row, const B& a, const B& b, const B& c) {
+  return row < 2 ? a + b + c : sum3(a, b, c);
+}
+inline V3 mul(const B (&m)[3][3], const V3& v) {
+  return {row_sum(0, m[0][0] * v.x, m[0][1] * v.y, m[0][2] * v.z),
+          row_sum(1, m[1][0] * v.x, m[1][1] * v.y, m[1][2] * v.z),
+          row_sum(2, m[2][0] * v.x, m[2][1] * v.y, m[2][2] * v.z)};
+}
+inline V3 mul_transposed(const B (&m)[3][3], const V3& v) {
+  return {row_sum(0, m[0][0] * v.x, m[1][0] * v.y, m[2][0] * v.z),
+          row_sum(1, m[0][1] * v.x, m[1][1] * v.y, m[2][1] * v.z),
+          row_sum(2, m[0][2] * v.x, m[1][2] * v.y, m[2][2] * v.z)};
+}
+inline V3 mul_transposed_seq(const B (&m)[3][3], const V3& v) {
+  return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
+          m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
+          m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
+}
+inline V3 constant(const double (&v)[3]) { return {B(v[0]), B(v[1]), B(v[2])}; }
+inline Mask finite(const B& x) { return xsimd::abs(x) <= B(std::numeric_limits<double>::max()); }
+
+// Per-lane C library calls where the scalar path makes them.
+inline void sincos_lanes(const B& x, B& s, B& c) {
+  alignas(64) double xs[W], ss[W], cs[W];
+  x.store_aligned(xs);
+  for (int i = 0; i < W; ++i) {
+    ss[i] = std::sin(xs[i]);
+    cs[i] = std::cos(xs[i]);
+  }
+  s = B::load_aligned(ss);
+  c = B::load_aligned(cs);
+}
+inline B tanh_lanes(const B& x) {
+  alignas(64) double xs[W];
+  x.store_aligned(xs);
+  for (int i = 0; i < W; ++i) xs[i] = std::tanh(xs[i]);
+  return B::load_aligned(xs);
+}
+
+// PoseKinematics (core/model/kinematics.hpp), with the sines and cosines kept for T_dot.
+struct Kin {
+  V3 p;
+  B sa, ca, sb, cb, sg, cg;
+  B R[3][3], T[3][3];
+  V3 r[6], n[6];
+  B q[6];
+  B JX[6][6];
+};
+
+inline void kinematics(const BodyModel& g, const B (&X)[6], Kin& k) {
+  k.p = {X[0], X[1], X[2]};
+  sincos_lanes(X[3], k.sa, k.ca);
+  sincos_lanes(X[4], k.sb, k.cb);
+  sincos_lanes(X[5], k.sg, k.cg);
+  const B &ca = k.ca, &sa = k.sa, &cb = k.cb, &sb = k.sb, &cg = k.cg, &sg = k.sg;
+  k.R[0][0] = cg * cb;
+  k.R[0][1] = cg * sb * sa - sg * ca;
+  k.R[0][2] = cg * sb * ca + sg * sa;
+  k.R[1][0] = sg * cb;
+  k.R[1][1] = sg * sb * sa + cg * ca;
+  k.R[1][2] = sg * sb * ca - cg * sa;
+  k.R[2][0] = -sb;
+  k.R[2][1] = cb * sa;
+  k.R[2][2] = cb * ca;
+  k.T[0][0] = cb * cg;
+  k.T[0][1] = -sg;
+  k.T[0][2] = B(0.0);
+  k.T[1][0] = cb * sg;
+  k.T[1][1] = cg;
+  k.T[1][2] = B(0.0);
+  k.T[2][0] = -sb;
+  k.T[2][1] = B(0.0);
+  k.T[2][2] = B(1.0);
+  for (int i = 0; i < 6; ++i) {
+    k.r[i] = mul(k.R, constant(g.platform[i]));
+    const V3 l = k.p + k.r[i] - constant(g.base[i]);
+    k.q[i] = norm(l);
+    k.n[i] = l / k.q[i];
+    const V3 m = cross(k.r[i], k.n[i]);
+    // J_X = J blkdiag(I, T): row i = [n_i^T, (r_i x n_i)^T T]
+    k.JX[i][0] = k.n[i].x;
+    k.JX[i][1] = k.n[i].y;
+    k.JX[i][2] = k.n[i].z;
+    const V3 mt = mul_transposed_seq(k.T, m);  // J.rightCols<3>() * T: column-vectorised
+    k.JX[i][3] = mt.x;
+    k.JX[i][4] = mt.y;
+    k.JX[i][5] = mt.z;
+  }
+}
+
+// Iw = R diag(I) R^T
+inline void world_inertia(const BodyModel& P, const Kin& k, B (&Iw)[3][3]) {
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      Iw[a][b] = row_sum(a, k.R[a][0] * P.platform_inertia[0] * k.R[b][0],
+                         k.R[a][1] * P.platform_inertia[1] * k.R[b][1],
+                         k.R[a][2] * P.platform_inertia[2] * k.R[b][2]);
+}
+
+// StewartModel::mass_matrix
+inline void mass_matrix(const BodyModel& P, const Kin& k, B (&M)[6][6]) {
+  B TL[3][3], TR[3][3], BR[3][3];
+  world_inertia(P, k, BR);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) TL[a][b] = TR[a][b] = B(0.0);
+  B sum_alpha(0.0);
+  if (!P.massless_legs) {
+    V3 alpha_r{B(0.0), B(0.0), B(0.0)};
+    const double m1c1 = P.m1 * P.c1 * P.c1 + P.inertia_transverse;
+    for (int i = 0; i < 6; ++i) {
+      const B q = k.q[i];
+      const B w = B(1.0) - B(P.c2) / q;
+      const B alpha = B(m1c1) / (q * q) + B(P.m2) * w * w;
+      const B beta = B(P.m2) - alpha;
+      const V3& n = k.n[i];
+      const V3& r = k.r[i];
+      const V3 u = cross(r, n);
+      const V3 bn = beta * n;
+      const V3 bu = beta * u;
+      const V3 ar = alpha * r;
+      sum_alpha = sum_alpha + alpha;
+      alpha_r = alpha_r + ar;
+      const B nv[3] = {n.x, n.y, n.z}, uv[3] = {u.x, u.y, u.z}, rv[3] = {r.x, r.y, r.z};
+      const B bnv[3] = {bn.x, bn.y, bn.z}, buv[3] = {bu.x, bu.y, bu.z}, arv[3] = {ar.x, ar.y, ar.z};
+      const B rr = dot(r, r);
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+          TL[a][b] = TL[a][b] + bnv[a] * nv[b];
+          TR[a][b] = TR[a][b] + bnv[a] * uv[b];
+          // Eigen splits `BR += P1 - P2` into BR += P1; BR -= P2
+          BR[a][b] = BR[a][b] + buv[a] * uv[b];
+          BR[a][b] = BR[a][b] - arv[a] * rv[b];
+        }
+        BR[a][a] = BR[a][a] + alpha * rr;
+      }
+    }
+    // TR -= [alpha_r]x
+    TR[0][1] = TR[0][1] + alpha_r.z;
+    TR[0][2] = TR[0][2] - alpha_r.y;
+    TR[1][0] = TR[1][0] - alpha_r.z;
+    TR[1][2] = TR[1][2] + alpha_r.x;
+    TR[2][0] = TR[2][0] + alpha_r.y;
+    TR[2][1] = TR[2][1] - alpha_r.x;
+  }
+  const B mass = B(P.platform_mass) + sum_alpha;
+  for (int a = 0; a < 3; ++a) TL[a][a] = TL[a][a] + mass;
+  // Euler-rate coordinates: M = B^T Mn B, B = blkdiag(I, T)
+  B TtBR[3][3];  // (T^T BR) first, then times T, as Eigen evaluates T^T * BR * T
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      M[a][b] = TL[a][b];
+      const B trt = row_sum(a, TR[a][0] * k.T[0][b], TR[a][1] * k.T[1][b], TR[a][2] * k.T[2][b]);
+      M[a][3 + b] = trt;
+      M[3 + b][a] = trt;
+      TtBR[a][b] = row_sum(a, k.T[0][a] * BR[0][b], k.T[1][a] * BR[1][b], k.T[2][a] * BR[2][b]);
+    }
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      M[3 + a][3 + b] =
+          row_sum(a, TtBR[a][0] * k.T[0][b], TtBR[a][1] * k.T[1][b], TtBR[a][2] * k.T[2][b]);
+}
+
+// StewartModel::bias: V X_dot + G (generalized_force with X_ddot = 0).
+inline void bias(const BodyModel& P, const Kin& k, const B (&Xd)[6], B (&Q)[6]) {
+  const V3 pd{Xd[0], Xd[1], Xd[2]};
+  const V3 er{Xd[3], Xd[4], Xd[5]};
+  const V3 omega = mul(k.T, er);
+  // omega_dot = T_dot Theta_dot (Theta_ddot = 0)
+  const B db = er.y, dg = er.z;
+  B Td[3][3];
+  Td[0][0] = -k.sb * db * k.cg - k.cb * k.sg * dg;
+  Td[0][1] = -k.cg * dg;
+  Td[0][2] = B(0.0);
+  Td[1][0] = -k.sb * db * k.sg + k.cb * k.cg * dg;
+  Td[1][1] = -k.sg * dg;
+  Td[1][2] = B(0.0);
+  Td[2][0] = -k.cb * db;
+  Td[2][1] = B(0.0);
+  Td[2][2] = B(0.0);
+  const V3 omegad = mul(Td, er);
+  B Iw[3][3];
+  world_inertia(P, k, Iw);
+  const V3 g{B(0.0), B(0.0), B(-P.gravity)};
+  V3 force = B(P.platform_mass) * (V3{B(0.0), B(0.0), B(0.0)} - g);
+  V3 torque = mul(Iw, omegad) + cross(omega, mul(Iw, omega));
+  if (!P.massless_legs) {
+    const B m1(P.m1), c1(P.c1), m2(P.m2), c2(P.c2), It(P.inertia_transverse), two(2.0);
+    for (int i = 0; i < 6; ++i) {
+      const V3& r = k.r[i];
+      const V3& n = k.n[i];
+      const B q = k.q[i];
+      const V3 vA = pd + cross(omega, r);
+      const V3 aA = cross(omegad, r) + cross(omega, cross(omega, r));
+      const B qd = dot(n, vA);
+      const V3 wL = cross(n, vA) / q;
+      const V3 wLd = (cross(n, aA) - (two * qd) * wL) / q;
+      const V3 nd = cross(wL, n);
+      const V3 ndd = cross(wLd, n) + cross(wL, nd);
+      const V3 a1 = c1 * ndd;
+      const V3 a2 = aA - c2 * ndd;
+      const V3 F1 = m1 * (a1 - g);
+      const V3 F2 = m2 * (a2 - g);
+      const V3 F1p = F1 - dot(n, F1) * n;
+      const V3 F2p = F2 - dot(n, F2) * n;
+      const V3 fA = (c1 / q) * F1p + F2 - (c2 / q) * F2p + cross(It * wLd, n) / q;
+      force = force + fA;
+      torque = torque + cross(r, fA);
+    }
+  }
+  const V3 tt = mul_transposed(k.T, torque);
+  Q[0] = force.x;
+  Q[1] = force.y;
+  Q[2] = force.z;
+  Q[3] = tt.x;
+  Q[4] = tt.y;
+  Q[5] = tt.z;
+}
+
+inline void matvec(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
+  for (int i = 0; i < 6; ++i)
+    y[i] = A[i][0] * x[0] + A[i][1] * x[1] + A[i][2] * x[2] + A[i][3] * x[3] + A[i][4] * x[4] +
+           A[i][5] * x[5];
+}
+// A^T x: each element a contiguous dot product (Eigen's inner-vectorised coefficient)
+inline void matvec_transposed(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
+  for (int i = 0; i < 6; ++i) {
+    const B p[6] = {A[0][i] * x[0], A[1][i] * x[1], A[2][i] * x[2],
+                    A[3][i] * x[3], A[4][i] * x[4], A[5][i] * x[5]};
+    y[i] = sum6(p);
+  }
+}
+
+// Actuator friction c_v q_dot + F_c tanh(q_dot / v_eps); tanh only on the lanes that need it.
+inline void friction(const BodyModel& P, const B (&qd)[6], const Mask& live, B (&ff)[6]) {
+  for (int i = 0; i < 6; ++i) {
+    ff[i] = B(P.viscous) * qd[i];
+    if (P.coulomb == 0.0) continue;
+    const B x = qd[i] / B(P.coulomb_velocity);
+    const Mask saturated = xsimd::abs(x) > B(19.1);
+    B t = xsimd::copysign(B(1.0), x);
+    if (xsimd::any(live & !saturated)) t = xsimd::select(saturated, t, tanh_lanes(x));
+    ff[i] = ff[i] + B(P.coulomb) * t;
+  }
+}
+
+// M x = b for symmetric positive definite M (the scalar path's unrolled Cholesky).
+inline void solve_spd(const B (&M)[6][6], const B (&b)[6], B (&x)[6]) {
+  B L[6][6];
+  for (int j = 0; j < 6; ++j) {
+    B d = M[j][j];
+    for (int p = 0; p < j; ++p) d = d - L[j][p] * L[j][p];
+    const B ljj = xsimd::sqrt(d);
+    L[j][j] = ljj;
+    const B inv = B(1.0) / ljj;
+    for (int i = j + 1; i < 6; ++i) {
+      B v = M[i][j];
+      for (int p = 0; p < j; ++p) v = v - L[i][p] * L[j][p];
+      L[i][j] = v * inv;
+    }
+  }
+  B y[6];
+  for (int i = 0; i < 6; ++i) {
+    B v = b[i];
+    for (int p = 0; p < i; ++p) v = v - L[i][p] * y[p];
+    y[i] = v / L[i][i];
+  }
+  for (int i = 5; i >= 0; --i) {
+    B v = y[i];
+    for (int p = i + 1; p < 6; ++p) v = v - L[p][i] * x[p];
+    x[i] = v / L[i][i];
+  }
+}
+
+// LU with partial pivoting, the pivot chosen per lane (first largest |a_ik|, as Eigen's).
+struct Lu {
+  B a[6][6];
+  B pivot[6];  // row swapped with row k, per lane
+};
+inline void lu_factor(const B (&A)[6][6], bool transpose, Lu& lu) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) lu.a[i][j] = transpose ? A[j][i] : A[i][j];
+  for (int k = 0; k < 6; ++k) {
+    B best = xsimd::abs(lu.a[k][k]);
+    B p = B(static_cast<double>(k));
+    for (int i = k + 1; i < 6; ++i) {
+      const B v = xsimd::abs(lu.a[i][k]);
+      const Mask bigger = v > best;
+      best = xsimd::select(bigger, v, best);
+      p = xsimd::select(bigger, B(static_cast<double>(i)), p);
+    }
+    lu.pivot[k] = p;
+    for (int i = k + 1; i < 6; ++i) {
+      const Mask swap = p == B(static_cast<double>(i));
+      if (!xsimd::any(swap)) continue;
+      for (int j = 0; j < 6; ++j) {
+        const B t = lu.a[k][j];
+        lu.a[k][j] = xsimd::select(swap, lu.a[i][j], t);
+        lu.a[i][j] = xsimd::select(swap, t, lu.a[i][j]);
+      }
+    }
+    for (int i = k + 1; i < 6; ++i) {
+      lu.a[i][k] = lu.a[i][k] / lu.a[k][k];
+      for (int j = k + 1; j < 6; ++j) lu.a[i][j] = lu.a[i][j] - lu.a[i][k] * lu.a[k][j];
+    }
+  }
+}
+inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6]) {
+  for (int i = 0; i < 6; ++i) x[i] = b[i];
+  for (int k = 0; k < 6; ++k)
+    for (int i = k + 1; i < 6; ++i) {
+      const Mask swap = lu.pivot[k] == B(static_cast<double>(i));
+      const B t = x[k];
+      x[k] = xsimd::select(swap, x[i], t);
+      x[i] = xsimd::select(swap, t, x[i]);
+    }
+  // substitutions as Eigen's unrolled triangular solver: x_i -= (row segment . x segment)
+  B p[6];
+  for (int i = 1; i < 6; ++i) {
+    for (int j = 0; j < i; ++j) p[j] = lu.a[i][j] * x[j];
+    x[i] = x[i] - tree(p, i);
+  }
+  for (int i = 5; i >= 0; --i) {
+    if (i < 5) {
+      for (int j = i + 1; j < 6; ++j) p[j - i - 1] = lu.a[i][j] * x[j];
+      x[i] = x[i] - tree(p, 5 - i);
+    }
+    x[i] = x[i] / lu.a[i][i];
+  }
+}
+
+struct State {
+  B X[6], Xd[6];
+};
+
+// StewartModel::forward_dynamics (no external force).
+inline void forward_dynamics(const BodyModel& P, const Kin& k, const B (&Xd)[6], const B (&tau)[6],
+                             const Mask& live, B (&Xdd)[6]) {
+  B M[6][6], h[6], qd[6], ff[6], net[6], rhs[6];
+  mass_matrix(P, k, M);
+  bias(P, k, Xd, h);
+  matvec(k.JX, Xd, qd);
+  friction(P, qd, live, ff);
+  for (int i = 0; i < 6; ++i) net[i] = tau[i] - ff[i];
+  matvec_transposed(k.JX, net, rhs);
+  for (int i = 0; i < 6; ++i) rhs[i] = rhs[i] - h[i];
+  solve_spd(M, rhs, Xdd);
+}
+
+// One RK4 step with tau held (core/model/plant.cpp); k holds the kinematics of s on entry and of
+// the new state on return.
+inline void rk4_step(const BodyModel& P, State& s, const B (&tau)[6], const B& h, Kin& k,
+                     const Mask& live) {
+  const B half = B(0.5) * h, sixth = h / B(6.0), two(2.0);
+  B d1[6], d2[6], d3[6], d4[6];
+  State st;
+  forward_dynamics(P, k, s.Xd, tau, live, d1);
+  for (int i = 0; i < 6; ++i) {
+    st.X[i] = s.X[i] + half * s.Xd[i];
+    st.Xd[i] = s.Xd[i] + half * d1[i];
+  }
+  const State s2 = st;
+  kinematics(P, s2.X, k);
+  forward_dynamics(P, k, s2.Xd, tau, live, d2);
+  for (int i = 0; i < 6; ++i) {
+    st.X[i] = s.X[i] + half * s2.Xd[i];
+    st.Xd[i] = s.Xd[i] + half * d2[i];
+  }
+  const State s3 = st;
+  kinematics(P, s3.X, k);
+  forward_dynamics(P, k, s3.Xd, tau, live, d3);
+  for (int i = 0; i < 6; ++i) {
+    st.X[i] = s.X[i] + h * s3.Xd[i];
+    st.Xd[i] = s.Xd[i] + h * d3[i];
+  }
+  const State s4 = st;
+  kinematics(P, s4.X, k);
+  forward_dynamics(P, k, s4.Xd, tau, live, d4);
+  for (int i = 0; i < 6; ++i) {
+    s.X[i] = s.X[i] + sixth * (s.Xd[i] + two * s2.Xd[i] + two * s3.Xd[i] + s4.Xd[i]);
+    s.Xd[i] = s.Xd[i] + sixth * (d1[i] + two * d2[i] + two * d3[i] + d4[i]);
+  }
+  kinematics(P, s.X, k);
+}
+
+// MetricsAccumulator (core/sim/metrics.cpp), per lane.
+struct Accumulator {
+  B sq_sum[6], max_abs_error[6], iae[6], itae[6], max_s_phi[6];
+  B force_sq_sum, force_peak, control_energy, mechanical_work, tv_tau, tv_u1;
+  B c_s, unmatched, effort, deviation, s0_norm, outside;
+  B prev_tau[6], prev_u1[6], prev_e[6], prev_ed[6];
+  long samples = 0;
+  Accumulator() {
+    for (int i = 0; i < 6; ++i)
+      sq_sum[i] = max_abs_error[i] = iae[i] = itae[i] = max_s_phi[i] = 0.0;
+    force_sq_sum = force_peak = control_energy = mechanical_work = tv_tau = tv_u1 = 0.0;
+    c_s = unmatched = effort = deviation = s0_norm = outside = 0.0;
+  }
+};
+
+inline B squared_norm(const B (&v)[6]) {
+  const B p[6] = {v[0] * v[0], v[1] * v[1], v[2] * v[2], v[3] * v[3], v[4] * v[4], v[5] * v[5]};
+  return sum6(p);
+}
+
+inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6], const B (&tau)[6],
+                       const B (&u1)[6], const B (&qd)[6], const B (&s)[6], const B (&e)[6],
+                       const B (&ed)[6], const B (&C1)[6], const B (&C2)[6], const B& phi) {
+  B ae[6], as[6];
+  for (int i = 0; i < 6; ++i) {
+    ae[i] = xsimd::abs(err[i]);
+    as[i] = xsimd::abs(s[i]);
+    m.sq_sum[i] = m.sq_sum[i] + err[i] * err[i];
+    m.max_abs_error[i] = xsimd::max(m.max_abs_error[i], ae[i]);
+    m.iae[i] = m.iae[i] + dt * ae[i];
+    m.itae[i] = m.itae[i] + (dt * B(t)) * ae[i];
+  }
+  const B tau2 = squared_norm(tau);
+  m.force_sq_sum = m.force_sq_sum + tau2 / B(6.0);
+  B peak = xsimd::abs(tau[0]);
+  for (int i = 1; i < 6; ++i) peak = xsimd::max(peak, xsimd::abs(tau[i]));
+  m.force_peak = xsimd::max(m.force_peak, peak);
+  m.control_energy = m.control_energy + dt * tau2;
+  B work[6];
+  for (int i = 0; i < 6; ++i) work[i] = xsimd::abs(tau[i] * qd[i]);
+  m.mechanical_work = m.mechanical_work + dt * sum6(work);
+  m.effort = m.effort + dt * squared_norm(u1);
+  m.deviation = m.deviation + dt * xsimd::sqrt(squared_norm(err));
+  const B s_norm = xsimd::sqrt(squared_norm(s));
+  m.c_s = m.c_s + dt * s_norm;
+  if (m.samples == 0) m.s0_norm = s_norm;
+  const B inf(std::numeric_limits<double>::infinity());
+  B as_max = as[0];
+  for (int i = 0; i < 6; ++i) {
+    const B ratio = xsimd::select(phi > B(0.0), as[i] / phi, inf);
+    m.max_s_phi[i] =
+        xsimd::select(as[i] > B(0.0), xsimd::max(m.max_s_phi[i], ratio), m.max_s_phi[i]);
+    if (i > 0) as_max = xsimd::max(as_max, as[i]);
+  }
+  m.outside = m.outside + xsimd::select(as_max > phi, B(1.0), B(0.0));
+  if (m.samples > 0) {
+    B tv_tau[6], tv_u1[6];
+    for (int i = 0; i < 6; ++i) {
+      tv_tau[i] = xsimd::abs(tau[i] - m.prev_tau[i]);
+      tv_u1[i] = xsimd::abs(u1[i] - m.prev_u1[i]);
+    }
+    m.tv_tau = m.tv_tau + sum6(tv_tau);
+    m.tv_u1 = m.tv_u1 + sum6(tv_u1);
+    // P_C d_hat = [d1; -C2^-1 C1 d1], d1 = (e_{k+1} - e_k)/dt - e_dot_k (docs/fitness.md)
+    B d1[6], d2[6];
+    for (int i = 0; i < 6; ++i) {
+      d1[i] = (e[i] - m.prev_e[i]) / dt - m.prev_ed[i];
+      d2[i] = -(C1[i] / C2[i]) * d1[i];
+    }
+    m.unmatched = m.unmatched + dt * xsimd::sqrt(squared_norm(d1) + squared_norm(d2));
+  }
+  for (int i = 0; i < 6; ++i) {
+    m.prev_tau[i] = tau[i];
+    m.prev_u1[i] = u1[i];
+    m.prev_e[i] = e[i];
+    m.prev_ed[i] = ed[i];
+  }
+  ++m.samples;
+}
+
+inline double lane(const B& v, int i) {
+  alignas(64) double a[W];
+  v.store_aligned(a);
+  return a[i];
+}
+
+// MetricsAccumulator::finish for one lane.
+inline void finish(const Accumulator& m, int i, LaneResult& out) {
+  const double n = static_cast<double>(m.samples);
+  for (int a = 0; a < 6; ++a) {
+    out.mse[a] = m.samples > 0 ? lane(m.sq_sum[a], i) / n : 0.0;
+    out.rmse[a] = std::sqrt(out.mse[a]);
+    out.max_abs_error[a] = lane(m.max_abs_error[a], i);
+    out.iae[a] = lane(m.iae[a], i);
+    out.itae[a] = lane(m.itae[a], i);
+    out.max_abs_s_over_phi[a] = lane(m.max_s_phi[a], i);
+  }
+  out.force_rms = m.samples > 0 ? std::sqrt(lane(m.force_sq_sum, i) / n) : 0.0;
+  out.force_peak = lane(m.force_peak, i);
+  out.control_energy = lane(m.control_energy, i);
+  out.mechanical_work = lane(m.mechanical_work, i);
+  out.tv_tau = lane(m.tv_tau, i);
+  out.tv_u1 = lane(m.tv_u1, i);
+  out.c_s = lane(m.c_s, i);
+  out.unmatched = lane(m.unmatched, i);
+  out.effort = lane(m.effort, i);
+  out.deviation = lane(m.deviation, i);
+  out.s0_norm = lane(m.s0_norm, i);
+  out.time_outside_layer = m.samples > 0 ? lane(m.outside, i) / n : 0.0;
+  out.samples = m.samples;
+}
+
+inline B gather(const Gains* g, int lanes, const double Gains::*field) {
+  alignas(64) double a[W];
+  for (int i = 0; i < W; ++i) a[i] = g[i < lanes ? i : lanes - 1].*field;
+  return B::load_aligned(a);
+}
+inline void gather(const Gains* g, int lanes, const double (Gains::*field)[6], B (&out)[6]) {
+  alignas(64) double a[W];
+  for (int c = 0; c < 6; ++c) {
+    for (int i = 0; i < W; ++i) a[i] = (g[i < lanes ? i : lanes - 1].*field)[c];
+    out[c] = B::load_aligned(a);
+  }
+}
+
+inline Mask all_finite(const B (&v)[6]) {
+  Mask m = finite(v[0]);
+  for (int i = 1; i < 6; ++i) m = m & finite(v[i]);
+  return m;
+}
+inline B max_abs_diff(const B (&a)[6], const B (&b)[6]) {
+  B m = xsimd::abs(a[0] - b[0]);
+  for (int i = 1; i < 6; ++i) m = xsimd::max(m, xsimd::abs(a[i] - b[i]));
+  return m;
+}
+
+// The closed loop of ClosedLoop::run with task-ismc, `lanes` candidates (padding lanes repeat
+// the last one and are not reported).
+inline void run(const Setup& S, const Gains* gains, int lanes, LaneResult* out) {
+  B Kp[6], Kd[6], C1[6], C2[6], K[6];
+  gather(gains, lanes, &Gains::Kp, Kp);
+  gather(gains, lanes, &Gains::Kd, Kd);
+  gather(gains, lanes, &Gains::C1, C1);
+  gather(gains, lanes, &Gains::C2, C2);
+  gather(gains, lanes, &Gains::K, K);
+  const B phi = gather(gains, lanes, &Gains::phi);
+  const B h(S.step), dt(S.control_period), hold(S.hold);
+
+  Mask live = B(0.0) == B(0.0);  // lanes still running
+  bool reported[W] = {};
+  Accumulator acc;
+  double t_end = 0.0;  // simulated time reached (the last completed step)
+  // lanes in `m` stop here: their metrics so far, how and when they ended
+  const auto fail = [&](const Mask& m, Status st, const B& value, double t, int leg) {
+    for (int i = 0; i < lanes; ++i) {
+      if (reported[i] || !m.get(i)) continue;
+      reported[i] = true;
+      finish(acc, i, out[i]);
+      out[i].status = st;
+      out[i].value = lane(value, i);
+      out[i].t_fail = t;
+      out[i].t_end = t_end;
+      out[i].leg = leg;
+    }
+    live = live & !m;
+  };
+
+  // the plant starts on the trajectory (plus the offset), the estimator at the known pose
+  State x;
+  const double* ref0 = S.reference;
+  for (int i = 0; i < 6; ++i) {
+    x.X[i] = B(ref0[i] + S.initial_offset[i]);
+    x.Xd[i] = B(ref0[6 + i]);
+  }
+  Kin k, k_hat, k_mid;
+  kinematics(S.plant, x.X, k);
+  B X_hat[6], Xd_hat[6];
+  for (int i = 0; i < 6; ++i) X_hat[i] = B(ref0[i]);
+  bool warm_ready = false;
+
+  // surface state (core/control/sliding_surface.hpp)
+  B e0[6], ed0[6], I1[6], I2[6], prev_f1[6], prev_f2[6], tau[6];
+  for (int i = 0; i < 6; ++i)
+    e0[i] = ed0[i] = I1[i] = I2[i] = prev_f1[i] = prev_f2[i] = tau[i] = 0.0;
+  bool first = true;
+  long sample = 0;
+  const B tol(S.fk_tolerance), one(1.0), zero(0.0);
+
+  for (long n = 0; n < S.steps; ++n) {
+    const double t = static_cast<double>(n) * S.step;
+    if (n % S.control_every == 0) {
+      const double* ref = S.reference + 18 * sample;
+      B rX[6], rXd[6], rXdd[6];
+      for (int i = 0; i < 6; ++i) {
+        rX[i] = B(ref[i]);
+        rXd[i] = B(ref[6 + i]);
+        rXdd[i] = B(ref[12 + i]);
+      }
+      // leg sensors: lengths of the true pose, quantised; rates J_X X_dot
+      B q_m[6], qd_m[6];
+      matvec(k.JX, x.Xd, qd_m);
+      for (int i = 0; i < 6; ++i)
+        q_m[i] = S.quantization > 0 ? B(S.quantization) * xsimd::round(k.q[i] / B(S.quantization))
+                                    : k.q[i];
+      // estimator: warm-started Newton forward kinematics (core/model/kinematics.cpp)
+      if (!warm_ready) kinematics(S.plant, X_hat, k_hat);
+      warm_ready = true;
+      B residual = max_abs_diff(k_hat.q, q_m);
+      Mask going = live;
+      Lu lu;
+      for (int it = 0; it < S.fk_iterations; ++it) {
+        going = going & (residual > tol);
+        if (!xsimd::any(going)) break;
+        B rhs[6], dX[6];
+        for (int i = 0; i < 6; ++i) rhs[i] = q_m[i] - k_hat.q[i];
+        lu_factor(k_hat.JX, false, lu);
+        lu_solve(lu, rhs, dX);
+        going = going & all_finite(dX);
+        for (int i = 0; i < 6; ++i) X_hat[i] = xsimd::select(going, X_hat[i] + dX[i], X_hat[i]);
+        kinematics(S.plant, X_hat, k_hat);
+        residual = xsimd::select(going, max_abs_diff(k_hat.q, q_m), residual);
+      }
+      lu_factor(k_hat.JX, false, lu);
+      lu_solve(lu, qd_m, Xd_hat);
+      const Mask fk_bad = live & ((residual > B(S.fk_failure_residual)) | !all_finite(X_hat));
+      if (xsimd::any(fk_bad)) fail(fk_bad, Status::fk_failed, residual, t, 0);
+      if (!xsimd::any(live)) break;
+
+      // task-ismc (core/control/task_ismc.cpp)
+      B e[6], ed[6], s[6], a[6];
+      for (int i = 0; i < 6; ++i) {
+        e[i] = rX[i] - X_hat[i];
+        ed[i] = rXd[i] - Xd_hat[i];
+      }
+      if (first) {
+        for (int i = 0; i < 6; ++i) {
+          e0[i] = e[i];
+          ed0[i] = ed[i];
+          I1[i] = I2[i] = zero;
+          prev_f1[i] = ed[i];
+          prev_f2[i] = Kp[i] * e[i] + Kd[i] * ed[i];
+        }
+      }
+      const B dts = first ? zero : dt;
+      first = false;
+      for (int i = 0; i < 6; ++i) {
+        const B f2 = Kp[i] * e[i] + Kd[i] * ed[i];
+        I1[i] = I1[i] + dts * prev_f1[i];
+        I2[i] = I2[i] + dts * prev_f2[i];
+        prev_f1[i] = ed[i];
+        prev_f2[i] = f2;
+        s[i] = C1[i] * (e[i] - e0[i] - I1[i]) + C2[i] * (ed[i] - ed0[i] + I2[i]);
+        a[i] = rXdd[i] + Kp[i] * e[i] + Kd[i] * ed[i];
+      }
+      // switching s / (|s| + phi)
+      const B d = xsimd::sqrt(squared_norm(s)) + phi;
+      B w1[6];
+      for (int i = 0; i < 6; ++i) w1[i] = K[i] * xsimd::select(d > zero, s[i] / d, zero);
+      // nominal model terms at the predicted mid-hold state (core/control/task_space.hpp)
+      B wrench[6], Ma[6], hN[6], Xd_mid[6];
+      const Kin* km = &k_hat;
+      if (S.hold > 0) {
+        B X_mid[6];
+        const B c1 = B(0.5) * hold, c2 = B(0.125) * hold * hold;
+        for (int i = 0; i < 6; ++i) {
+          X_mid[i] = X_hat[i] + c1 * Xd_hat[i] + c2 * a[i];
+          Xd_mid[i] = Xd_hat[i] + c1 * a[i];
+        }
+        kinematics(S.nominal, X_mid, k_mid);
+        km = &k_mid;
+      } else {
+        for (int i = 0; i < 6; ++i) Xd_mid[i] = Xd_hat[i];
+      }
+      B MN[6][6];
+      mass_matrix(S.nominal, *km, MN);
+      matvec(MN, a, Ma);
+      bias(S.nominal, *km, Xd_mid, hN);
+      for (int i = 0; i < 6; ++i) wrench[i] = Ma[i] + hN[i];
+      B u0[6], u1[6];
+      lu_factor(km->JX, true, lu);
+      lu_solve(lu, wrench, u0);
+      lu_solve(lu, w1, u1);
+      for (int i = 0; i < 6; ++i) tau[i] = u0[i] + u1[i];
+      const Mask tau_bad = live & !all_finite(tau);
+      if (xsimd::any(tau_bad)) fail(tau_bad, Status::nonfinite_force, zero, t, 0);
+      if (!xsimd::any(live)) break;
+
+      B err[6];
+      for (int i = 0; i < 6; ++i) err[i] = rX[i] - x.X[i];
+      accumulate(acc, dt, t, err, tau, u1, qd_m, s, e, ed, C1, C2, phi);
+      ++sample;
+    }
+    rk4_step(S.plant, x, tau, h, k, live);
+    t_end = t + S.step;
+    // checks on the true state (ClosedLoop::run's check_state)
+    const Mask state_bad = live & !(all_finite(x.X) & all_finite(x.Xd));
+    if (xsimd::any(state_bad)) fail(state_bad, Status::nonfinite_state, zero, t_end, 0);
+    for (int i = 0; i < 6 && xsimd::any(live); ++i) {
+      const Mask out_of_range =
+          live & !((k.q[i] >= B(S.leg_length_min)) & (k.q[i] <= B(S.leg_length_max)));
+      if (xsimd::any(out_of_range)) fail(out_of_range, Status::leg_length, k.q[i], t_end, i);
+    }
+    if (n % 10 == 0 && xsimd::any(live)) {
+      alignas(64) double cond[W];
+      for (int l = 0; l < W; ++l) {
+        cond[l] = 1.0;
+        if (l >= lanes || !live.get(l)) continue;
+        double m[36];
+        for (int c = 0; c < 6; ++c)
+          for (int r = 0; r < 6; ++r) m[c * 6 + r] = lane(k.JX[r][c], l);
+        cond[l] = S.rcond(m);
+      }
+      const B rc = B::load_aligned(cond);
+      const Mask bad = live & !(rc > B(1.0 / S.max_jacobian_condition));
+      if (xsimd::any(bad)) {
+        const B c = one / rc;
+        fail(bad, Status::condition, c, t_end, 0);
+      }
+    }
+    if (!xsimd::any(live)) break;
+  }
+  for (int i = 0; i < lanes; ++i) {
+    if (reported[i]) continue;
+    finish(acc, i, out[i]);
+    out[i].status = Status::ok;
+    out[i].t_end = t_end;
+  }
+}
+
+}  // namespace ismc::lockstep::ISMC_LOCKSTEP_NS

@@ -1,0 +1,152 @@
+// The lock-step evaluator against the scalar closed loop
+// (docs/performance.md#lock-step-evaluation): the same terms for every candidate, failing ones
+// included; results independent of batch, lane, thread count and instruction set.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+#include "core/design/fitness.hpp"
+#include "core/io/scenario.hpp"
+#include "core/sim/lockstep.hpp"
+#include "core/util/errors.hpp"
+
+namespace ismc {
+namespace {
+
+// 64 random task-ismc candidates of a wide box on the quick scenario: the large switching gains
+// with thin boundary layers drive legs out of their range, so some lanes fail part-way.
+struct LockstepBatch : ::testing::Test {
+  Scenario s = load_scenario("experiments/scenarios/quick.yaml");
+  std::unique_ptr<FitnessEvaluator> f;
+  std::vector<Point> xs;
+  void SetUp() override {
+    if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
+    std::string space = "{space: [";
+    for (int i = 1; i <= 6; ++i)
+      space += "{name: C1_" + std::to_string(i) + ", lower: 0, upper: 3000}, ";
+    for (int i = 1; i <= 6; ++i)
+      space += "{name: K_" + std::to_string(i) + ", lower: 0, upper: 3.0e6}, ";
+    s.design = YAML::Load(space + "{name: phi, lower: 0, upper: 2}]}");
+    f = std::make_unique<FitnessEvaluator>(s, design_space_from(s.design, "task-ismc", s.source));
+    std::mt19937_64 rng(20261214);
+    for (int c = 0; c < 64; ++c) {
+      Point x;
+      for (const auto& v : f->space().variables)
+        x.push_back(std::uniform_real_distribution<double>(v.lower, v.upper)(rng));
+      xs.push_back(x);
+    }
+  }
+};
+
+bool same_bits(const Evaluation& a, const Evaluation& b) {
+  return a.reason == b.reason && a.t_end == b.t_end && a.fitness == b.fitness &&
+         a.terms == b.terms && a.residuals == b.residuals;
+}
+
+TEST_F(LockstepBatch, AgreesWithTheScalarPathOnEveryTermOfEveryCandidateIncludingFailingOnes) {
+  ASSERT_EQ(f->evaluator().rfind("lock-step", 0), 0u) << f->evaluator();
+  const std::vector<Evaluation> fast = f->evaluate_batch(xs, 1);
+  int failed = 0, identical = 0, terms = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const Evaluation ref = f->evaluate(xs[i]);
+    EXPECT_EQ(fast[i].reason, ref.reason) << "candidate " << i;
+    EXPECT_EQ(fast[i].t_end, ref.t_end) << "candidate " << i;
+    failed += !ref.reason.empty();
+    ASSERT_EQ(fast[i].terms.size(), ref.terms.size());
+    for (std::size_t t = 0; t < ref.terms.size(); ++t) {
+      EXPECT_LE(std::abs(fast[i].terms[t] - ref.terms[t]), 1e-9 * std::abs(ref.terms[t]))
+          << "candidate " << i << " term " << fitness_term_names()[t];
+      identical += fast[i].terms[t] == ref.terms[t];
+      ++terms;
+    }
+    EXPECT_LE(std::abs(fast[i].fitness - ref.fitness), 1e-9 * ref.fitness) << "candidate " << i;
+  }
+  // the batch exercises both kinds of lane
+  RecordProperty("failed_lanes", failed);
+  EXPECT_GE(failed, 4);
+  EXPECT_LE(failed, 60);
+  // stronger than asked: the kernels round as the scalar path does (same operations in the same
+  // order), so the terms are bit-identical
+  EXPECT_EQ(identical, terms);
+}
+
+TEST_F(LockstepBatch, ACandidatesResultDependsOnNeitherItsBatchNorItsLaneNorTheThreadCount) {
+  const std::vector<Evaluation> whole = f->evaluate_batch(xs, 1);
+  // the same candidates reversed and cut into batches of 1, 2, 3, ... on 2 threads
+  std::vector<int> order(xs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(xs.size() - 1 - i);
+  std::size_t at = 0;
+  for (int size = 1; at < order.size(); ++size) {
+    std::vector<Point> batch;
+    for (std::size_t j = at; j < std::min(order.size(), at + size); ++j)
+      batch.push_back(xs[order[j]]);
+    const std::vector<Evaluation> part = f->evaluate_batch(batch, 2);
+    for (std::size_t j = 0; j < part.size(); ++j)
+      EXPECT_TRUE(same_bits(part[j], whole[order[at + j]])) << "candidate " << order[at + j];
+    at += batch.size();
+  }
+}
+
+TEST_F(LockstepBatch, EveryInstructionSetGivesTheSameBits) {
+  const ClosedLoop loop(s);
+  const LockstepLoop lanes(loop);
+  std::vector<IsmcGains> gains(13);  // not a multiple of any width: every group size occurs
+  std::mt19937_64 rng(5);
+  for (auto& g : gains) {
+    for (int i = 0; i < 6; ++i) {
+      g.C1[i] = std::uniform_real_distribution<double>(0, 3000)(rng);
+      g.K[i] = std::uniform_real_distribution<double>(0, 3e6)(rng);
+    }
+    g.phi = std::uniform_real_distribution<double>(0, 2)(rng);
+  }
+  const SimdSet widest = simd_set();
+  const std::vector<SimulationResult> ref = lanes.run(gains, SimdSet::sse2);
+  for (SimdSet set : {SimdSet::avx2, SimdSet::avx512}) {
+    if (static_cast<int>(set) > static_cast<int>(widest)) continue;
+    const std::vector<SimulationResult> r = lanes.run(gains, set);
+    for (std::size_t i = 0; i < gains.size(); ++i) {
+      const Metrics &a = ref[i].metrics, &b = r[i].metrics;
+      EXPECT_EQ(r[i].reason, ref[i].reason) << to_string(set) << " candidate " << i;
+      EXPECT_EQ(r[i].t_end, ref[i].t_end);
+      EXPECT_EQ(b.c_s, a.c_s);
+      EXPECT_EQ(b.unmatched, a.unmatched);
+      EXPECT_EQ(b.tv_u1, a.tv_u1);
+      EXPECT_EQ(b.rmse, a.rmse);
+      EXPECT_EQ(b.force_peak, a.force_peak);
+      EXPECT_EQ(b.samples, a.samples);
+    }
+  }
+}
+
+TEST(Lockstep, ServesTaskIsmcOnTheClosedFormPlantWithoutNoiseAndSaysWhyNotOtherwise) {
+  Scenario s = load_scenario("experiments/scenarios/quick.yaml");
+  if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
+  EXPECT_EQ(lockstep_unsupported(s, "task-ismc"), "");
+  EXPECT_NE(lockstep_unsupported(s, "hybrid-ismc").find("task-ismc"), std::string::npos);
+  s.measurement.length_noise = 1e-6;
+  EXPECT_NE(lockstep_unsupported(s, "task-ismc").find("noise"), std::string::npos);
+  s = load_scenario("experiments/scenarios/quick.yaml");
+  s.design = YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}");
+  const FitnessEvaluator hybrid(s, design_space_from(s.design, "hybrid-ismc", s.source));
+  EXPECT_EQ(hybrid.evaluator().rfind("scalar (lock-step not used: it serves task-ismc", 0), 0u)
+      << hybrid.evaluator();
+}
+
+TEST(Lockstep, IsmcSimdNarrowsTheInstructionSetAndABadValueNamesTheVariable) {
+  ::setenv("ISMC_SIMD", "none", 1);
+  EXPECT_EQ(simd_set(), SimdSet::none);
+  ::setenv("ISMC_SIMD", "neon", 1);
+  try {
+    simd_set();
+    ADD_FAILURE() << "ISMC_SIMD=neon accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ISMC_SIMD has value 'neon'"), std::string::npos);
+  }
+  ::unsetenv("ISMC_SIMD");
+}
+
+}  // namespace
+}  // namespace ismc
