@@ -41,8 +41,11 @@ DesignSpace scaling_space() { return paper_box("task-ismc"); }
 
 void serve_scaling(const Scenario& s, const ScalingOptions& o,
                    const std::function<void(const BatchEvaluator&)>& serve) {
+  // the same evaluators in the same order as run_scaling
+  const FitnessEvaluator scalar(s, scaling_space(), SimdSet::none);
   const FitnessEvaluator f(s, scaling_space());
-  for (int t = 1; t <= o.max_threads; ++t) serve(BatchEvaluator(f, t));
+  for (const FitnessEvaluator* fe : {&scalar, &f})
+    for (int t = 1; t <= o.max_threads; ++t) serve(BatchEvaluator(*fe, t));
 }
 
 nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
@@ -52,54 +55,63 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
   out["batch"] = o.batch;
   out["repeats"] = o.repeats;
   const DesignSpace space = scaling_space();
+  // the scalar reference path and the fast path side by side (docs/performance.md)
+  const FitnessEvaluator scalar(s, space, SimdSet::none);
   const FitnessEvaluator f(s, space);
   const std::vector<Point> pts = random_points(space, o.batch, 1);
+  out["evaluator"] = f.evaluator();
 
-  // evaluations per second for 1..N threads, on this process and then on every rank
+  // evaluations per second for 1..N threads, on this process and then on every rank; speed-up
+  // and efficiency against the same path on 1 thread, `vs_scalar` against the scalar path on 1
   std::vector<Evaluation> reference;
-  double rate1 = 0;
+  double rate1 = 0, scalar1 = 0;
   bool identical = true;
   const auto same = [&](const std::vector<Evaluation>& ev) {
     for (std::size_t i = 0; i < ev.size(); ++i)
       identical =
           identical && ev[i].fitness == reference[i].fitness && ev[i].terms == reference[i].terms;
   };
-  const auto row = [&](int ranks, int t, const std::vector<double>& times) {
+  const auto row = [&](const std::string& path, int ranks, int t,
+                       const std::vector<double>& times) {
     const double rate = o.batch / median(times);
     if (ranks == 1 && t == 1) rate1 = rate;
-    nlohmann::json r{{"ranks", ranks},
+    if (path == "scalar" && ranks == 1 && t == 1) scalar1 = rate;
+    nlohmann::json r{{"evaluator", path},
+                     {"ranks", ranks},
                      {"threads", t},
                      {"median_batch_s", median(times)},
                      {"evaluations_per_s", rate},
                      {"speedup", rate / rate1},
-                     {"efficiency", rate / (ranks * t * rate1)}};
+                     {"efficiency", rate / (ranks * t * rate1)},
+                     {"vs_scalar", rate / scalar1}};
     if (o.progress)
-      std::cerr << "scaling: " << ranks << " rank(s) x " << t << " thread(s): " << rate
-                << " evaluations/s\n";
+      std::cerr << "scaling: " << path << ", " << ranks << " rank(s) x " << t
+                << " thread(s): " << rate << " evaluations/s\n";
     return r;
   };
-  for (int t = 1; t <= o.max_threads; ++t) {
-    const BatchEvaluator batch(f, t);
-    std::vector<double> times;
-    std::vector<Evaluation> ev;
-    for (int r = 0; r < o.repeats; ++r)
-      times.push_back(seconds_of([&] { ev = batch.evaluate_batch(pts); }));
-    if (t == 1) reference = ev;
-    same(ev);
-    out["threads"].push_back(row(1, t, times));
-    if (o.ranks > 1) {
-      std::unique_ptr<Objective> spread = o.distribute(batch);
-      times.clear();
+  for (const FitnessEvaluator* fe : {&scalar, &f}) {
+    const std::string path = fe == &scalar ? "scalar" : "fast";
+    nlohmann::json ranked = nlohmann::json::array();
+    for (int t = 1; t <= o.max_threads; ++t) {
+      const BatchEvaluator batch(*fe, t);
+      std::vector<double> times;
+      std::vector<Evaluation> ev;
       for (int r = 0; r < o.repeats; ++r)
-        times.push_back(seconds_of([&] { ev = spread->evaluate_batch(pts); }));
+        times.push_back(seconds_of([&] { ev = batch.evaluate_batch(pts); }));
+      if (reference.empty()) reference = ev;
       same(ev);
-      out["ranks"].push_back(row(o.ranks, t, times));
+      out["threads"].push_back(row(path, 1, t, times));
+      if (o.ranks > 1) {
+        std::unique_ptr<Objective> spread = o.distribute(batch);
+        times.clear();
+        for (int r = 0; r < o.repeats; ++r)
+          times.push_back(seconds_of([&] { ev = spread->evaluate_batch(pts); }));
+        same(ev);
+        ranked.push_back(row(path, o.ranks, t, times));
+      }
     }
-  }
-  if (o.ranks > 1 && o.max_threads > 0) {
-    // rows of the ranks x threads table in order: every thread count at 1 rank, then at N
-    for (const auto& r : out["ranks"]) out["threads"].push_back(r);
-    out.erase("ranks");
+    // rows in order: every thread count at 1 rank, then at N
+    for (const auto& r : ranked) out["threads"].push_back(r);
   }
   out["identical_across_threads"] = identical;
 
@@ -131,13 +143,14 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
 std::string scaling_markdown(const nlohmann::json& j) {
   std::ostringstream os;
   os.precision(4);
-  os << "| ranks | threads | median batch (s) | evaluations/s | speed-up | efficiency |\n"
-        "|---|---|---|---|---|---|\n";
+  os << "Evaluators: `scalar` is the reference path, `fast` is " << j.value("evaluator", "?")
+     << ".\n\n| evaluator | ranks | threads | median batch (s) | evaluations/s | speed-up | "
+        "efficiency | vs scalar on 1 thread |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : j["threads"])
-    os << "| " << r.value("ranks", 1) << " | " << r["threads"].get<int>() << " | "
-       << r["median_batch_s"].get<double>() << " | " << r["evaluations_per_s"].get<double>()
-       << " | " << r["speedup"].get<double>() << " | " << 100 * r["efficiency"].get<double>()
-       << " % |\n";
+    os << "| " << r.value("evaluator", "scalar") << " | " << r.value("ranks", 1) << " | "
+       << r["threads"].get<int>() << " | " << r["median_batch_s"].get<double>() << " | "
+       << r["evaluations_per_s"].get<double>() << " | " << r["speedup"].get<double>() << " | "
+       << 100 * r["efficiency"].get<double>() << " % | " << r.value("vs_scalar", 1.0) << " |\n";
   os << "\nResults identical at every rank and thread count: "
      << (j["identical_across_threads"].get<bool>() ? "yes" : "NO") << "\n\n";
   os << "| trajectory duration (s) | median evaluation (s, 1 thread) |\n|---|---|\n";

@@ -30,6 +30,8 @@ class SlotCollector {
   void field(const char*, int&, Range) {}
   void field(const char*, bool&) {}
   void field(const char*, std::string&, const std::vector<std::string>&) {}
+  template <class E>
+  void field(const char*, E&, const Choices<E>&) {}
   void field(const char*, std::uint64_t&) {}
   template <int N>
   void field(const char* key, Eigen::Matrix<double, N, 1>& v, Range r) {

@@ -317,6 +317,8 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   const ReplayObjective objective(batch, replay, req.designer);
 
   DesignLog log(req.progress, req.progress_label);
+  if (req.progress && req.progress_label.empty())
+    std::cerr << "design: evaluator " << fitness.evaluator() << "\n";
   if (!req.history_path.empty())
     log.stream_to(req.history_path, space.names(), names, replay.size());
   DesignOutcome out;

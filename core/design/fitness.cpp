@@ -65,7 +65,7 @@ FitnessConfig fitness_config_from(const Scenario& s) {
   if (!c.weights.empty() && c.weights.size() != c.factors.size())
     r.fail("weights", to_yaml(s.fitness["weights"]),
            "a list of " + std::to_string(c.factors.size()) + " numbers (one per factor)");
-  r.field("aggregate", c.aggregate, {"mean", "worst"});
+  r.field("aggregate", c.aggregate, aggregate_choices());
   r.field("s0_limit", c.s0_limit, positive());
   YAML::Node pert;
   r.raw("perturbations", pert);
@@ -96,7 +96,7 @@ FitnessConfig fitness_config_from(const Scenario& s) {
   return c;
 }
 
-FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
+FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space, SimdSet simd)
     : scenario_(s), space_(std::move(space)), config_(fitness_config_from(s)) {
   // the controller under design and its base parameters
   ControllerRegistry::instance().get(space_.controller);
@@ -132,12 +132,13 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space)
     }
   }
   // the lock-step evaluator, when it serves every loop of this problem
-  simd_ = simd_set();
+  simd_ = simd;
   for (const auto& loop : loops_) {
     const std::string why = lockstep_unsupported(loop->scenario(), space_.controller);
     if (!why.empty() && scalar_why_.empty()) scalar_why_ = why;
   }
-  if (simd_ == SimdSet::none && scalar_why_.empty()) scalar_why_ = "ISMC_SIMD is none";
+  if (simd_ == SimdSet::none && scalar_why_.empty())
+    scalar_why_ = "the instruction set is none (ISMC_SIMD, or asked for the scalar path)";
   if (scalar_why_.empty())
     for (const auto& loop : loops_) lockstep_.push_back(std::make_unique<LockstepLoop>(*loop));
   const auto& names = fitness_term_names();
@@ -201,8 +202,8 @@ Evaluation FitnessEvaluator::combine(const std::vector<const SimulationResult*>&
   e.terms.assign(per_loop.front().size(), 0.0);
   for (const auto& t : per_loop)
     for (std::size_t i = 0; i < t.size(); ++i)
-      e.terms[i] = config_.aggregate == "worst" ? std::max(e.terms[i], t[i])
-                                                : e.terms[i] + t[i] / per_loop.size();
+      e.terms[i] = config_.aggregate == Aggregate::worst ? std::max(e.terms[i], t[i])
+                                                         : e.terms[i] + t[i] / per_loop.size();
   return e;
 }
 

@@ -17,10 +17,17 @@
 
 namespace ismc {
 
+// How the terms of several plants (fitness.perturbations) combine into one evaluation's.
+enum class Aggregate { mean, worst };
+inline const Choices<Aggregate>& aggregate_choices() {
+  static const Choices<Aggregate> c{{Aggregate::mean, "mean"}, {Aggregate::worst, "worst"}};
+  return c;
+}
+
 struct FitnessConfig {
   std::vector<std::string> factors{"c_s", "unmatched"};
   std::vector<double> weights;  // per factor; empty or 0 entries: normalised at the paper's gains
-  std::string aggregate = "mean";           // over perturbations: mean | worst
+  Aggregate aggregate = Aggregate::mean;    // over perturbations
   double s0_limit = 1e-6;                   // |s(0)| above this is penalised (f = 0)
   std::vector<Perturbation> perturbations;  // empty: the scenario's perturbation
   // one per perturbation: that plant's measurement chain (the scenario's unless the entry has a
@@ -35,7 +42,9 @@ FitnessConfig fitness_config_from(const Scenario& s);
 
 class FitnessEvaluator {
  public:
-  FitnessEvaluator(const Scenario& s, DesignSpace space);
+  // `simd`: the widest instruction set the lock-step evaluator may use (SimdSet::none: the scalar
+  // path only, e.g. to measure one against the other).
+  FitnessEvaluator(const Scenario& s, DesignSpace space, SimdSet simd = simd_set());
 
   Evaluation evaluate(const Point& x) const;
   // Many candidates on `threads` OpenMP threads, in input order: on the lock-step evaluator

@@ -34,6 +34,17 @@ inline Range nonnegative() { return {0.0, INFINITY, false, false}; }
 inline Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 inline Range at_least(double lo) { return {lo, INFINITY, false, false}; }
 
+// An option that takes one of a few named values, held as an enum: parsed once at the boundary,
+// compared as an enum where it is used, written back under its name.
+template <class E>
+using Choices = std::vector<std::pair<E, const char*>>;
+template <class E>
+const char* name_of(E v, const Choices<E>& c) {
+  for (const auto& [e, n] : c)
+    if (e == v) return n;
+  return "?";
+}
+
 class SchemaReader {
  public:
   SchemaReader(YAML::Node node, std::string file, std::string path);
@@ -43,6 +54,15 @@ class SchemaReader {
   void field(const char* key, bool& v);
   void field(const char* key, std::string& v, const std::vector<std::string>& allowed);
   void field(const char* key, std::uint64_t& v);
+  template <class E>
+  void field(const char* key, E& v, const Choices<E>& choices) {
+    std::string name = name_of(v, choices);
+    std::vector<std::string> allowed;
+    for (const auto& c : choices) allowed.push_back(c.second);
+    field(key, name, allowed);
+    for (const auto& [e, n] : choices)
+      if (name == n) v = e;
+  }
   // a fixed-size vector: a list of exactly N numbers, or one number for all N
   template <int N>
   void field(const char* key, Eigen::Matrix<double, N, 1>& v, Range r) {
@@ -93,6 +113,10 @@ class SchemaWriter {
   void field(const char* key, bool& v) { node_[key] = v; }
   void field(const char* key, std::string& v, const std::vector<std::string>&) { node_[key] = v; }
   void field(const char* key, std::uint64_t& v) { node_[key] = v; }
+  template <class E>
+  void field(const char* key, E& v, const Choices<E>& choices) {
+    node_[key] = std::string(name_of(v, choices));
+  }
   template <int N>
   void field(const char* key, Eigen::Matrix<double, N, 1>& v, Range) {
     YAML::Node list(YAML::NodeType::Sequence);

@@ -14,18 +14,36 @@
 namespace ismc {
 namespace {
 
+enum class Scaling { rank, proportional, top };
+enum class Selection { stochastic_uniform, roulette, tournament };
+enum class Crossover { scattered, single_point, two_point, intermediate, arithmetic };
+enum class Mutation { uniform, gaussian, adaptive_feasible };
+const Choices<Scaling> kScaling{
+    {Scaling::rank, "rank"}, {Scaling::proportional, "proportional"}, {Scaling::top, "top"}};
+const Choices<Selection> kSelection{{Selection::stochastic_uniform, "stochastic_uniform"},
+                                    {Selection::roulette, "roulette"},
+                                    {Selection::tournament, "tournament"}};
+const Choices<Crossover> kCrossover{{Crossover::scattered, "scattered"},
+                                    {Crossover::single_point, "single_point"},
+                                    {Crossover::two_point, "two_point"},
+                                    {Crossover::intermediate, "intermediate"},
+                                    {Crossover::arithmetic, "arithmetic"}};
+const Choices<Mutation> kMutation{{Mutation::uniform, "uniform"},
+                                  {Mutation::gaussian, "gaussian"},
+                                  {Mutation::adaptive_feasible, "adaptive_feasible"}};
+
 struct GaOptions {
   int population = 20;
   int generations = 20;
   int elite = 2;
   double crossover_fraction = 0.8;
-  std::string scaling = "rank";
+  Scaling scaling = Scaling::rank;
   double top_fraction = 0.4;
-  std::string selection = "stochastic_uniform";
+  Selection selection = Selection::stochastic_uniform;
   int tournament_size = 4;
-  std::string crossover = "scattered";
+  Crossover crossover = Crossover::scattered;
   double intermediate_ratio = 1.0;
-  std::string mutation = "uniform";
+  Mutation mutation = Mutation::uniform;
   double mutation_rate = 0.01;
   double gaussian_scale = 1.0;
   double gaussian_shrink = 1.0;
@@ -40,14 +58,13 @@ void visit(V& v, GaOptions& o) {
   v.field("generations", o.generations, closed(0, 1e6));
   v.field("elite", o.elite, closed(0, 1e6));
   v.field("crossover_fraction", o.crossover_fraction, closed(0, 1));
-  v.field("scaling", o.scaling, {"rank", "proportional", "top"});
+  v.field("scaling", o.scaling, kScaling);
   v.field("top_fraction", o.top_fraction, Range{0.0, 1.0, true, false});
-  v.field("selection", o.selection, {"stochastic_uniform", "roulette", "tournament"});
+  v.field("selection", o.selection, kSelection);
   v.field("tournament_size", o.tournament_size, closed(1, 1e6));
-  v.field("crossover", o.crossover,
-          {"scattered", "single_point", "two_point", "intermediate", "arithmetic"});
+  v.field("crossover", o.crossover, kCrossover);
   v.field("intermediate_ratio", o.intermediate_ratio, closed(0, 2));
-  v.field("mutation", o.mutation, {"uniform", "gaussian", "adaptive_feasible"});
+  v.field("mutation", o.mutation, kMutation);
   v.field("mutation_rate", o.mutation_rate, closed(0, 1));
   v.field("gaussian_scale", o.gaussian_scale, nonnegative());
   v.field("gaussian_shrink", o.gaussian_shrink, closed(0, 1));
@@ -127,30 +144,53 @@ class GeneticAlgorithm : public Designer {
     return f;
   }
   std::vector<double> scale(const std::vector<double>& fit, int n_parents) const {
-    if (o_.scaling == "proportional") return ga::scale_proportional(fit, n_parents);
-    if (o_.scaling == "top") return ga::scale_top(fit, n_parents, o_.top_fraction);
+    switch (o_.scaling) {
+      case Scaling::proportional:
+        return ga::scale_proportional(fit, n_parents);
+      case Scaling::top:
+        return ga::scale_top(fit, n_parents, o_.top_fraction);
+      case Scaling::rank:
+        break;
+    }
     return ga::scale_rank(fit, n_parents);
   }
   std::vector<int> select(const std::vector<double>& e, int n, Rng& rng) const {
-    if (o_.selection == "roulette") return ga::select_roulette(e, n, rng);
-    if (o_.selection == "tournament") return ga::select_tournament(e, n, o_.tournament_size, rng);
+    switch (o_.selection) {
+      case Selection::roulette:
+        return ga::select_roulette(e, n, rng);
+      case Selection::tournament:
+        return ga::select_tournament(e, n, o_.tournament_size, rng);
+      case Selection::stochastic_uniform:
+        break;
+    }
     return ga::select_stochastic_uniform(e, n, rng);
   }
   Point cross(const Point& a, const Point& b, Rng& rng) const {
-    if (o_.crossover == "single_point") return ga::crossover_single_point(a, b, rng);
-    if (o_.crossover == "two_point") return ga::crossover_two_point(a, b, rng);
-    if (o_.crossover == "intermediate")
-      return ga::crossover_intermediate(a, b, o_.intermediate_ratio, rng);
-    if (o_.crossover == "arithmetic") return ga::crossover_arithmetic(a, b, rng);
+    switch (o_.crossover) {
+      case Crossover::single_point:
+        return ga::crossover_single_point(a, b, rng);
+      case Crossover::two_point:
+        return ga::crossover_two_point(a, b, rng);
+      case Crossover::intermediate:
+        return ga::crossover_intermediate(a, b, o_.intermediate_ratio, rng);
+      case Crossover::arithmetic:
+        return ga::crossover_arithmetic(a, b, rng);
+      case Crossover::scattered:
+        break;
+    }
     return ga::crossover_scattered(a, b, rng);
   }
   Point mutate(const Point& x, int g, double step, const std::vector<double>& lo,
                const std::vector<double>& hi, Rng& rng) const {
-    if (o_.mutation == "gaussian")
-      return ga::mutate_gaussian(x, o_.gaussian_scale, o_.gaussian_shrink, g, o_.generations, lo,
-                                 hi, rng);
-    if (o_.mutation == "adaptive_feasible")
-      return ga::mutate_adaptive_feasible(x, step, lo, hi, rng);
+    switch (o_.mutation) {
+      case Mutation::gaussian:
+        return ga::mutate_gaussian(x, o_.gaussian_scale, o_.gaussian_shrink, g, o_.generations, lo,
+                                   hi, rng);
+      case Mutation::adaptive_feasible:
+        return ga::mutate_adaptive_feasible(x, step, lo, hi, rng);
+      case Mutation::uniform:
+        break;
+    }
     return ga::mutate_uniform(x, o_.mutation_rate, lo, hi, rng);
   }
 

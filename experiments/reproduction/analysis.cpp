@@ -106,13 +106,19 @@ Eq21Bound eq21_bound(const Scenario& s, long samples) {
   return b;
 }
 
+Point paper_box_vertex() {
+  Point x;
+  for (const auto& var : paper_box("task-ismc").variables)
+    x.push_back(var.parameter == "C1" ? var.lower : var.upper);
+  return x;
+}
+
 VertexCheck vertex_check(const Scenario& ds, int threads) {
   VertexCheck v;
   const DesignSpace space = paper_box("task-ismc");
   const FitnessEvaluator f(ds, space);
   const BatchEvaluator batch(f, threads);
-  for (const auto& var : space.variables)
-    v.x.push_back(var.parameter == "C1" ? var.lower : var.upper);
+  v.x = paper_box_vertex();
   v.eval = batch.evaluate_batch({v.x})[0];
   v.bounds = diagnose_bounds(batch, v.x, v.eval.fitness, true);
   return v;

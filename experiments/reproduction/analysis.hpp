@@ -44,6 +44,9 @@ struct VertexCheck {
 std::vector<PhiRow> phi_study(const Scenario& s, const std::vector<double>& phis, int threads);
 StepTiming time_control_steps(const Scenario& s, long samples);
 Eq21Bound eq21_bound(const Scenario& s, long samples);
+// The vertex of the paper box where the best designers end under the paper's fitness: every C1
+// at its lower bound, every K at its upper bound (docs/design_problems.md).
+Point paper_box_vertex();
 VertexCheck vertex_check(const Scenario& design_scenario, int threads);
 
 }  // namespace ismc::repro

@@ -287,7 +287,10 @@ void write_outputs(const Reproduction& r) {
     md << "\n## The comparison on the MuJoCo plant\n\nThe same runs (controllers, gains, "
           "measurement chain) with the plant simulated by MuJoCo (scenario key plant.engine: "
           "mujoco; the generated model is `plant.mjcf.xml`, docs/plant_mujoco.md): per-axis mean "
-          "square error, and the RMSE on MuJoCo relative to the closed-form plant's.\n\n"
+          "square error, and the RMSE on MuJoCo relative to the closed-form plant's. The designed "
+          "gains are the GA's and those of the best designers: under the paper's fitness they "
+          "end on the vertex of the paper box (`task-ismc (box vertex)`, every C1 at 100 and "
+          "every K at 15000; see the paper box's vertex above).\n\n"
        << "| controller | x | y | z | alpha | beta | gamma | RMSE ratio (min-max) | status |\n"
           "|---|---|---|---|---|---|---|---|---|\n";
     mse_mujoco << "controller,x,y,z,alpha,beta,gamma,rmse_ratio_min,rmse_ratio_max,status\n";

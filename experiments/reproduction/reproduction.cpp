@@ -96,6 +96,11 @@ Reproduction run(const Options& o) {
              "task-ismc",
              gains_node(r.design.result.best_x, space, "task-ismc", s),
              {}},
+            // what the best designers reach under the paper's fitness (section 5 below)
+            {"task-ismc (box vertex)",
+             "task-ismc",
+             gains_node(paper_box_vertex(), space, "task-ismc", s),
+             {}},
             {"hybrid-ismc (paper gains)", "hybrid-ismc", paper_ismc_gains(), {}}};
   Scenario logged = s;
   const long samples = std::lround(s.trajectory.duration / s.simulation.control_period());
