@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
+#include "benchmarks/harness/fingerprint.hpp"
 #include "tests/cli_support.hpp"
 
 namespace ismc {
@@ -49,11 +51,11 @@ TEST(RunFolders,
   };
   const std::vector<Case> cases{
       {"budget", suite_text(16), "design.budget: 12 in the run, 16 now"},
-      {"scenario", suite_text(12, longer), "fitness.s0_limit: not set in the run, 1e-05 now"},
+      {"scenario", suite_text(12, longer), "fitness.s0_limit: 1e-06 in the run, 1e-05 now"},
       {"set list", suite_text(12, kQuick, ", \"simulation.log_every=2\""),
        "simulation.log_every: 1 in the run, 2 now"},
       {"designer option", suite_text(12, kQuick, ", \"design.ga.mutation_rate=0.5\""),
-       "design.ga.mutation_rate: not set in the run, 0.5 now"}};
+       "design.ga.mutation_rate: 0.01 in the run, 0.5 now"}};
   for (const auto& c : cases) {
     const auto r = suite(dir.write("changed.yaml", c.text), out);
     EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
@@ -105,8 +107,7 @@ TEST(RunFolders, DesignOutHoldingAnotherRunIsRefusedAndForceMovesItAside) {
   EXPECT_EQ(test::slurp(out + "/result.json"), result);
   r = test::run_cli(base + "--budget 6 --set design.random.batch=3 --out " + out);
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("design.random.batch: not set in the run, 3 now"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("design.random.batch: 20 in the run, 3 now"), std::string::npos) << r.err;
   // the same design again may reuse its folder
   r = test::run_cli(base + "--budget 6 --out " + out);
   EXPECT_EQ(r.code, 0) << r.err;
@@ -228,6 +229,56 @@ TEST(RunFolders, DesignRefusesATypoInTheOptionsOfADesignerNotSelected) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("initial_stp"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("d")));
+}
+
+// The scenario.yaml beside a design writes every fitness and design key with its value (the
+// space as its variables, every option of the designer); read back it is the same run: the same
+// fingerprint and the same history, bit for bit.
+TEST(RunFolders, ResolvedDesignScenarioReadBackGivesTheSameFingerprintAndHistory) {
+  test::TempDir dir;
+  const std::string a = dir.file("a"), b = dir.file("b");
+  ASSERT_EQ(test::run_cli("design --quiet --scenario " + kQuick +
+                          " --designer ga --budget 18 --set design.ga.population=6 --out " + a)
+                .code,
+            0);
+  const std::string resolved = test::slurp(a + "/scenario.yaml");
+  for (const char* key : {"aggregate: mean", "s0_limit:", "perturbations: ~", "- {name: K_6",
+                          "mutation_rate: 0.01", "population: 6"})
+    EXPECT_NE(resolved.find(key), std::string::npos) << key;
+  ASSERT_EQ(test::run_cli("design --quiet --scenario " + a + "/scenario.yaml --out " + b).code, 0);
+  const auto values = [](const std::string& dir) {
+    return nlohmann::json::parse(test::slurp(dir + "/fingerprint.json"))["values"];
+  };
+  EXPECT_EQ(values(a), values(b));
+  // history.csv without its last column (wall time)
+  const auto strip = [](const std::string& text) {
+    std::string out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(strip(test::slurp(a + "/history.csv")), strip(test::slurp(b + "/history.csv")));
+}
+
+// A run folder made before the fitness and design sections were resolved (those sections as
+// given in its fingerprint) holds the same run: accepted; another run is still refused.
+TEST(RunFolders, AFingerprintOfTheOlderFormHoldsTheSameRun) {
+  test::TempDir dir;
+  const Scenario s = load_scenario(kQuick);
+  DesignRequest req;
+  req.designer = "random";
+  req.budget = {4, 0};
+  const bench::Fingerprint now = bench::design_fingerprint(s, req);
+  ASSERT_FALSE(now.legacy.empty());
+  ASSERT_NE(now.values, now.legacy);
+  const std::string d = dir.file("old");
+  fs::create_directories(d);
+  bench::write_fingerprint(d, bench::Fingerprint{"design", now.legacy, {}});
+  EXPECT_EQ(bench::run_folder_conflict(d, now), "");
+  req.budget = {5, 0};
+  EXPECT_NE(bench::run_folder_conflict(d, bench::design_fingerprint(s, req))
+                .find("design.budget: 4 in the run, 5 now"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -61,21 +61,35 @@ std::string shown(const std::string& v) {
 
 YAML::Node design_scenario_yaml(const Scenario& s, const DesignRequest& req) {
   YAML::Node out = resolved_yaml(s);
+  out["design"] = resolved_design_yaml(s, req);
+  return out;
+}
+
+namespace {
+// What design_scenario_yaml wrote before the fitness and design sections were resolved.
+YAML::Node legacy_yaml(const Scenario& s, YAML::Node resolved) {
+  resolved["fitness"] = YAML::Clone(s.fitness);
+  return resolved;
+}
+}  // namespace
+
+Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req) {
+  Fingerprint f = from_yaml("design", design_scenario_yaml(s, req));
+  YAML::Node old = legacy_yaml(s, resolved_yaml(s));
   YAML::Node design = YAML::Clone(s.design.IsMap() ? s.design : YAML::Node(YAML::NodeType::Map));
   design["designer"] = req.designer;
   design["budget"] = req.budget.evaluations;
   design["seed"] = req.seed;
   design["wall_time"] = req.budget.wall_seconds;
-  out["design"] = design;
-  return out;
+  old["design"] = design;
+  f.legacy = from_yaml("design", old).values;
+  return f;
 }
 
-Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req) {
-  return from_yaml("design", design_scenario_yaml(s, req));
-}
-
-Fingerprint simulate_fingerprint(const YAML::Node& resolved) {
-  return from_yaml("simulate", resolved);
+Fingerprint simulate_fingerprint(const Scenario& s, const YAML::Node& resolved) {
+  Fingerprint f = from_yaml("simulate", resolved);
+  f.legacy = from_yaml("simulate", legacy_yaml(s, YAML::Clone(resolved))).values;
+  return f;
 }
 
 std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& now,
@@ -131,7 +145,11 @@ std::string run_folder_conflict(const std::string& dir, const Fingerprint& fp) {
     } catch (const nlohmann::json::exception& e) {
       return "its fingerprint.json cannot be read (" + std::string(e.what()) + ")";
     }
-    return fingerprint_differences(run, fp);
+    const std::string why = fingerprint_differences(run, fp);
+    if (!why.empty() && !fp.legacy.empty() &&
+        fingerprint_differences(run, Fingerprint{fp.kind, fp.legacy, {}}).empty())
+      return "";  // the same run, written by an older ismc
+    return why;
   }
   for (const char* f : kRunFiles)
     if (fs::exists(dir + "/" + f))

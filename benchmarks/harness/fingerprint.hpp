@@ -17,16 +17,20 @@ constexpr int kFingerprintFormat = 1;
 struct Fingerprint {
   std::string kind;                           // "design" | "simulate"
   std::map<std::string, std::string> values;  // key path (e.g. design.budget) -> YAML text
+  // The same run as ismc wrote it before the fitness and design sections were resolved (those
+  // sections as given): a folder holding this older fingerprint holds the same run.
+  std::map<std::string, std::string> legacy;
   bool operator==(const Fingerprint& o) const { return kind == o.kind && values == o.values; }
 };
 
-// The resolved scenario with the request written into its `design` section (designer, budget,
-// seed, wall_time): the scenario.yaml beside a design, on which `ismc design` reruns it.
+// The resolved scenario with the resolved `design` section of the request (controller, space,
+// designer, budget, seed, wall_time, the family options): the scenario.yaml beside a design, on
+// which `ismc design` reruns it.
 YAML::Node design_scenario_yaml(const Scenario& s, const DesignRequest& req);
 // A design: the scenario as design_scenario_yaml writes it.
 Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req);
 // A simulation: its resolved scenario (controller, gains and duration included).
-Fingerprint simulate_fingerprint(const YAML::Node& resolved);
+Fingerprint simulate_fingerprint(const Scenario& s, const YAML::Node& resolved);
 
 // The differences of `now` against the fingerprint of a run folder, as
 // "key: A in the run, B now; ..." (at most `max_items`); empty if they are equal.

@@ -114,6 +114,37 @@ DesignRequest design_request_from(const Scenario& s) {
   return req;
 }
 
+YAML::Node resolved_design_yaml(const Scenario& s, const DesignRequest& req) {
+  const YAML::Node given = s.design.IsMap() ? s.design : YAML::Node(YAML::NodeType::Map);
+  const DesignSpace space = design_space_from(given, s.controller, s.source);
+  YAML::Node out(YAML::NodeType::Map);
+  out["controller"] = space.controller;
+  YAML::Node vars(YAML::NodeType::Sequence);
+  for (const auto& v : space.variables) {
+    YAML::Node var(YAML::NodeType::Map);
+    var["name"] = v.name;
+    var["lower"] = v.lower;
+    var["upper"] = v.upper;
+    var.SetStyle(YAML::EmitterStyle::Flow);
+    vars.push_back(var);
+  }
+  out["space"] = vars;
+  out["designer"] = req.designer;
+  out["budget"] = req.budget.evaluations;
+  out["seed"] = req.seed;
+  out["wall_time"] = req.budget.wall_seconds;
+  const auto& registry = DesignerRegistry::instance();
+  const std::string family = req.designer.substr(0, req.designer.find(':'));
+  for (const auto& kv : given) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "controller" || k == "space") continue;
+    if (std::find(std::begin(kRunKeys), std::end(kRunKeys), k) != std::end(kRunKeys)) continue;
+    out[k] = registry.resolve(k, kv.second, s.source);
+  }
+  if (!out[family]) out[family] = registry.resolve(family, YAML::Node(), s.source);
+  return out;
+}
+
 std::string history_csv_header(const std::vector<std::string>& vars,
                                const std::vector<std::string>& terms) {
   std::string head = "index,iteration";

@@ -59,6 +59,11 @@ struct DesignProblem {
 // defaults of DesignRequest for what it leaves out.
 DesignRequest design_request_from(const Scenario& s);
 
+// The `design` section of a run of `req` with every key and its value: the controller, the space
+// as its list of variables, designer, budget, seed, wall_time, and each designer family's
+// section present (and the requested one's) with every option (docs/outputs.md).
+YAML::Node resolved_design_yaml(const Scenario& s, const DesignRequest& req);
+
 // Records every evaluation (for history.csv), optionally appends it to a file, and prints
 // progress if asked (at most about once a second, plus the first and the last iteration).
 class DesignLog : public DesignObserver {

@@ -37,6 +37,13 @@ std::string DesignerRegistry::names_list() const {
   return list;
 }
 
+YAML::Node DesignerRegistry::resolve(const std::string& family, const YAML::Node& options,
+                                     const std::string& file) const {
+  const auto it = designers_.find(family);
+  if (it == designers_.end() || !it->second.resolve) return YAML::Clone(options);
+  return it->second.resolve(options, file, "design." + family + ".");
+}
+
 std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name, const YAML::Node& options,
                                                  const std::string& file) const {
   check();

@@ -24,6 +24,10 @@ struct DesignerInfo {
   std::function<std::unique_ptr<Designer>(const std::string& algorithm, const YAML::Node& options,
                                           const std::string& file, const std::string& path)>
       make;
+  // The option section with every option and its value (defaults filled in), as it reads back.
+  std::function<YAML::Node(const YAML::Node& options, const std::string& file,
+                           const std::string& path)>
+      resolve;
 };
 
 struct UnavailableFamily {
@@ -42,6 +46,10 @@ class DesignerRegistry {
   std::unique_ptr<Designer> make(const std::string& name, const YAML::Node& options,
                                  const std::string& file) const;
   std::vector<DesignerInfo> list() const;
+  // The option section of `family` with every option and its value; an unbuilt or unknown family's
+  // section is returned as given.
+  YAML::Node resolve(const std::string& family, const YAML::Node& options,
+                     const std::string& file) const;
   // A registration error found before main; make() and list() raise it as an InputError.
   void defer_error(const std::string& message) { deferred_error_ = message; }
   std::vector<UnavailableFamily> unavailable() const { return unavailable_; }
@@ -93,6 +101,13 @@ DesignerInfo designer_entry(std::string name, std::string description,
       return std::make_unique<D>(o, DesignerArgs{algorithm, file, path});
     else
       return std::make_unique<D>(o);
+  };
+  info.resolve = [](const YAML::Node& options, const std::string& file,
+                    const std::string& path) -> YAML::Node {
+    O o = parse_options<O>(options, file, path);
+    SchemaWriter w;
+    visit(w, o);
+    return w.node();
   };
   return info;
 }

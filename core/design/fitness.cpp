@@ -96,6 +96,37 @@ FitnessConfig fitness_config_from(const Scenario& s) {
   return c;
 }
 
+YAML::Node fitness_yaml(const FitnessConfig& c) {
+  YAML::Node out(YAML::NodeType::Map);
+  YAML::Node factors(YAML::NodeType::Sequence), weights(YAML::NodeType::Sequence);
+  for (const auto& f : c.factors) factors.push_back(f);
+  for (double w : c.weights) weights.push_back(w);
+  factors.SetStyle(YAML::EmitterStyle::Flow);
+  weights.SetStyle(YAML::EmitterStyle::Flow);
+  out["factors"] = factors;
+  out["weights"] = weights;  // empty: normalised at the scenario's own gains
+  out["aggregate"] = std::string(name_of(c.aggregate, aggregate_choices()));
+  out["s0_limit"] = c.s0_limit;
+  if (c.perturbations.empty()) {
+    out["perturbations"] = YAML::Node(YAML::NodeType::Null);  // the scenario's plant
+  } else {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < c.perturbations.size(); ++i) {
+      SchemaWriter w;
+      Perturbation p = c.perturbations[i];
+      visit(w, p);
+      YAML::Node entry = w.node();
+      SchemaWriter mw;
+      MeasurementParams m = c.measurements[i];
+      visit(mw, m);
+      entry["measurement"] = mw.node();
+      list.push_back(entry);
+    }
+    out["perturbations"] = list;
+  }
+  return out;
+}
+
 FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space, SimdSet simd)
     : scenario_(s), space_(std::move(space)), config_(fitness_config_from(s)) {
   // the controller under design and its base parameters

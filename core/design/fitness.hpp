@@ -39,6 +39,9 @@ struct FitnessConfig {
 const std::vector<std::string>& fitness_term_names();
 // Parse and validate the scenario's `fitness` section.
 FitnessConfig fitness_config_from(const Scenario& s);
+// The section with every key and its value, as fitness_config_from reads it back (resolved
+// scenario.yaml, docs/outputs.md).
+YAML::Node fitness_yaml(const FitnessConfig& c);
 
 class FitnessEvaluator {
  public:

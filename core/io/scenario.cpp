@@ -1,5 +1,7 @@
 #include "core/io/scenario.hpp"
 
+#include "core/design/fitness.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -79,7 +81,8 @@ YAML::Node resolved_yaml(const Scenario& s) {
   SchemaWriter w;
   visit_scenario(w, copy);
   YAML::Node out = w.node();
-  out["controllers"] = validate_controllers(s);  // every controller's resolved parameters
+  out["controllers"] = validate_controllers(s);           // every controller's resolved parameters
+  out["fitness"] = fitness_yaml(fitness_config_from(s));  // every fitness key and its value
   // plant.engine is written only when it is not the default closed-form plant: the resolved
   // scenario (and so every fingerprint and committed result) of a closed-form run is the same as
   // before the key existed, and still reads back to the same scenario

@@ -82,7 +82,7 @@ int run(const SimulateArgs& a) {
   if (a.duration > 0) s.trajectory.duration = a.duration;
   const YAML::Node resolved = resolved_yaml(s);
   const bool fresh = !std::filesystem::exists(a.out);
-  bench::claim_run_folder(a.out, bench::simulate_fingerprint(resolved), a.force, "--out");
+  bench::claim_run_folder(a.out, bench::simulate_fingerprint(s, resolved), a.force, "--out");
   try {
     return simulate_into(s, resolved, a, design_fitness);
   } catch (const InputError&) {
