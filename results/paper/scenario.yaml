@@ -85,6 +85,10 @@ controllers:
     K: [7983, 7218, 13074, 6563, 8468, 6739]
     phi: 1
 fitness:
-  {}
+  factors: [c_s, unmatched]
+  weights: []
+  aggregate: mean
+  s0_limit: 9.9999999999999995e-07
+  perturbations: ~
 design:
   {}
