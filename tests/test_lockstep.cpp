@@ -90,6 +90,27 @@ TEST_F(LockstepBatch, ACandidatesResultDependsOnNeitherItsBatchNorItsLaneNorTheT
   }
 }
 
+// Several plants (fitness.perturbations, one with its own measurement chain) and the worst case
+// over them: a lane that fails on the first plant ends there, as on the scalar path.
+TEST_F(LockstepBatch, AgreesOnASetOfPlantsWithTheirOwnMeasurementChainsAndTheWorstCase) {
+  s.fitness = YAML::Load(
+      "{aggregate: worst, perturbations: [{platform_mass_factor: 1.4}, "
+      "{platform_mass_factor: 0.8, measurement: {length_quantization: 1.0e-5}}]}");
+  const FitnessEvaluator plants(s, design_space_from(s.design, "task-ismc", s.source));
+  ASSERT_EQ(plants.evaluator().rfind("lock-step", 0), 0u) << plants.evaluator();
+  const std::vector<Point> some(xs.begin(), xs.begin() + 20);
+  const std::vector<Evaluation> fast = plants.evaluate_batch(some, 2);
+  int failed = 0;
+  for (std::size_t i = 0; i < some.size(); ++i) {
+    const Evaluation ref = plants.evaluate(some[i]);
+    EXPECT_TRUE(same_bits(fast[i], ref))
+        << "candidate " << i << ": " << fast[i].reason << " / " << ref.reason;
+    failed += !ref.reason.empty();
+  }
+  EXPECT_GE(failed, 1);
+  EXPECT_LT(failed, 20);
+}
+
 TEST_F(LockstepBatch, EveryInstructionSetGivesTheSameBits) {
   const ClosedLoop loop(s);
   const LockstepLoop lanes(loop);
