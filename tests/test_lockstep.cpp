@@ -111,6 +111,35 @@ TEST_F(LockstepBatch, AgreesOnASetOfPlantsWithTheirOwnMeasurementChainsAndTheWor
   EXPECT_LT(failed, 20);
 }
 
+// Control sampled every 4 steps, with and without the hold compensation of the model terms.
+TEST_F(LockstepBatch, AgreesWithControlHeldOverSeveralStepsWithAndWithoutHoldCompensation) {
+  for (bool hold : {true, false}) {
+    s.simulation.control_every = 4;
+    s.simulation.hold_compensation = hold;
+    const FitnessEvaluator held(s, design_space_from(s.design, "task-ismc", s.source));
+    // gains of the paper box's size, which the slower sampling still stabilises
+    std::vector<Point> some;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int c = 0; c < 12; ++c) {
+      Point x;
+      for (int i = 0; i < 6; ++i) x.push_back(100 + 300 * u(rng));
+      for (int i = 0; i < 6; ++i) x.push_back(5000 + 10000 * u(rng));
+      x.push_back(0.5 + 1.5 * u(rng));
+      some.push_back(x);
+    }
+    const std::vector<Evaluation> fast = held.evaluate_batch(some, 1);
+    int ok = 0;
+    for (std::size_t i = 0; i < some.size(); ++i) {
+      const Evaluation ref = held.evaluate(some[i]);
+      EXPECT_TRUE(same_bits(fast[i], ref))
+          << "hold " << hold << " candidate " << i << ": " << fast[i].reason;
+      ok += ref.reason.empty();
+    }
+    EXPECT_GE(ok, 6) << "hold " << hold;
+  }
+}
+
 TEST_F(LockstepBatch, EveryInstructionSetGivesTheSameBits) {
   const ClosedLoop loop(s);
   const LockstepLoop lanes(loop);
