@@ -174,7 +174,9 @@ TEST(HybridIsmc, LawAtHandSetStatesMatchesTheFormula) {
     EXPECT_LT((sig.s - sv).cwiseAbs().maxCoeff(), 1e-9 * (1 + sv.norm())) << "k=" << k;
     EXPECT_LT((sig.u1 - u1).cwiseAbs().maxCoeff(), 1e-9 * K.maxCoeff()) << "k=" << k;
     EXPECT_LT((tau - tau0 - u1).cwiseAbs().maxCoeff(), 1e-9 * (scale + K.maxCoeff())) << "k=" << k;
-    if (k == 1) EXPECT_GT(u1.cwiseAbs().maxCoeff(), 0.1 * K.minCoeff());  // not vacuous
+    if (k == 1) {
+      EXPECT_GT(u1.cwiseAbs().maxCoeff(), 0.1 * K.minCoeff());  // not vacuous
+    }
   }
 }
 
