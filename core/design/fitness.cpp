@@ -262,23 +262,24 @@ void FitnessEvaluator::score(Evaluation& e) const {
   }
 }
 
+std::string FitnessEvaluator::refusal(const Point& x) const {
+  bool finite = static_cast<int>(x.size()) == space_.dimension();
+  for (double v : x) finite = finite && std::isfinite(v);
+  if (!finite) return "non-finite candidate or wrong dimension";
+  for (int i = 0; i < space_.dimension(); ++i) {
+    const auto& v = space_.variables[i];
+    if (!(x[i] >= v.lower && x[i] <= v.upper))
+      return "out of bounds: " + v.name + " = " + num(x[i]) + " outside [" + num(v.lower) + ", " +
+             num(v.upper) + "]";
+  }
+  return {};
+}
+
 Evaluation FitnessEvaluator::evaluate(const Point& x) const {
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation e;
-  bool finite = static_cast<int>(x.size()) == space_.dimension();
-  for (double v : x) finite = finite && std::isfinite(v);
-  if (!finite) {
-    e.reason = "non-finite candidate or wrong dimension";
-  } else if (!space_.contains(x)) {
-    for (int i = 0; i < space_.dimension(); ++i) {
-      const auto& v = space_.variables[i];
-      if (!(x[i] >= v.lower && x[i] <= v.upper)) {
-        e.reason = "out of bounds: " + v.name + " = " + num(x[i]) + " outside [" + num(v.lower) +
-                   ", " + num(v.upper) + "]";
-        break;
-      }
-    }
-  } else {
+  e.reason = refusal(x);
+  if (e.reason.empty()) {
     // never throws: a failure of any kind is a penalised evaluation with its reason
     try {
       e = run(x);
@@ -312,10 +313,8 @@ std::vector<Evaluation> FitnessEvaluator::evaluate_batch(const std::vector<Point
   std::vector<IsmcGains> gains;
   for (int i = 0; i < n; ++i) {
     const Point& x = xs[i];
-    bool valid = static_cast<int>(x.size()) == space_.dimension() && space_.contains(x);
-    for (double v : x) valid = valid && std::isfinite(v);
     IsmcGains g;
-    if (valid && parameters_as(*prototype_, bound_, x.data(), g, nullptr)) {
+    if (refusal(x).empty() && parameters_as(*prototype_, bound_, x.data(), g, nullptr)) {
       lanes.push_back(i);
       gains.push_back(g);
     } else {

@@ -70,6 +70,8 @@ class FitnessEvaluator {
   // One closed-loop run per perturbation with the design variables at `x` (empty: the
   // scenario's own gains).
   Evaluation run(const Point& x) const;
+  // Why `x` is not simulated at all (wrong dimension, non-finite, out of bounds); empty if it is.
+  std::string refusal(const Point& x) const;
   // One evaluation from its runs on each perturbation's loop (in order; a failed run ends it).
   Evaluation combine(const std::vector<const SimulationResult*>& runs) const;
   void score(Evaluation& e) const;

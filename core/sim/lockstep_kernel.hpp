@@ -399,33 +399,30 @@ inline void forward_dynamics(const BodyModel& P, const Kin& k, const B (&Xd)[6],
   solve_spd(M, rhs, Xdd);
 }
 
+// s + step * (rate of X, rate of X_dot), as plant.cpp's advance()
+inline State advance(const State& s, const B (&dX)[6], const B (&dXd)[6], const B& step) {
+  State out;
+  for (int i = 0; i < 6; ++i) {
+    out.X[i] = s.X[i] + step * dX[i];
+    out.Xd[i] = s.Xd[i] + step * dXd[i];
+  }
+  return out;
+}
+
 // One RK4 step with tau held (core/model/plant.cpp); k holds the kinematics of s on entry and of
 // the new state on return.
 inline void rk4_step(const BodyModel& P, State& s, const B (&tau)[6], const B& h, Kin& k,
                      const Mask& live) {
   const B half = B(0.5) * h, sixth = h / B(6.0), two(2.0);
   B d1[6], d2[6], d3[6], d4[6];
-  State st;
   forward_dynamics(P, k, s.Xd, tau, live, d1);
-  for (int i = 0; i < 6; ++i) {
-    st.X[i] = s.X[i] + half * s.Xd[i];
-    st.Xd[i] = s.Xd[i] + half * d1[i];
-  }
-  const State s2 = st;
+  const State s2 = advance(s, s.Xd, d1, half);
   kinematics(P, s2.X, k);
   forward_dynamics(P, k, s2.Xd, tau, live, d2);
-  for (int i = 0; i < 6; ++i) {
-    st.X[i] = s.X[i] + half * s2.Xd[i];
-    st.Xd[i] = s.Xd[i] + half * d2[i];
-  }
-  const State s3 = st;
+  const State s3 = advance(s, s2.Xd, d2, half);
   kinematics(P, s3.X, k);
   forward_dynamics(P, k, s3.Xd, tau, live, d3);
-  for (int i = 0; i < 6; ++i) {
-    st.X[i] = s.X[i] + h * s3.Xd[i];
-    st.Xd[i] = s.Xd[i] + h * d3[i];
-  }
-  const State s4 = st;
+  const State s4 = advance(s, s3.Xd, d3, h);
   kinematics(P, s4.X, k);
   forward_dynamics(P, k, s4.Xd, tau, live, d4);
   for (int i = 0; i < 6; ++i) {
