@@ -142,7 +142,7 @@ TEST_F(LockstepBatch, AgreesWithControlHeldOverSeveralStepsWithAndWithoutHoldCom
 
 TEST_F(LockstepBatch, EveryInstructionSetGivesTheSameBits) {
   const ClosedLoop loop(s);
-  const LockstepLoop lanes(loop);
+  const LockstepLoop lanes(loop, "task-ismc");
   std::vector<IsmcGains> gains(13);  // not a multiple of any width: every group size occurs
   std::mt19937_64 rng(5);
   for (auto& g : gains) {
@@ -176,18 +176,23 @@ TEST_F(LockstepBatch, EveryInstructionSetGivesTheSameBits) {
   }
 }
 
-TEST(Lockstep, ServesTaskIsmcOnTheClosedFormPlantWithoutNoiseAndSaysWhyNotOtherwise) {
+TEST(Lockstep, ServesEveryControllerWithNoiseOnTheClosedFormPlantAndSaysWhyNotOtherwise) {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
   if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
-  EXPECT_EQ(lockstep_unsupported(s, "task-ismc"), "");
-  EXPECT_NE(lockstep_unsupported(s, "hybrid-ismc").find("task-ismc"), std::string::npos);
   s.measurement.length_noise = 1e-6;
-  EXPECT_NE(lockstep_unsupported(s, "task-ismc").find("noise"), std::string::npos);
+  for (const char* c : {"task-ismc", "smc", "ctc", "hybrid-ismc", "pid"})
+    EXPECT_EQ(lockstep_unsupported(s, c), "") << c;
+  EXPECT_NE(lockstep_unsupported(s, "lqr").find("not lqr"), std::string::npos);
+  s.measurement.exact = true;
+  EXPECT_NE(lockstep_unsupported(s, "pid").find("measurement.exact"), std::string::npos);
   s = load_scenario("experiments/scenarios/quick.yaml");
   s.design = YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}");
   const FitnessEvaluator hybrid(s, design_space_from(s.design, "hybrid-ismc", s.source));
-  EXPECT_EQ(hybrid.evaluator().rfind("scalar (lock-step not used: it serves task-ismc", 0), 0u)
-      << hybrid.evaluator();
+  EXPECT_EQ(hybrid.evaluator().rfind("lock-step", 0), 0u) << hybrid.evaluator();
+  s.fitness = YAML::Load("{factors: [unmatched_true]}");
+  const FitnessEvaluator truth(s, design_space_from(s.design, "hybrid-ismc", s.source));
+  EXPECT_EQ(truth.evaluator().rfind("scalar (lock-step not used: it does not compute", 0), 0u)
+      << truth.evaluator();
 }
 
 TEST(Lockstep, IsmcSimdNarrowsTheInstructionSetAndABadValueNamesTheVariable) {

@@ -1,9 +1,10 @@
 // The evaluator's choice of path pinned to its rules (issue 25 item 7): `ismc design` prints
-// FitnessEvaluator::evaluator(), and a suite's timings depend on it. Lock-step serves task-ismc on
-// the closed-form plant with the measurement chain and no sensor noise, on every plant of
-// fitness.perturbations; anything else is the scalar path with the first reason. Each case sits at
-// the edge a one-line slip would move (noise 0 is not noise, the second plant counts too, an odd
-// batch fills a last partial pack, ISMC_SIMD may name the widest set itself).
+// FitnessEvaluator::evaluator(), and a suite's timings depend on it. Lock-step serves every
+// controller on the closed-form plant with the measurement chain (sensor noise included) and
+// without actuator dynamics, on every plant of fitness.perturbations, unless a fitness factor
+// needs the true perturbation; anything else is the scalar path with the first reason. Each case
+// sits at the edge a one-line slip would move (the smallest noise is still lock-step, the second
+// plant counts too, an odd batch fills a last partial pack, ISMC_SIMD may name the widest set).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -54,38 +55,47 @@ TEST_F(PinnedEvaluator, NoInstructionSetOrTheExactMeasurementIsTheScalarPathWith
             std::string(kScalar) + "it needs the measurement chain (measurement.exact is true))");
 }
 
-// Noise exactly 0 is no noise (the lock-step path); the smallest positive noise is noise.
-TEST_F(PinnedEvaluator, ZeroNoiseIsLockStepAndAnyPositiveNoiseOnLengthsOrRatesIsScalar) {
-  s.measurement.length_noise = 0.0;
-  s.measurement.rate_noise = 0.0;
-  EXPECT_EQ(path(), "lock-step (sse2, 2 lanes)");
-  const std::string noisy = std::string(kScalar) +
-                            "it has no sensor noise (measurement.length_noise or rate_noise is "
-                            "set))";
+// Sensor noise, down to the smallest positive double, stays on the lock-step path, and a noisy
+// candidate's lock-step result is its scalar one.
+TEST_F(PinnedEvaluator, SensorNoiseOfAnySizeOnLengthsOrRatesStaysLockStep) {
   s.measurement.length_noise = 5e-324;  // the smallest positive double
-  EXPECT_EQ(path(), noisy);
+  EXPECT_EQ(path(), "lock-step (sse2, 2 lanes)");
   s.measurement.length_noise = 0.0;
   s.measurement.rate_noise = 5e-324;
-  EXPECT_EQ(path(), noisy);
+  EXPECT_EQ(path(), "lock-step (sse2, 2 lanes)");
+  s.measurement.length_noise = 1e-6;
+  s.measurement.rate_noise = 1e-4;
+  const FitnessEvaluator f(s, paper_box("task-ismc"), SimdSet::sse2);
+  const Point x{117, 113, 87, 155, 157, 150, 7983, 7218, 13074, 6563, 8468, 6739, 1.0};
+  const Evaluation fast = f.evaluate_batch({x}, 1)[0], ref = f.evaluate(x);
+  EXPECT_EQ(fast.terms, ref.terms);
+  EXPECT_EQ(fast.fitness, ref.fitness);
 }
 
-// Every plant of fitness.perturbations is asked: the second one's own noisy measurement chain
-// puts the whole problem on the scalar path; without it, both plants are lock-step.
+// Every plant of fitness.perturbations is asked: the second one's exact measurement puts the
+// whole problem on the scalar path; without it, both plants are lock-step.
 TEST_F(PinnedEvaluator, EveryPlantOfThePerturbationListDecidesNotOnlyTheFirst) {
   s.fitness =
       YAML::Load("{perturbations: [{platform_mass_factor: 1.4}, {platform_mass_factor: 0.8}]}");
   EXPECT_EQ(path(), "lock-step (sse2, 2 lanes)");
   s.fitness = YAML::Load(
       "{perturbations: [{platform_mass_factor: 1.4}, "
-      "{platform_mass_factor: 0.8, measurement: {rate_noise: 1.0e-6}}]}");
-  EXPECT_EQ(path().rfind(std::string(kScalar) + "it has no sensor noise", 0), 0u) << path();
+      "{platform_mass_factor: 0.8, measurement: {exact: true}}]}");
+  EXPECT_EQ(path().rfind(std::string(kScalar) + "it needs the measurement chain", 0), 0u) << path();
 }
 
-TEST_F(PinnedEvaluator, AnotherControllerIsScalarNamingIt) {
+// Every controller is lock-step; a factor that needs the true perturbation is scalar, naming it.
+TEST_F(PinnedEvaluator, EveryControllerIsLockStepAndUnmatchedTrueIsScalarNamingIt) {
   s.design = YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}");
-  const FitnessEvaluator hybrid(s, design_space_from(s.design, "hybrid-ismc", s.source),
-                                SimdSet::sse2);
-  EXPECT_EQ(hybrid.evaluator(), std::string(kScalar) + "it serves task-ismc, not hybrid-ismc)");
+  for (const char* c : {"task-ismc", "smc", "hybrid-ismc"}) {
+    const FitnessEvaluator f(s, design_space_from(s.design, c, s.source), SimdSet::sse2);
+    EXPECT_EQ(f.evaluator(), "lock-step (sse2, 2 lanes)") << c;
+  }
+  s.fitness = YAML::Load("{factors: [c_s, unmatched_true]}");
+  const FitnessEvaluator truth(s, design_space_from(s.design, "hybrid-ismc", s.source),
+                               SimdSet::sse2);
+  EXPECT_EQ(truth.evaluator(),
+            std::string(kScalar) + "it does not compute unmatched_true (a fitness factor))");
 }
 
 // A batch of 4 on 2 lanes with the second candidate out of the box: it is refused without a run

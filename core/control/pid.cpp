@@ -1,13 +1,27 @@
 // `pid`: joint-space PID per leg with gravity feed-forward at the desired pose
 // (docs/control.md#pid).
-// Gain rule: leg i gets kp_i = D_ii Kp_i, kd_i = D_ii Kd_i, ki_i = ki_ratio kp_i, where D_ii is the
-// i-th diagonal entry of the nominal joint-space inertia D_N = J_X^-T M_N J_X^-1 at the home pose
-// (0, 0, h0, 0, 0, 0); each leg loop then has the bandwidth of the task-space Kp, Kd.
+// Gain rule (core/control/joint_pid.hpp): each leg loop has the bandwidth of the task-space Kp, Kd.
 #include "core/control/controller_registry.hpp"
 #include "core/control/gains.hpp"
+#include "core/control/joint_pid.hpp"
 #include "core/control/joint_reference.hpp"
 
 namespace ismc {
+
+JointPidGains joint_pid_gains(const PidGains& g, const StewartModel& nominal, double home_heave) {
+  PoseKinematics home;
+  Vec6 Xh = Vec6::Zero();
+  Xh[2] = home_heave;
+  nominal.kinematics(Xh, home);
+  const Mat6 Jinv = home.JX.inverse();
+  const Mat6 D = Jinv.transpose() * nominal.mass_matrix(home) * Jinv;
+  JointPidGains out;
+  out.kp = D.diagonal().cwiseProduct(g.pd.Kp);
+  out.kd = D.diagonal().cwiseProduct(g.pd.Kd);
+  out.ki = g.ki_ratio * out.kp;
+  return out;
+}
+
 namespace {
 
 class JointPid : public Controller {
@@ -15,15 +29,10 @@ class JointPid : public Controller {
   JointPid(const PidGains& g, const StewartModel& nominal, const ControlContext& ctx)
       : g_(g), model_(nominal), dt_(ctx.control_period) {
     sig_.joint_space = true;
-    PoseKinematics home;
-    Vec6 Xh = Vec6::Zero();
-    Xh[2] = ctx.home_heave;
-    model_.kinematics(Xh, home);
-    const Mat6 Jinv = home.JX.inverse();
-    const Mat6 D = Jinv.transpose() * model_.mass_matrix(home) * Jinv;
-    kp_ = D.diagonal().cwiseProduct(g.pd.Kp);
-    kd_ = D.diagonal().cwiseProduct(g.pd.Kd);
-    ki_ = g.ki_ratio * kp_;
+    const JointPidGains leg = joint_pid_gains(g, model_, ctx.home_heave);
+    kp_ = leg.kp;
+    kd_ = leg.kd;
+    ki_ = leg.ki;
   }
   void reset(const Measurement& m, const TrajectoryPoint& ref) override {
     integral_.setZero();

@@ -187,7 +187,8 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space, SimdSet
   if (simd_ == SimdSet::none && scalar_why_.empty())
     scalar_why_ = "the instruction set is none (ISMC_SIMD, or asked for the scalar path)";
   if (scalar_why_.empty())
-    for (const auto& loop : loops_) lockstep_.push_back(std::make_unique<LockstepLoop>(*loop));
+    for (const auto& loop : loops_)
+      lockstep_.push_back(std::make_unique<LockstepLoop>(*loop, space_.controller));
   const auto& names = fitness_term_names();
   for (const auto& f : config_.factors)
     factor_index_.push_back(
@@ -328,11 +329,11 @@ std::vector<Evaluation> FitnessEvaluator::evaluate_batch(const std::vector<Point
   // candidates that simulate go to the lanes; the rest (non-finite, out of bounds, parameters
   // out of range) are scored by evaluate, which refuses them without a run
   std::vector<int> lanes;
-  std::vector<IsmcGains> gains;
+  std::vector<LaneParameters> gains;
   for (int i = 0; i < n; ++i) {
     const Point& x = xs[i];
-    IsmcGains g;
-    if (refusal(x).empty() && parameters_as(*prototype_, bound_, x.data(), g, nullptr)) {
+    LaneParameters g;
+    if (refusal(x).empty() && lockstep_.front()->parameters(*prototype_, bound_, x.data(), g)) {
       lanes.push_back(i);
       gains.push_back(g);
     } else {
@@ -345,7 +346,7 @@ std::vector<Evaluation> FitnessEvaluator::evaluate_batch(const std::vector<Point
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t begin = static_cast<std::size_t>(gi) * width;
     const std::size_t end = std::min(lanes.size(), begin + width);
-    const std::vector<IsmcGains> group(gains.begin() + begin, gains.begin() + end);
+    const std::vector<LaneParameters> group(gains.begin() + begin, gains.begin() + end);
     std::vector<std::vector<SimulationResult>> per_loop;
     std::string error;
     try {

@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
+
+#include "core/control/joint_pid.hpp"
+#include "core/util/rng.hpp"
 
 #include "core/util/errors.hpp"
 #include "core/util/messages.hpp"
@@ -113,17 +117,38 @@ SimulationResult to_result(const lockstep::LaneResult& r, const lockstep::Setup&
   return out;
 }
 
-lockstep::Gains lane_gains(const IsmcGains& g) {
-  lockstep::Gains l{};
-  for (int i = 0; i < 6; ++i) {
-    l.Kp[i] = g.pd.Kp[i];
-    l.Kd[i] = g.pd.Kd[i];
-    l.C1[i] = g.C1[i];
-    l.C2[i] = g.C2[i];
-    l.K[i] = g.K[i];
+void copy(const Vec6& from, double (&to)[6]) {
+  for (int i = 0; i < 6; ++i) to[i] = from[i];
+}
+
+// One lane's sensor-noise engine, as MeasurementChain draws it: seeded with measurement.seed.
+struct LaneNoise {
+  Rng rng;
+  std::normal_distribution<double> normal{0.0, 1.0};
+  bool length = false, rate = false;
+};
+void draw(void* engine, double* length, double* rate) {
+  LaneNoise& n = *static_cast<LaneNoise*>(engine);
+  for (int i = 0; i < kLegs; ++i) {
+    length[i] = n.length ? n.normal(n.rng) : 0.0;
+    rate[i] = n.rate ? n.normal(n.rng) : 0.0;
   }
-  l.phi = g.phi;
-  return l;
+}
+
+// The kernel's name of a controller; false if it has none.
+bool law_of(const std::string& controller, lockstep::Law& law) {
+  static const std::pair<const char*, lockstep::Law> kLaws[] = {
+      {"task-ismc", lockstep::Law::task_ismc},
+      {"smc", lockstep::Law::smc},
+      {"ctc", lockstep::Law::ctc},
+      {"hybrid-ismc", lockstep::Law::hybrid_ismc},
+      {"pid", lockstep::Law::pid}};
+  for (const auto& [name, l] : kLaws)
+    if (controller == name) {
+      law = l;
+      return true;
+    }
+  return false;
 }
 
 }  // namespace
@@ -178,18 +203,19 @@ std::string lockstep_unsupported(const Scenario& s, const std::string& controlle
   return "this ismc was built without the lock-step evaluator (install the Debian package "
          "libxsimd-dev and configure with -DISMC_WITH_LOCKSTEP=ON)";
 #endif
-  if (controller != "task-ismc") return "it serves task-ismc, not " + controller;
+  lockstep::Law law;
+  if (!law_of(controller, law))
+    return "it serves task-ismc, smc, ctc, hybrid-ismc and pid, not " + controller;
   if (s.plant.engine != "closed-form")
     return "it simulates the closed-form plant, not plant.engine " + s.plant.engine;
   if (s.plant.actuator.enabled()) return "it has no actuator dynamics (plant.actuator is set)";
   const MeasurementParams& m = s.measurement;
   if (m.exact) return "it needs the measurement chain (measurement.exact is true)";
-  if (m.length_noise > 0 || m.rate_noise > 0)
-    return "it has no sensor noise (measurement.length_noise or rate_noise is set)";
   return {};
 }
 
-LockstepLoop::LockstepLoop(const ClosedLoop& loop) {
+LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller)
+    : nominal_(loop.nominal()), context_(control_context(loop.scenario())) {
   const Scenario& s = loop.scenario();
   const SimulationParams& sp = s.simulation;
   const double h = sp.step;
@@ -213,6 +239,8 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop) {
     }
   }
   lockstep::Setup& u = setup_;
+  if (!law_of(controller, u.law))
+    throw InputError("the lock-step evaluator has no control law '" + controller + "'");
   u.plant = body_model(loop.plant());
   u.nominal = body_model(loop.nominal());
   u.step = h;
@@ -227,29 +255,95 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop) {
   u.fk_iterations = s.measurement.fk_iterations;
   u.fk_tolerance = s.measurement.fk_tolerance;
   u.fk_failure_residual = s.measurement.fk_failure_residual;
+  u.length_noise = s.measurement.length_noise;
+  u.rate_noise = s.measurement.rate_noise;
+  u.draw = &draw;
+  noise_seed_ = s.measurement.seed;
   u.reference = reference_.data();
   for (int i = 0; i < 6; ++i) u.initial_offset[i] = sp.initial_offset[i];
   u.rcond = &rcond;
 }
 
+bool LockstepLoop::parameters(const ControllerPrototype& proto, const std::vector<int>& bound,
+                              const double* values, LaneParameters& out) const {
+  switch (setup_.law) {
+    case lockstep::Law::task_ismc:
+    case lockstep::Law::hybrid_ismc:
+      out = IsmcGains{};
+      return parameters_as(proto, bound, values, std::get<IsmcGains>(out), nullptr);
+    case lockstep::Law::smc:
+      out = SmcGains{};
+      return parameters_as(proto, bound, values, std::get<SmcGains>(out), nullptr);
+    case lockstep::Law::ctc:
+      out = PdGains{};
+      return parameters_as(proto, bound, values, std::get<PdGains>(out), nullptr);
+    case lockstep::Law::pid:
+      out = PidGains{};
+      return parameters_as(proto, bound, values, std::get<PidGains>(out), nullptr);
+  }
+  return false;
+}
+
+lockstep::Gains LockstepLoop::lane_gains(const LaneParameters& p) const {
+  lockstep::Gains l{};
+  // the ControlSignals defaults where a law has no such parameter (C2 = 1)
+  for (int i = 0; i < 6; ++i) l.C2[i] = 1.0;
+  if (const auto* g = std::get_if<IsmcGains>(&p)) {
+    copy(g->pd.Kp, l.Kp);
+    copy(g->pd.Kd, l.Kd);
+    copy(g->C1, l.C1);
+    copy(g->C2, l.C2);
+    copy(g->K, l.K);
+    l.phi = g->phi;
+  } else if (const auto* g = std::get_if<SmcGains>(&p)) {
+    copy(g->Lambda, l.Lambda);
+    copy(g->K, l.K);
+    l.phi = g->phi;
+  } else if (const auto* g = std::get_if<PdGains>(&p)) {
+    copy(g->Kp, l.Kp);
+    copy(g->Kd, l.Kd);
+  } else if (const auto* g = std::get_if<PidGains>(&p)) {
+    const JointPidGains leg = joint_pid_gains(*g, nominal_, context_.home_heave);
+    copy(leg.kp, l.kp);
+    copy(leg.kd, l.kd);
+    copy(leg.ki, l.ki);
+  }
+  return l;
+}
+
 std::vector<SimulationResult> LockstepLoop::run(const std::vector<IsmcGains>& gains,
+                                                SimdSet set) const {
+  return run(std::vector<LaneParameters>(gains.begin(), gains.end()), set);
+}
+
+std::vector<SimulationResult> LockstepLoop::run(const std::vector<LaneParameters>& candidates,
                                                 SimdSet set) const {
   const lockstep::Kernel widest = kernel(set);
   if (!widest)
     throw InputError("the lock-step evaluator is not available (" + to_string(set) + ")");
   const int width = lanes_of(set);
   std::vector<SimulationResult> out;
-  out.reserve(gains.size());
+  out.reserve(candidates.size());
   std::vector<lockstep::Gains> lanes(static_cast<std::size_t>(width));
   std::vector<lockstep::LaneResult> results(static_cast<std::size_t>(width));
-  for (std::size_t begin = 0; begin < gains.size(); begin += width) {
-    const int n = static_cast<int>(std::min<std::size_t>(width, gains.size() - begin));
+  std::vector<LaneNoise> noise(static_cast<std::size_t>(width));
+  std::vector<void*> engines(static_cast<std::size_t>(width));
+  for (std::size_t begin = 0; begin < candidates.size(); begin += width) {
+    const int n = static_cast<int>(std::min<std::size_t>(width, candidates.size() - begin));
     // the narrowest set that holds the group (a lane's result does not depend on the set)
     SimdSet use = set;
     for (SimdSet s : {SimdSet::avx2, SimdSet::sse2})
       if (lanes_of(s) >= n && static_cast<int>(s) < static_cast<int>(use)) use = s;
-    for (int i = 0; i < n; ++i) lanes[i] = lane_gains(gains[begin + i]);
-    kernel(use)(setup_, lanes.data(), n, results.data());
+    for (int i = 0; i < n; ++i) {
+      lanes[i] = lane_gains(candidates[begin + i]);
+      // every candidate's noise starts from the seed, as its scalar run's would
+      noise[i] = LaneNoise{};
+      noise[i].rng.seed(noise_seed_);
+      noise[i].length = setup_.length_noise > 0;
+      noise[i].rate = setup_.rate_noise > 0;
+      engines[i] = &noise[i];
+    }
+    kernel(use)(setup_, lanes.data(), engines.data(), n, results.data());
     for (int i = 0; i < n; ++i) out.push_back(to_result(results[i], setup_));
   }
   return out;

@@ -1,14 +1,18 @@
 #pragma once
 // Lock-step evaluation (docs/performance.md#lock-step-evaluation): the closed loops of many
-// task-ismc candidates at once, one SIMD lane per candidate, with the instruction set chosen at
-// run time (SSE2 2 lanes, AVX2 4, AVX-512 8). A lane's result depends only on its candidate: not
-// on its lane, its group or the instruction set. It agrees with ClosedLoop::run to rounding (the
-// operations are the same, their order differs in places), and failed runs end with the same
+// candidates at once, one SIMD lane per candidate, with the instruction set chosen at run time
+// (SSE2 2 lanes, AVX2 4, AVX-512 8), for every controller of core/control and the measurement
+// chain with seeded sensor noise. A lane's result depends only on its candidate: not on its
+// lane, its group or the instruction set. It is bit-identical to ClosedLoop::run's (the same
+// operations in the same order: tests/test_lockstep.cpp), and failed runs end with the same
 // reason at the same step.
+#include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/control/gains.hpp"
+#include "core/control/parameter_binding.hpp"
 #include "core/sim/lockstep_abi.hpp"
 #include "core/sim/simulation.hpp"
 
@@ -24,17 +28,31 @@ SimdSet simd_set();
 // Why the lock-step path cannot run this scenario's loop for `controller`; empty if it can.
 std::string lockstep_unsupported(const Scenario& s, const std::string& controller);
 
+// A candidate's parameters, as its controller's own struct (ctc: PdGains).
+using LaneParameters = std::variant<IsmcGains, SmcGains, PdGains, PidGains>;
+
 class LockstepLoop {
  public:
-  // `loop` must be one lockstep_unsupported accepts for task-ismc.
-  explicit LockstepLoop(const ClosedLoop& loop);
+  // `loop` and `controller` must be ones lockstep_unsupported accepts.
+  LockstepLoop(const ClosedLoop& loop, const std::string& controller);
+  // The controller's parameter struct with the bound values written; false if a value is
+  // outside its parameter's range (that candidate is not run).
+  bool parameters(const ControllerPrototype& proto, const std::vector<int>& bound,
+                  const double* values, LaneParameters& out) const;
   // Every candidate's run, in order, as ClosedLoop::run reports it (no time series). Candidates
   // go in groups of the set's width; the last group uses the narrowest set that holds it.
+  std::vector<SimulationResult> run(const std::vector<LaneParameters>& candidates,
+                                    SimdSet set) const;
   std::vector<SimulationResult> run(const std::vector<IsmcGains>& gains, SimdSet set) const;
 
  private:
+  lockstep::Gains lane_gains(const LaneParameters& p) const;
+
   std::vector<double> reference_;  // 18 per control sample
   lockstep::Setup setup_;
+  StewartModel nominal_;  // pid's joint-space gain scaling
+  ControlContext context_;
+  std::uint64_t noise_seed_ = 0;  // measurement.seed: each candidate's noise engine starts there
 };
 
 }  // namespace ismc

@@ -20,7 +20,11 @@ struct BodyModel {
   double viscous, coulomb, coulomb_velocity;
 };
 
+// The control law of every lane of a pack (core/control/<name>.cpp).
+enum class Law { task_ismc, smc, ctc, hybrid_ismc, pid };
+
 struct Setup {
+  Law law;
   BodyModel plant, nominal;
   double step;  // RK4 step h
   long steps;
@@ -29,6 +33,10 @@ struct Setup {
   double hold;  // hold interval of the controller's model terms (0: at the sample)
   double leg_length_min, leg_length_max, max_jacobian_condition;
   double quantization;  // 0: none
+  // sensor noise (standard deviations; 0: none) and one sample's standard normal draws of one
+  // lane's engine, in the scalar chain's order (leg by leg, length then rate, each only if on)
+  double length_noise, rate_noise;
+  void (*draw)(void* engine, double* length, double* rate);
   int fk_iterations;
   double fk_tolerance, fk_failure_residual;
   // per control sample k (t = k control_every step): X_d, X_dot_d, X_ddot_d (hold-compensated)
@@ -38,9 +46,13 @@ struct Setup {
   double (*rcond)(const double* matrix);
 };
 
-// task-ismc parameters of one candidate (docs/control.md#task-ismc).
+// One candidate's parameters, for every law (docs/control.md): Kp, Kd (task-ismc, ctc,
+// hybrid-ismc), C1, C2 (the ISM surfaces), K and phi (switching: task-ismc, hybrid-ismc, smc),
+// Lambda (smc), and pid's per-leg gains kp, kd, ki as JointPid derives them from PidGains.
 struct Gains {
   double Kp[6], Kd[6], C1[6], C2[6], K[6], phi;
+  double Lambda[6];
+  double kp[6], kd[6], ki[6];
 };
 
 // how a lane ended: the kinds of the scalar loop's SimulationFailure (core/sim/failure.hpp)
@@ -59,10 +71,15 @@ struct LaneResult {
   long samples;
 };
 
-// One kernel per instruction set: `lanes` candidates (at most the kernel's width) in lock-step.
-using Kernel = void (*)(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
-void run_sse2(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
-void run_avx2(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
-void run_avx512(const Setup& setup, const Gains* gains, int lanes, LaneResult* out);
+// One kernel per instruction set: `lanes` candidates (at most the kernel's width) in lock-step;
+// noise[i] is lane i's noise engine (used only with sensor noise).
+using Kernel = void (*)(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
+                        LaneResult* out);
+void run_sse2(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
+              LaneResult* out);
+void run_avx2(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
+              LaneResult* out);
+void run_avx512(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
+                LaneResult* out);
 
 }  // namespace ismc::lockstep

@@ -5,8 +5,9 @@
 
 namespace ismc::lockstep {
 
-void run_avx2(const Setup& setup, const Gains* gains, int lanes, LaneResult* out) {
-  isa_avx2::run(setup, gains, lanes, out);
+void run_avx2(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
+              LaneResult* out) {
+  isa_avx2::run(setup, gains, noise, lanes, out);
 }
 
 }  // namespace ismc::lockstep

@@ -1,16 +1,19 @@
 #pragma once
-// The closed loop of core/sim/simulation.cpp with task-ismc, for a pack of candidates in
-// lock-step: one SIMD lane per candidate (docs/performance.md#lock-step-evaluation). Every step
-// is the same for every candidate (same trajectory, same step count, a fixed number of Newton
-// iterations), so only values differ between lanes; where the scalar code branches on a value
-// (pivots, converged Newton iterations, failed runs) the lanes are masked.
+// The closed loop of core/sim/simulation.cpp for a pack of candidates in lock-step: one SIMD lane
+// per candidate (docs/performance.md#lock-step-evaluation), for every control law of
+// core/control (task-ismc, smc, ctc, hybrid-ismc, pid) and the measurement chain with its seeded
+// sensor noise. Every step is the same for every candidate (same trajectory, same step count, a
+// fixed number of Newton iterations, one law per pack), so only values differ between lanes;
+// where the scalar code branches on a value (pivots, converged Newton iterations, failed runs)
+// the lanes are masked.
 //
 // Included by one translation unit per instruction set, which defines ISMC_LOCKSTEP_ARCH (an
 // xsimd architecture) and ISMC_LOCKSTEP_NS (a namespace of its own, so that no function here is
 // shared between instruction sets). Operations are IEEE additions, multiplications, divisions and
 // square roots in a fixed order, compiled with -ffp-contract=off, so a lane's result does not
 // depend on the lane, the pack width or the instruction set. Sines, cosines and tanh are the C
-// library's, per lane, as in the scalar path.
+// library's, per lane, as in the scalar path; so are the normal draws of the sensor noise, which
+// come from each lane's own engine (Setup::draw).
 #include <math.h>
 
 #include <cmath>
@@ -213,12 +216,13 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, B (&M)[6][6]) {
           row_sum(a, TtBR[a][0] * k.T[0][b], TtBR[a][1] * k.T[1][b], TtBR[a][2] * k.T[2][b]);
 }
 
-// StewartModel::bias: V X_dot + G (generalized_force with X_ddot = 0).
-inline void bias(const BodyModel& P, const Kin& k, const B (&Xd)[6], B (&Q)[6]) {
+// StewartModel::generalized_force: M X_ddot + V X_dot + G; Xdd null is X_ddot = 0 (the bias).
+inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Xd)[6], const B* Xdd,
+                              B (&Q)[6]) {
   const V3 pd{Xd[0], Xd[1], Xd[2]};
   const V3 er{Xd[3], Xd[4], Xd[5]};
   const V3 omega = mul(k.T, er);
-  // omega_dot = T_dot Theta_dot (Theta_ddot = 0)
+  // omega_dot = T Theta_ddot + T_dot Theta_dot
   const B db = er.y, dg = er.z;
   B Td[3][3];
   Td[0][0] = -k.sb * db * k.cg - k.cb * k.sg * dg;
@@ -230,11 +234,13 @@ inline void bias(const BodyModel& P, const Kin& k, const B (&Xd)[6], B (&Q)[6]) 
   Td[2][0] = -k.cb * db;
   Td[2][1] = B(0.0);
   Td[2][2] = B(0.0);
-  const V3 omegad = mul(Td, er);
+  const V3 zero3{B(0.0), B(0.0), B(0.0)};
+  const V3 pdd = Xdd ? V3{Xdd[0], Xdd[1], Xdd[2]} : zero3;
+  const V3 omegad = Xdd ? mul(k.T, V3{Xdd[3], Xdd[4], Xdd[5]}) + mul(Td, er) : mul(Td, er);
   B Iw[3][3];
   world_inertia(P, k, Iw);
   const V3 g{B(0.0), B(0.0), B(-P.gravity)};
-  V3 force = B(P.platform_mass) * (V3{B(0.0), B(0.0), B(0.0)} - g);
+  V3 force = B(P.platform_mass) * (pdd - g);
   V3 torque = mul(Iw, omegad) + cross(omega, mul(Iw, omega));
   if (!P.massless_legs) {
     const B m1(P.m1), c1(P.c1), m2(P.m2), c2(P.c2), It(P.inertia_transverse), two(2.0);
@@ -243,7 +249,8 @@ inline void bias(const BodyModel& P, const Kin& k, const B (&Xd)[6], B (&Q)[6]) 
       const V3& n = k.n[i];
       const B q = k.q[i];
       const V3 vA = pd + cross(omega, r);
-      const V3 aA = cross(omegad, r) + cross(omega, cross(omega, r));
+      const V3 aA = Xdd ? pdd + cross(omegad, r) + cross(omega, cross(omega, r))
+                        : cross(omegad, r) + cross(omega, cross(omega, r));
       const B qd = dot(n, vA);
       const V3 wL = cross(n, vA) / q;
       const V3 wLd = (cross(n, aA) - (two * qd) * wL) / q;
@@ -267,6 +274,9 @@ inline void bias(const BodyModel& P, const Kin& k, const B (&Xd)[6], B (&Q)[6]) 
   Q[3] = tt.x;
   Q[4] = tt.y;
   Q[5] = tt.z;
+}
+inline void bias(const BodyModel& P, const Kin& k, const B (&Xd)[6], B (&Q)[6]) {
+  generalized_force(P, k, Xd, nullptr, Q);
 }
 
 inline void matvec(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
@@ -357,7 +367,34 @@ inline void lu_factor(const B (&A)[6][6], bool transpose, Lu& lu) {
     }
   }
 }
-inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6]) {
+// Eigen's vectorised sum of n contiguous terms with SSE2 pairs: the pairs summed as a halving
+// tree (lane by lane), the two lanes added, then the odd last term.
+inline void pair_tree(const B* x, int pairs, B& lane0, B& lane1) {
+  if (pairs == 1) {
+    lane0 = x[0];
+    lane1 = x[1];
+    return;
+  }
+  const int half = pairs / 2;
+  B a0, a1, b0, b1;
+  pair_tree(x, half, a0, a1);
+  pair_tree(x + 2 * half, pairs - half, b0, b1);
+  lane0 = a0 + b0;
+  lane1 = a1 + b1;
+}
+inline B pair_sum(const B* x, int n) {
+  if (n < 2) return x[0];
+  B lane0, lane1;
+  pair_tree(x, n / 2, lane0, lane1);
+  const B sum = lane0 + lane1;
+  return n % 2 ? sum + x[n - 1] : sum;
+}
+
+// The solve of an LU whose rows are contiguous (`contiguous`: Eigen's x.partialPivLu() of a
+// transposed expression factorises a row-major copy, whose row segments its triangular solver
+// sums as vectorised pairs) or strided (a column-major PartialPivLU<Mat6>: unvectorised trees).
+inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6], bool contiguous = false) {
+  const auto sum = contiguous ? &pair_sum : &tree;
   for (int i = 0; i < 6; ++i) x[i] = b[i];
   for (int k = 0; k < 6; ++k)
     for (int i = k + 1; i < 6; ++i) {
@@ -370,12 +407,12 @@ inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6]) {
   B p[6];
   for (int i = 1; i < 6; ++i) {
     for (int j = 0; j < i; ++j) p[j] = lu.a[i][j] * x[j];
-    x[i] = x[i] - tree(p, i);
+    x[i] = x[i] - sum(p, i);
   }
   for (int i = 5; i >= 0; --i) {
     if (i < 5) {
       for (int j = i + 1; j < 6; ++j) p[j - i - 1] = lu.a[i][j] * x[j];
-      x[i] = x[i] - tree(p, 5 - i);
+      x[i] = x[i] - sum(p, 5 - i);
     }
     x[i] = x[i] / lu.a[i][i];
   }
@@ -454,7 +491,8 @@ inline B squared_norm(const B (&v)[6]) {
 
 inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6], const B (&tau)[6],
                        const B (&u1)[6], const B (&qd)[6], const B (&s)[6], const B (&e)[6],
-                       const B (&ed)[6], const B (&C1)[6], const B (&C2)[6], const B& phi) {
+                       const B (&ed)[6], const B (&C1)[6], const B (&C2)[6], const B& phi,
+                       bool has_surface) {
   B ae[6], as[6];
   for (int i = 0; i < 6; ++i) {
     ae[i] = xsimd::abs(err[i]);
@@ -478,15 +516,17 @@ inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6],
   const B s_norm = xsimd::sqrt(squared_norm(s));
   m.c_s = m.c_s + dt * s_norm;
   if (m.samples == 0) m.s0_norm = s_norm;
-  const B inf(std::numeric_limits<double>::infinity());
-  B as_max = as[0];
-  for (int i = 0; i < 6; ++i) {
-    const B ratio = xsimd::select(phi > B(0.0), as[i] / phi, inf);
-    m.max_s_phi[i] =
-        xsimd::select(as[i] > B(0.0), xsimd::max(m.max_s_phi[i], ratio), m.max_s_phi[i]);
-    if (i > 0) as_max = xsimd::max(as_max, as[i]);
+  if (has_surface) {
+    const B inf(std::numeric_limits<double>::infinity());
+    B as_max = as[0];
+    for (int i = 0; i < 6; ++i) {
+      const B ratio = xsimd::select(phi > B(0.0), as[i] / phi, inf);
+      m.max_s_phi[i] =
+          xsimd::select(as[i] > B(0.0), xsimd::max(m.max_s_phi[i], ratio), m.max_s_phi[i]);
+      if (i > 0) as_max = xsimd::max(as_max, as[i]);
+    }
+    m.outside = m.outside + xsimd::select(as_max > phi, B(1.0), B(0.0));
   }
-  m.outside = m.outside + xsimd::select(as_max > phi, B(1.0), B(0.0));
   if (m.samples > 0) {
     B tv_tau[6], tv_u1[6];
     for (int i = 0; i < 6; ++i) {
@@ -568,9 +608,83 @@ inline B max_abs_diff(const B (&a)[6], const B (&b)[6]) {
   return m;
 }
 
-// The closed loop of ClosedLoop::run with task-ismc, `lanes` candidates (padding lanes repeat
+// IntegralSlidingSurface (core/control/sliding_surface.hpp): left-endpoint integrals.
+struct Surface {
+  B e0[6], ed0[6], I1[6], I2[6], prev_f1[6], prev_f2[6];
+  Surface() {
+    for (int i = 0; i < 6; ++i) e0[i] = ed0[i] = I1[i] = I2[i] = prev_f1[i] = prev_f2[i] = 0.0;
+  }
+  void reset(const B (&Kp)[6], const B (&Kd)[6], const B (&e)[6], const B (&ed)[6]) {
+    for (int i = 0; i < 6; ++i) {
+      e0[i] = e[i];
+      ed0[i] = ed[i];
+      I1[i] = I2[i] = B(0.0);
+      prev_f1[i] = ed[i];
+      prev_f2[i] = Kp[i] * e[i] + Kd[i] * ed[i];
+    }
+  }
+  void update(const B (&Kp)[6], const B (&Kd)[6], const B (&C1)[6], const B (&C2)[6],
+              const B (&e)[6], const B (&ed)[6], const B& dt, B (&s)[6]) {
+    for (int i = 0; i < 6; ++i) {
+      const B f2 = Kp[i] * e[i] + Kd[i] * ed[i];
+      I1[i] = I1[i] + dt * prev_f1[i];
+      I2[i] = I2[i] + dt * prev_f2[i];
+      prev_f1[i] = ed[i];
+      prev_f2[i] = f2;
+      s[i] = C1[i] * (e[i] - e0[i] - I1[i]) + C2[i] * (ed[i] - ed0[i] + I2[i]);
+    }
+  }
+};
+
+// K times the boundary-layer switching s / (|s| + phi) (zero where |s| + phi = 0).
+inline void switching(const B (&K)[6], const B (&s)[6], const B& phi, B (&out)[6]) {
+  const B d = xsimd::sqrt(squared_norm(s)) + phi;
+  const B zero(0.0);
+  for (int i = 0; i < 6; ++i) out[i] = K[i] * xsimd::select(d > zero, s[i] / d, zero);
+}
+
+// joint_reference (core/control/joint_reference.hpp): kinematics at X_d and q_dot_d = J_X X_dot_d.
+inline void joint_reference(const BodyModel& g, const B (&X)[6], const B (&Xd)[6], Kin& k,
+                            B (&qd)[6]) {
+  kinematics(g, X, k);
+  const V3 pd{Xd[0], Xd[1], Xd[2]};
+  const V3 w = mul(k.T, V3{Xd[3], Xd[4], Xd[5]});
+  for (int i = 0; i < 6; ++i) qd[i] = dot(k.n[i], pd + cross(w, k.r[i]));
+}
+
+// task_space_law (core/control/task_space.hpp): the nominal wrench for a_cmd at the model terms
+// of the predicted mid-hold state, and w1, both mapped to leg forces by one LU of J_X^T.
+inline void task_space_law(const Setup& S, const B (&X_hat)[6], const B (&Xd_hat)[6],
+                           const Kin& k_hat, const B (&a)[6], const B (&w1)[6], const B& hold,
+                           Kin& k_mid, Lu& lu, B (&u0)[6], B (&u1)[6]) {
+  B wrench[6], Ma[6], hN[6], Xd_mid[6];
+  const Kin* km = &k_hat;
+  if (S.hold > 0) {
+    B X_mid[6];
+    const B c1 = B(0.5) * hold, c2 = B(0.125) * hold * hold;
+    for (int i = 0; i < 6; ++i) {
+      X_mid[i] = X_hat[i] + c1 * Xd_hat[i] + c2 * a[i];
+      Xd_mid[i] = Xd_hat[i] + c1 * a[i];
+    }
+    kinematics(S.nominal, X_mid, k_mid);
+    km = &k_mid;
+  } else {
+    for (int i = 0; i < 6; ++i) Xd_mid[i] = Xd_hat[i];
+  }
+  B MN[6][6];
+  mass_matrix(S.nominal, *km, MN);
+  matvec(MN, a, Ma);
+  bias(S.nominal, *km, Xd_mid, hN);
+  for (int i = 0; i < 6; ++i) wrench[i] = Ma[i] + hN[i];
+  lu_factor(km->JX, true, lu);
+  lu_solve(lu, wrench, u0);
+  lu_solve(lu, w1, u1);
+}
+
+// The closed loop of ClosedLoop::run with the law S.law, `lanes` candidates (padding lanes repeat
 // the last one and are not reported).
-inline void run(const Setup& S, const Gains* gains, int lanes, LaneResult* out) {
+inline void run(const Setup& S, const Gains* gains, void* const* noise, int lanes,
+                LaneResult* out) {
   B Kp[6], Kd[6], C1[6], C2[6], K[6];
   gather(gains, lanes, &Gains::Kp, Kp);
   gather(gains, lanes, &Gains::Kd, Kd);
@@ -578,6 +692,18 @@ inline void run(const Setup& S, const Gains* gains, int lanes, LaneResult* out) 
   gather(gains, lanes, &Gains::C2, C2);
   gather(gains, lanes, &Gains::K, K);
   const B phi = gather(gains, lanes, &Gains::phi);
+  B Lambda[6], kp[6], kd[6], ki[6];
+  gather(gains, lanes, &Gains::Lambda, Lambda);
+  gather(gains, lanes, &Gains::kp, kp);
+  gather(gains, lanes, &Gains::kd, kd);
+  gather(gains, lanes, &Gains::ki, ki);
+  // the surface matrix C = [C1 C2] the metrics project with (ControlSignals' defaults without one)
+  B surface_C1[6], surface_C2[6];
+  for (int i = 0; i < 6; ++i) {
+    const bool ism = S.law == Law::task_ismc || S.law == Law::hybrid_ismc;
+    surface_C1[i] = ism ? C1[i] : S.law == Law::smc ? Lambda[i] : B(0.0);
+    surface_C2[i] = ism ? C2[i] : B(1.0);
+  }
   const B h(S.step), dt(S.control_period), hold(S.hold);
 
   Mask live = B(0.0) == B(0.0);  // lanes still running
@@ -606,17 +732,18 @@ inline void run(const Setup& S, const Gains* gains, int lanes, LaneResult* out) 
     x.X[i] = B(ref0[i] + S.initial_offset[i]);
     x.Xd[i] = B(ref0[6 + i]);
   }
-  Kin k, k_hat, k_mid;
+  Kin k, k_hat, k_mid, k_ref;
   kinematics(S.plant, x.X, k);
   B X_hat[6], Xd_hat[6];
   for (int i = 0; i < 6; ++i) X_hat[i] = B(ref0[i]);
   bool warm_ready = false;
 
-  // surface state (core/control/sliding_surface.hpp)
-  B e0[6], ed0[6], I1[6], I2[6], prev_f1[6], prev_f2[6], tau[6];
-  for (int i = 0; i < 6; ++i)
-    e0[i] = ed0[i] = I1[i] = I2[i] = prev_f1[i] = prev_f2[i] = tau[i] = 0.0;
+  Surface surface;           // the ISM controllers' integrals
+  B integral[6], prev_e[6];  // pid's
+  B tau[6];
+  for (int i = 0; i < 6; ++i) integral[i] = prev_e[i] = tau[i] = 0.0;
   bool first = true;
+  alignas(64) double z_length[6][W], z_rate[6][W];  // one sample's sensor noise, per lane
   long sample = 0;
   const B tol(S.fk_tolerance), one(1.0), zero(0.0);
 
@@ -630,12 +757,30 @@ inline void run(const Setup& S, const Gains* gains, int lanes, LaneResult* out) 
         rXd[i] = B(ref[6 + i]);
         rXdd[i] = B(ref[12 + i]);
       }
-      // leg sensors: lengths of the true pose, quantised; rates J_X X_dot
-      B q_m[6], qd_m[6];
-      matvec(k.JX, x.Xd, qd_m);
-      for (int i = 0; i < 6; ++i)
-        q_m[i] = S.quantization > 0 ? B(S.quantization) * xsimd::round(k.q[i] / B(S.quantization))
-                                    : k.q[i];
+      // leg sensors (core/control/measurement.cpp): lengths and rates J_X X_dot of the true
+      // pose, each lane's seeded noise, then quantisation of the length
+      B q_m[6], qd_true[6], qd_meas[6];
+      matvec(k.JX, x.Xd, qd_true);
+      const bool noisy = S.length_noise > 0 || S.rate_noise > 0;
+      if (noisy) {
+        double zl[6], zr[6];
+        for (int l = 0; l < W; ++l) {
+          if (l < lanes) S.draw(noise[l], zl, zr);  // padding lanes repeat the last lane
+          for (int i = 0; i < 6; ++i) {
+            z_length[i][l] = zl[i];
+            z_rate[i][l] = zr[i];
+          }
+        }
+      }
+      for (int i = 0; i < 6; ++i) {
+        q_m[i] = k.q[i];
+        qd_meas[i] = qd_true[i];
+        if (S.length_noise > 0) q_m[i] = q_m[i] + B(S.length_noise) * B::load_aligned(z_length[i]);
+        if (S.rate_noise > 0)
+          qd_meas[i] = qd_meas[i] + B(S.rate_noise) * B::load_aligned(z_rate[i]);
+        if (S.quantization > 0)
+          q_m[i] = B(S.quantization) * xsimd::round(q_m[i] / B(S.quantization));
+      }
       // estimator: warm-started Newton forward kinematics (core/model/kinematics.cpp)
       if (!warm_ready) kinematics(S.plant, X_hat, k_hat);
       warm_ready = true;
@@ -655,73 +800,106 @@ inline void run(const Setup& S, const Gains* gains, int lanes, LaneResult* out) 
         residual = xsimd::select(going, max_abs_diff(k_hat.q, q_m), residual);
       }
       lu_factor(k_hat.JX, false, lu);
-      lu_solve(lu, qd_m, Xd_hat);
+      lu_solve(lu, qd_meas, Xd_hat);
       const Mask fk_bad = live & ((residual > B(S.fk_failure_residual)) | !all_finite(X_hat));
       if (xsimd::any(fk_bad)) fail(fk_bad, Status::fk_failed, residual, t, 0);
       if (!xsimd::any(live)) break;
 
-      // task-ismc (core/control/task_ismc.cpp)
-      B e[6], ed[6], s[6], a[6];
-      for (int i = 0; i < 6; ++i) {
-        e[i] = rX[i] - X_hat[i];
-        ed[i] = rXd[i] - Xd_hat[i];
-      }
-      if (first) {
+      // the control law (core/control/<law>.cpp): one law for every lane of a pack
+      B e[6], ed[6], s[6], u1[6];
+      const bool has_surface = S.law != Law::ctc && S.law != Law::pid;
+      if (S.law == Law::hybrid_ismc || S.law == Law::pid) {
+        // joint space: errors of the measured legs against the legs of the desired pose
+        B qd_d[6];
+        joint_reference(S.nominal, rX, rXd, k_ref, qd_d);
         for (int i = 0; i < 6; ++i) {
-          e0[i] = e[i];
-          ed0[i] = ed[i];
-          I1[i] = I2[i] = zero;
-          prev_f1[i] = ed[i];
-          prev_f2[i] = Kp[i] * e[i] + Kd[i] * ed[i];
+          e[i] = k_ref.q[i] - q_m[i];
+          ed[i] = qd_d[i] - qd_meas[i];
+        }
+      } else {
+        for (int i = 0; i < 6; ++i) {
+          e[i] = rX[i] - X_hat[i];
+          ed[i] = rXd[i] - Xd_hat[i];
         }
       }
       const B dts = first ? zero : dt;
-      first = false;
-      for (int i = 0; i < 6; ++i) {
-        const B f2 = Kp[i] * e[i] + Kd[i] * ed[i];
-        I1[i] = I1[i] + dts * prev_f1[i];
-        I2[i] = I2[i] + dts * prev_f2[i];
-        prev_f1[i] = ed[i];
-        prev_f2[i] = f2;
-        s[i] = C1[i] * (e[i] - e0[i] - I1[i]) + C2[i] * (ed[i] - ed0[i] + I2[i]);
-        a[i] = rXdd[i] + Kp[i] * e[i] + Kd[i] * ed[i];
+      if (S.law == Law::task_ismc || S.law == Law::hybrid_ismc) {
+        if (first) surface.reset(Kp, Kd, e, ed);
+        surface.update(Kp, Kd, C1, C2, e, ed, dts, s);
       }
-      // switching s / (|s| + phi)
-      const B d = xsimd::sqrt(squared_norm(s)) + phi;
-      B w1[6];
-      for (int i = 0; i < 6; ++i) w1[i] = K[i] * xsimd::select(d > zero, s[i] / d, zero);
-      // nominal model terms at the predicted mid-hold state (core/control/task_space.hpp)
-      B wrench[6], Ma[6], hN[6], Xd_mid[6];
-      const Kin* km = &k_hat;
-      if (S.hold > 0) {
-        B X_mid[6];
-        const B c1 = B(0.5) * hold, c2 = B(0.125) * hold * hold;
-        for (int i = 0; i < 6; ++i) {
-          X_mid[i] = X_hat[i] + c1 * Xd_hat[i] + c2 * a[i];
-          Xd_mid[i] = Xd_hat[i] + c1 * a[i];
+      switch (S.law) {
+        case Law::task_ismc:
+        case Law::smc:
+        case Law::ctc: {
+          // task space (core/control/task_space.hpp): a nominal wrench for a_cmd plus w1
+          B a[6], w1[6], u0[6];
+          if (S.law == Law::task_ismc) {
+            for (int i = 0; i < 6; ++i) a[i] = rXdd[i] + Kp[i] * e[i] + Kd[i] * ed[i];
+            switching(K, s, phi, w1);
+          } else if (S.law == Law::smc) {
+            for (int i = 0; i < 6; ++i) {
+              s[i] = ed[i] + Lambda[i] * e[i];
+              a[i] = rXdd[i] + Lambda[i] * ed[i];
+            }
+            switching(K, s, phi, w1);
+          } else {
+            for (int i = 0; i < 6; ++i) {
+              s[i] = zero;
+              a[i] = rXdd[i] + Kp[i] * e[i] + Kd[i] * ed[i];
+              w1[i] = zero;
+            }
+          }
+          task_space_law(S, X_hat, Xd_hat, k_hat, a, w1, hold, k_mid, lu, u0, u1);
+          for (int i = 0; i < 6; ++i) tau[i] = u0[i] + u1[i];
+          break;
         }
-        kinematics(S.nominal, X_mid, k_mid);
-        km = &k_mid;
-      } else {
-        for (int i = 0; i < 6; ++i) Xd_mid[i] = Xd_hat[i];
+        case Law::hybrid_ismc: {
+          // tau0 = J_X^-T (generalized force at the desired motion + M_N J_X^-1 (Kp e + Kd e_dot))
+          B fb[6], task_acc[6], gf[6], Macc[6], w[6], u0[6], MN[6][6];
+          for (int i = 0; i < 6; ++i) fb[i] = Kp[i] * e[i] + Kd[i] * ed[i];
+          lu_factor(k_ref.JX, false, lu);
+          lu_solve(lu, fb, task_acc);
+          generalized_force(S.nominal, k_ref, rXd, rXdd, gf);
+          mass_matrix(S.nominal, k_ref, MN);
+          matvec(MN, task_acc, Macc);
+          for (int i = 0; i < 6; ++i) w[i] = gf[i] + Macc[i];
+          lu_factor(k_ref.JX, true, lu);
+          lu_solve(lu, w, u0, true);  // J_X^T.partialPivLu(): row-major
+          switching(K, s, phi, u1);
+          for (int i = 0; i < 6; ++i) tau[i] = u0[i] + u1[i];
+          break;
+        }
+        case Law::pid: {
+          // trapezoidal integral of the leg errors; gravity feed-forward at the desired pose
+          if (first)
+            for (int i = 0; i < 6; ++i) integral[i] = zero;
+          else
+            for (int i = 0; i < 6; ++i)
+              integral[i] = integral[i] + (B(0.5) * dt) * (prev_e[i] + e[i]);
+          B still[6], gq[6], gff[6];
+          for (int i = 0; i < 6; ++i) {
+            prev_e[i] = e[i];
+            still[i] = zero;
+            s[i] = zero;
+            u1[i] = zero;
+          }
+          generalized_force(S.nominal, k_ref, still, still, gq);
+          lu_factor(k_ref.JX, true, lu);
+          lu_solve(lu, gq, gff, true);  // J_X^T.partialPivLu(): row-major
+          for (int i = 0; i < 6; ++i)
+            tau[i] = gff[i] + kp[i] * e[i] + kd[i] * ed[i] + ki[i] * integral[i];
+          break;
+        }
       }
-      B MN[6][6];
-      mass_matrix(S.nominal, *km, MN);
-      matvec(MN, a, Ma);
-      bias(S.nominal, *km, Xd_mid, hN);
-      for (int i = 0; i < 6; ++i) wrench[i] = Ma[i] + hN[i];
-      B u0[6], u1[6];
-      lu_factor(km->JX, true, lu);
-      lu_solve(lu, wrench, u0);
-      lu_solve(lu, w1, u1);
-      for (int i = 0; i < 6; ++i) tau[i] = u0[i] + u1[i];
+      first = false;
       const Mask tau_bad = live & !all_finite(tau);
       if (xsimd::any(tau_bad)) fail(tau_bad, Status::nonfinite_force, zero, t, 0);
       if (!xsimd::any(live)) break;
 
       B err[6];
       for (int i = 0; i < 6; ++i) err[i] = rX[i] - x.X[i];
-      accumulate(acc, dt, t, err, tau, u1, qd_m, s, e, ed, C1, C2, phi);
+      accumulate(acc, dt, t, err, tau, u1, qd_true, s, e, ed, surface_C1, surface_C2, phi,
+                 has_surface);
       ++sample;
     }
     rk4_step(S.plant, x, tau, h, k, live);
