@@ -2,6 +2,8 @@
 // <= 0.3 s).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "core/control/controller_registry.hpp"
 #include "core/design/fitness.hpp"
 #include "core/io/scenario.hpp"
@@ -31,9 +33,8 @@ std::vector<Point> paper_batch() {
   }
   return xs;
 }
-void BM_PaperBatchOf8(benchmark::State& st) {
-  const Scenario s = load_scenario("experiments/scenarios/paper.yaml");
-  const FitnessEvaluator f(s, paper_box("task-ismc"));
+void run_batch_of_8(benchmark::State& st, const Scenario& s, const std::string& controller) {
+  const FitnessEvaluator f(s, paper_box(controller));
   const std::vector<Point> xs = paper_batch();
   const bool lockstep = st.range(0) == 1;
   if (lockstep && f.evaluator().rfind("lock-step", 0) != 0) {
@@ -49,7 +50,33 @@ void BM_PaperBatchOf8(benchmark::State& st) {
   }
   st.SetLabel(lockstep ? f.evaluator() : "scalar");
 }
+void BM_PaperBatchOf8(benchmark::State& st) {
+  run_batch_of_8(st, load_scenario("experiments/scenarios/paper.yaml"), "task-ismc");
+}
 BENCHMARK(BM_PaperBatchOf8)
+    ->ArgName("lockstep")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+// The configurations the lock-step path serves since it runs every law: the hybrid ISMC on the
+// paper scenario, and the task-space ISMC with sensor noise on lengths and rates.
+void BM_HybridBatchOf8(benchmark::State& st) {
+  run_batch_of_8(st, load_scenario("experiments/scenarios/paper.yaml"), "hybrid-ismc");
+}
+BENCHMARK(BM_HybridBatchOf8)
+    ->ArgName("lockstep")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+void BM_NoisyTaskBatchOf8(benchmark::State& st) {
+  Scenario s = load_scenario("experiments/scenarios/paper.yaml");
+  s.measurement.length_noise = 1e-7;
+  s.measurement.rate_noise = 1e-5;
+  run_batch_of_8(st, s, "task-ismc");
+}
+BENCHMARK(BM_NoisyTaskBatchOf8)
     ->ArgName("lockstep")
     ->Arg(0)
     ->Arg(1)
