@@ -5,7 +5,7 @@
 # ISMC's terms at its reference gains (fitness.reference), so that one fitness value means the
 # same tracking and chattering for either controller (the task-space reference scores exp(-2)).
 # K is a task wrench for the task-space ISMC (N, N m) and a leg force for the hybrid (N).
-# The paper's GA and SBPLX (a leader at 10 s in results/suites/interior/horizon), 10 seeds, 420
+# The paper's GA and random search (both evaluate whole batches on the lanes), 10 seeds, 420
 # evaluations, every evaluation on the lock-step path (both controllers). About 25 minutes on 2
 # cores of AVX2:
 #   ismc bench suite --suite benchmarks/suites/controllers.yaml --out results/suites/controllers
@@ -13,7 +13,7 @@ name: controllers
 budget: 420
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 threads: 2
-designers: [ga, "nlopt:LN_SBPLX"]
+designers: [ga, random]
 problems:
   - {name: task-ismc, scenario: ../../experiments/scenarios/tracking-chattering.yaml,
      set: ["trajectory.duration=10",
