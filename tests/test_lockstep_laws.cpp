@@ -1,9 +1,10 @@
 // The lock-step evaluator for every controller (docs/performance.md#lock-step-evaluation): 64
 // random candidates of each law, with and without sensor noise, on the massless-leg and the full
-// model, on a set of plants with their own measurement chains, and with control held over
-// several steps. Every term of every candidate must equal the scalar closed loop's bit for bit
-// (the scalar loop is the reference implementation, core/sim/simulation.cpp) and must not depend
-// on the lane count (1, 2, 4, 8), the order of the batch or the thread count.
+// model, on a set of plants with their own measurement chains, with control held over several
+// steps, and with lagging, force- and rate-limited leg actuators. Every term of every candidate
+// must equal the scalar closed loop's bit for bit (the scalar loop is the reference implementation,
+// core/sim/simulation.cpp) and must not depend on the lane count (1, 2, 4, 8), the order of the
+// batch or the thread count.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,6 +62,7 @@ struct Config {
   bool noise, massless, plants;
   int control_every;
   bool hold;
+  bool actuator = false;  // a 60 Hz lag with force and rate limits (plant.actuator)
 };
 const Config kConfigs[] = {
     {"full model, no noise", false, false, false, 1, true},
@@ -69,6 +71,7 @@ const Config kConfigs[] = {
     {"two plants with their own noisy chains, worst case", true, false, true, 1, true},
     {"control every 4 steps, hold compensation, noise", true, false, false, 4, true},
     {"control every 4 steps, no hold compensation, noise", true, false, false, 4, false},
+    {"actuators: 60 Hz lag, force and rate limits, noise", true, false, false, 1, true, true},
 };
 
 Scenario scenario_of(const Config& c, const std::string& controller) {
@@ -87,6 +90,13 @@ Scenario scenario_of(const Config& c, const std::string& controller) {
         "{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9, aggregate: worst, perturbations: "
         "[{platform_mass_factor: 1.3}, {platform_mass_factor: 0.8, measurement: "
         "{length_noise: 6.0e-7, rate_noise: 1.0e-5, seed: 5}}]}");
+  if (c.actuator) {
+    ActuatorParams& a = s.plant.actuator;
+    a.model = ActuatorModel::first_order;
+    a.bandwidth = 60;
+    a.force_limit = 4000;
+    a.rate_limit = 4.0e5;
+  }
   s.simulation.control_every = c.control_every;
   s.simulation.hold_compensation = c.hold;
   s.design = YAML::Load(box_of(controller));

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/control/joint_pid.hpp"
+#include "core/model/actuator.hpp"
 #include "core/util/rng.hpp"
 
 #include "core/util/errors.hpp"
@@ -208,7 +209,6 @@ std::string lockstep_unsupported(const Scenario& s, const std::string& controlle
     return "it serves task-ismc, smc, ctc, hybrid-ismc and pid, not " + controller;
   if (s.plant.engine != "closed-form")
     return "it simulates the closed-form plant, not plant.engine " + s.plant.engine;
-  if (s.plant.actuator.enabled()) return "it has no actuator dynamics (plant.actuator is set)";
   const MeasurementParams& m = s.measurement;
   if (m.exact) return "it needs the measurement chain (measurement.exact is true)";
   return {};
@@ -258,6 +258,15 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
   u.length_noise = s.measurement.length_noise;
   u.rate_noise = s.measurement.rate_noise;
   u.draw = &draw;
+  // the actuator's constants as LegActuators::step computes them
+  const ActuatorParams& act = s.plant.actuator;
+  u.actuator = act.enabled();
+  const double T = act.time_constant();
+  u.actuator_decay = std::exp(-h / T);
+  u.actuator_T_over_h = T / h;
+  u.actuator_one_minus_decay = 1.0 - u.actuator_decay;
+  u.force_limit = act.force_limit;
+  u.rate_change_limit = act.rate_limit * h;
   noise_seed_ = s.measurement.seed;
   u.reference = reference_.data();
   for (int i = 0; i < 6; ++i) u.initial_offset[i] = sp.initial_offset[i];

@@ -37,6 +37,11 @@ struct Setup {
   // lane's engine, in the scalar chain's order (leg by leg, length then rate, each only if on)
   double length_noise, rate_noise;
   void (*draw)(void* engine, double* length, double* rate);
+  // leg actuators (core/model/actuator.hpp): the exact first-order lag over a step, F(t + h) =
+  // u + (F - u) decay and its mean u + (F - u) (T / h) (1 - decay); limits 0: none
+  bool actuator;
+  double actuator_decay, actuator_T_over_h, actuator_one_minus_decay;
+  double force_limit, rate_change_limit;  // N, and N per step (rate limit times h)
   int fk_iterations;
   double fk_tolerance, fk_failure_residual;
   // per control sample k (t = k control_every step): X_d, X_dot_d, X_ddot_d (hold-compensated)

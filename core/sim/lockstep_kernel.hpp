@@ -608,6 +608,31 @@ inline B max_abs_diff(const B (&a)[6], const B (&b)[6]) {
   return m;
 }
 
+// LegActuators (core/model/actuator.hpp): the command clipped to the force limit, the exact lag
+// over one step with the command held, the rate limit; returns the step's mean force.
+inline void saturate(const Setup& S, const B (&u)[6], B (&out)[6]) {
+  for (int i = 0; i < 6; ++i)
+    out[i] = S.force_limit > 0 ? xsimd::min(xsimd::max(u[i], B(-S.force_limit)), B(S.force_limit))
+                               : u[i];
+}
+inline void actuator_step(const Setup& S, B (&F)[6], const B (&u)[6], B (&mean)[6]) {
+  B target[6];
+  saturate(S, u, target);
+  for (int i = 0; i < 6; ++i) {
+    B next = target[i] + (F[i] - target[i]) * B(S.actuator_decay);
+    mean[i] =
+        target[i] + ((F[i] - target[i]) * B(S.actuator_T_over_h)) * B(S.actuator_one_minus_decay);
+    if (S.rate_change_limit > 0) {
+      const B change = next - F[i];
+      const Mask limited = xsimd::abs(change) > B(S.rate_change_limit);
+      const B ramp = xsimd::copysign(B(S.rate_change_limit), change);
+      next = xsimd::select(limited, F[i] + ramp, next);
+      mean[i] = xsimd::select(limited, F[i] + B(0.5) * ramp, mean[i]);
+    }
+    F[i] = next;
+  }
+}
+
 // IntegralSlidingSurface (core/control/sliding_surface.hpp): left-endpoint integrals.
 struct Surface {
   B e0[6], ed0[6], I1[6], I2[6], prev_f1[6], prev_f2[6];
@@ -738,10 +763,10 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
   for (int i = 0; i < 6; ++i) X_hat[i] = B(ref0[i]);
   bool warm_ready = false;
 
-  Surface surface;           // the ISM controllers' integrals
-  B integral[6], prev_e[6];  // pid's
-  B tau[6];
-  for (int i = 0; i < 6; ++i) integral[i] = prev_e[i] = tau[i] = 0.0;
+  Surface surface;                 // the ISM controllers' integrals
+  B integral[6], prev_e[6];        // pid's
+  B tau[6], force[6], applied[6];  // commanded; the actuators' force and its mean over a step
+  for (int i = 0; i < 6; ++i) integral[i] = prev_e[i] = tau[i] = force[i] = 0.0;
   bool first = true;
   alignas(64) double z_length[6][W], z_rate[6][W];  // one sample's sensor noise, per lane
   long sample = 0;
@@ -902,7 +927,11 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
                  has_surface);
       ++sample;
     }
-    rk4_step(S.plant, x, tau, h, k, live);
+    if (S.actuator) {
+      if (n == 0) saturate(S, tau, force);  // steady state at the first command
+      actuator_step(S, force, tau, applied);
+    }
+    rk4_step(S.plant, x, S.actuator ? applied : tau, h, k, live);
     t_end = t + S.step;
     // checks on the true state (ClosedLoop::run's check_state)
     const Mask state_bad = live & !(all_finite(x.X) & all_finite(x.Xd));
