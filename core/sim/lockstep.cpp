@@ -273,6 +273,26 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
   u.rcond = &rcond;
 }
 
+std::vector<lockstep::ProbeResult> probe_model(const StewartModel& model, double h,
+                                               const std::vector<lockstep::ProbeState>& states,
+                                               SimdSet set) {
+  lockstep::Probe probe = nullptr;
+#ifdef ISMC_HAVE_LOCKSTEP
+  if (set == SimdSet::sse2) probe = &lockstep::probe_sse2;
+  if (set == SimdSet::avx2) probe = &lockstep::probe_avx2;
+  if (set == SimdSet::avx512) probe = &lockstep::probe_avx512;
+#endif
+  if (!probe) throw InputError("the lock-step evaluator is not available (" + to_string(set) + ")");
+  const lockstep::BodyModel body = body_model(model);
+  const int width = lanes_of(set);
+  std::vector<lockstep::ProbeResult> out(states.size());
+  for (std::size_t begin = 0; begin < states.size(); begin += width) {
+    const int n = static_cast<int>(std::min<std::size_t>(width, states.size() - begin));
+    probe(body, h, &states[begin], n, &out[begin]);
+  }
+  return out;
+}
+
 bool LockstepLoop::parameters(const ControllerPrototype& proto, const std::vector<int>& bound,
                               const double* values, LaneParameters& out) const {
   switch (setup_.law) {

@@ -28,6 +28,12 @@ SimdSet simd_set();
 // Why the lock-step path cannot run this scenario's loop for `controller`; empty if it can.
 std::string lockstep_unsupported(const Scenario& s, const std::string& controller);
 
+// The kernel's model functions (mass matrix, bias, forward dynamics, one RK4 step of length h)
+// on `states`, in packs of the set's width: for tests against StewartModel.
+std::vector<lockstep::ProbeResult> probe_model(const StewartModel& model, double h,
+                                               const std::vector<lockstep::ProbeState>& states,
+                                               SimdSet set);
+
 // A candidate's parameters, as its controller's own struct (ctc: PdGains).
 using LaneParameters = std::variant<IsmcGains, SmcGains, PdGains, PidGains>;
 

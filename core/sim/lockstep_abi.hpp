@@ -76,6 +76,24 @@ struct LaneResult {
   long samples;
 };
 
+// The kernel's model functions alone, on given states (tests against StewartModel): per lane a
+// state and held leg forces; M(X), the bias V X_dot + G, the forward dynamics X_ddot and one RK4
+// step of length h.
+struct ProbeState {
+  double X[6], Xd[6], tau[6];
+};
+struct ProbeResult {
+  double M[6][6], bias[6], Xdd[6], X1[6], Xd1[6];
+};
+using Probe = void (*)(const BodyModel& model, double h, const ProbeState* in, int lanes,
+                       ProbeResult* out);
+void probe_sse2(const BodyModel& model, double h, const ProbeState* in, int lanes,
+                ProbeResult* out);
+void probe_avx2(const BodyModel& model, double h, const ProbeState* in, int lanes,
+                ProbeResult* out);
+void probe_avx512(const BodyModel& model, double h, const ProbeState* in, int lanes,
+                  ProbeResult* out);
+
 // One kernel per instruction set: `lanes` candidates (at most the kernel's width) in lock-step;
 // noise[i] is lane i's noise engine (used only with sensor noise).
 using Kernel = void (*)(const Setup& setup, const Gains* gains, void* const* noise, int lanes,

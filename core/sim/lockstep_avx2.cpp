@@ -10,4 +10,9 @@ void run_avx2(const Setup& setup, const Gains* gains, void* const* noise, int la
   isa_avx2::run(setup, gains, noise, lanes, out);
 }
 
+void probe_avx2(const BodyModel& model, double h, const ProbeState* in, int lanes,
+                ProbeResult* out) {
+  isa_avx2::probe(model, h, in, lanes, out);
+}
+
 }  // namespace ismc::lockstep

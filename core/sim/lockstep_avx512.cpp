@@ -10,4 +10,9 @@ void run_avx512(const Setup& setup, const Gains* gains, void* const* noise, int 
   isa_avx512::run(setup, gains, noise, lanes, out);
 }
 
+void probe_avx512(const BodyModel& model, double h, const ProbeState* in, int lanes,
+                  ProbeResult* out) {
+  isa_avx512::probe(model, h, in, lanes, out);
+}
+
 }  // namespace ismc::lockstep

@@ -608,6 +608,41 @@ inline B max_abs_diff(const B (&a)[6], const B (&b)[6]) {
   return m;
 }
 
+// The model functions on given states (lockstep_abi.hpp's ProbeState): padding lanes repeat the
+// last state.
+inline void probe(const BodyModel& P, double step, const ProbeState* in, int lanes,
+                  ProbeResult* out) {
+  const auto load = [&](const double(ProbeState::*field)[6], B(&v)[6]) {
+    alignas(64) double a[W];
+    for (int c = 0; c < 6; ++c) {
+      for (int l = 0; l < W; ++l) a[l] = (in[l < lanes ? l : lanes - 1].*field)[c];
+      v[c] = B::load_aligned(a);
+    }
+  };
+  State x;
+  B tau[6];
+  load(&ProbeState::X, x.X);
+  load(&ProbeState::Xd, x.Xd);
+  load(&ProbeState::tau, tau);
+  Kin k;
+  kinematics(P, x.X, k);
+  B M[6][6], hv[6], Xdd[6];
+  mass_matrix(P, k, M);
+  bias(P, k, x.Xd, hv);
+  const Mask live = B(0.0) == B(0.0);
+  forward_dynamics(P, k, x.Xd, tau, live, Xdd);
+  rk4_step(P, x, tau, B(step), k, live);
+  for (int l = 0; l < lanes; ++l) {
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < 6; ++c) out[l].M[r][c] = lane(M[r][c], l);
+      out[l].bias[r] = lane(hv[r], l);
+      out[l].Xdd[r] = lane(Xdd[r], l);
+      out[l].X1[r] = lane(x.X[r], l);
+      out[l].Xd1[r] = lane(x.Xd[r], l);
+    }
+  }
+}
+
 // LegActuators (core/model/actuator.hpp): the command clipped to the force limit, the exact lag
 // over one step with the command held, the rate limit; returns the step's mean force.
 inline void saturate(const Setup& S, const B (&u)[6], B (&out)[6]) {

@@ -10,4 +10,9 @@ void run_sse2(const Setup& setup, const Gains* gains, void* const* noise, int la
   isa_sse2::run(setup, gains, noise, lanes, out);
 }
 
+void probe_sse2(const BodyModel& model, double h, const ProbeState* in, int lanes,
+                ProbeResult* out) {
+  isa_sse2::probe(model, h, in, lanes, out);
+}
+
 }  // namespace ismc::lockstep
