@@ -33,3 +33,13 @@ target_compile_definitions(ismc PRIVATE ISMC_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_D
 # exported symbols: designer plugins resolve their references to ismc code against the program
 set_target_properties(ismc PROPERTIES ENABLE_EXPORTS ON)
 install(TARGETS ismc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The Python module `ismc` (docs/python.md), importable from the build tree's python/ folder.
+if(ISMC_HAVE_PYTHON)
+  pybind11_add_module(ismc_python MODULE python/ismc_module.cpp)
+  ismc_target_defaults(ismc_python)
+  target_link_libraries(ismc_python PRIVATE ismc_all)
+  set_target_properties(ismc_python PROPERTIES OUTPUT_NAME ismc
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  install(TARGETS ismc_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+endif()

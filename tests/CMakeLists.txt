@@ -95,3 +95,11 @@ if(ISMC_CLANG_FORMAT)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR} ${ISMC_CLANG_FORMAT})
   set_tests_properties(format.clang_format PROPERTIES LABELS unit)
 endif()
+
+# The Python module against the committed results and the ismc program (docs/python.md).
+if(ISMC_HAVE_PYTHON)
+  add_test(NAME python.module COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.module PROPERTIES LABELS cli
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISMC_BINARY=$<TARGET_FILE:ismc>")
+endif()

@@ -1,0 +1,337 @@
+// The Python module `ismc` (docs/python.md): scenarios, the fitness evaluator on NumPy arrays,
+// closed-loop simulation, and design runs with any registered designer or one written in Python,
+// all through the same core as the CLI. The GIL is released while ismc computes, so the
+// evaluator's threads and SIMD lanes run as they do for `ismc design`.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+#include <optional>
+
+#include "core/control/controller_registry.hpp"
+#include "core/design/design_run.hpp"
+#include "core/design/designer_registry.hpp"
+#include "core/io/scenario.hpp"
+#include "core/sim/simulation.hpp"
+#include "core/util/errors.hpp"
+#include "core/util/version.hpp"
+
+namespace py = pybind11;
+
+namespace ismc {
+namespace {
+
+// ---- the fitness evaluator --------------------------------------------------------------------
+
+// The design problem of a scenario (its design space, fitness and batch evaluator).
+class PyEvaluator {
+ public:
+  PyEvaluator(const Scenario& s, int threads) : problem_(s, threads) {}
+  const DesignProblem& problem() const { return problem_; }
+
+  std::vector<std::string> variables() const {
+    std::vector<std::string> out;
+    for (const auto& v : problem_.space.variables) out.push_back(v.name);
+    return out;
+  }
+  py::array_t<double> bound(bool upper) const {
+    std::vector<double> out;
+    for (const auto& v : problem_.space.variables) out.push_back(upper ? v.upper : v.lower);
+    return py::array_t<double>(out.size(), out.data());
+  }
+
+  py::dict evaluate_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& X) {
+    const int dim = problem_.space.dimension();
+    if (X.ndim() != 2 || X.shape(1) != dim)
+      throw InputError("evaluate_batch: X has shape " + shape_of(X) + "; allowed: (n, " +
+                       std::to_string(dim) + "), one row per candidate");
+    std::vector<Point> points(static_cast<std::size_t>(X.shape(0)));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      points[i].assign(X.data(i, 0), X.data(i, 0) + dim);
+    std::vector<Evaluation> ev;
+    {
+      py::gil_scoped_release release;
+      ev = problem_.batch.evaluate_batch(points);
+    }
+    return to_dict(ev);
+  }
+  py::dict evaluate(const py::array_t<double, py::array::c_style | py::array::forcecast>& x) {
+    py::array_t<double> X({static_cast<py::ssize_t>(1), x.size()});
+    std::copy(x.data(), x.data() + x.size(), X.mutable_data());
+    const py::dict all = evaluate_batch(X);
+    py::dict one;
+    one["fitness"] = all["fitness"].cast<py::array_t<double>>().at(0);
+    one["t_end"] = all["t_end"].cast<py::array_t<double>>().at(0);
+    one["reason"] = all["reason"].cast<py::list>()[0];
+    py::dict terms;
+    for (auto [name, values] : all["terms"].cast<py::dict>())
+      terms[name] = values.cast<py::array_t<double>>().at(0);
+    one["terms"] = terms;
+    return one;
+  }
+
+  // Evaluations as columns: fitness, t_end, reason (strings), terms by name.
+  static py::dict to_dict(const std::vector<Evaluation>& ev) {
+    const std::size_t n = ev.size();
+    py::array_t<double> fitness(n), t_end(n);
+    py::list reason;
+    const auto& names = fitness_term_names();
+    std::vector<py::array_t<double>> terms;  // one array per term (not copies of one handle)
+    for (std::size_t t = 0; t < names.size(); ++t) terms.emplace_back(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      fitness.mutable_at(i) = ev[i].fitness;
+      t_end.mutable_at(i) = ev[i].t_end;
+      reason.append(ev[i].reason);
+      for (std::size_t t = 0; t < names.size(); ++t)
+        terms[t].mutable_at(i) = t < ev[i].terms.size() ? ev[i].terms[t] : 0.0;
+    }
+    py::dict d, by_name;
+    for (std::size_t t = 0; t < names.size(); ++t) by_name[py::str(names[t])] = terms[t];
+    d["fitness"] = fitness;
+    d["t_end"] = t_end;
+    d["reason"] = reason;
+    d["terms"] = by_name;
+    return d;
+  }
+
+ private:
+  static std::string shape_of(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+    return s + ")";
+  }
+  DesignProblem problem_;
+};
+
+// ---- simulation -------------------------------------------------------------------------------
+
+py::array_t<double> rows(const std::vector<Vec6>& v) {
+  py::array_t<double> a({static_cast<py::ssize_t>(v.size()), static_cast<py::ssize_t>(6)});
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int c = 0; c < 6; ++c) a.mutable_at(i, c) = v[i][c];
+  return a;
+}
+
+py::dict simulate(const Scenario& s, const std::string& controller, double duration) {
+  SimulationResult r;
+  {
+    py::gil_scoped_release release;
+    const ClosedLoop loop(s);
+    const std::unique_ptr<Controller> c = make_controller(s, loop.nominal(), controller);
+    RunOptions opt;
+    opt.log = true;
+    opt.duration = duration;
+    r = loop.run(*c, opt);
+  }
+  py::dict d;
+  d["ok"] = r.ok;
+  d["reason"] = r.reason;
+  d["t_end"] = r.t_end;
+  d["t"] = py::array_t<double>(r.series.t.size(), r.series.t.data());
+  d["X_desired"] = rows(r.series.Xd);
+  d["X"] = rows(r.series.X);
+  d["X_hat"] = rows(r.series.X_hat);
+  d["q"] = rows(r.series.q);
+  d["tau"] = rows(r.series.tau);
+  d["s"] = rows(r.series.s);
+  d["u1"] = rows(r.series.u1);
+  d["metrics"] = py::module_::import("json").attr("loads")(to_json(r.metrics).dump());
+  return d;
+}
+
+// ---- designers written in Python --------------------------------------------------------------
+
+// Handles only: objects the module keeps for the whole process are never released, because
+// they would be released after the interpreter has ended.
+py::handle budget_exhausted_type;  // ismc.BudgetExhausted
+
+// What a Python designer's run(ctx) sees: the box, the budget, the seed, and batch evaluation.
+// When the budget is spent, evaluate raises ismc.BudgetExhausted; the designer may catch it to
+// tidy up, or let it end the run (both end the design with the best point seen).
+class PythonContext {
+ public:
+  explicit PythonContext(DesignContext& ctx) : ctx_(ctx) {}
+  int dimension() const { return ctx_.dimension(); }
+  py::array_t<double> lower() const {
+    return py::array_t<double>(ctx_.lower().size(), ctx_.lower().data());
+  }
+  py::array_t<double> upper() const {
+    return py::array_t<double>(ctx_.upper().size(), ctx_.upper().data());
+  }
+  long remaining() const { return ctx_.remaining(); }
+  long used() const { return ctx_.used(); }
+  std::uint64_t seed() const { return ctx_.seed(); }
+  py::array_t<double> uniform_point() {
+    const Point p = ctx_.uniform_point();
+    return py::array_t<double>(p.size(), p.data());
+  }
+  py::dict evaluate(const py::array_t<double, py::array::c_style | py::array::forcecast>& X,
+                    int iteration) {
+    if (X.ndim() != 2 || X.shape(1) != ctx_.dimension())
+      throw InputError("DesignContext.evaluate: X must have shape (n, " +
+                       std::to_string(ctx_.dimension()) + ")");
+    std::vector<Point> points(static_cast<std::size_t>(X.shape(0)));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      points[i].assign(X.data(i, 0), X.data(i, 0) + ctx_.dimension());
+    std::vector<Evaluation> ev;
+    try {
+      py::gil_scoped_release release;
+      ev = ctx_.evaluate(points, iteration);
+    } catch (const BudgetExhausted& b) {
+      exhausted_ = b;
+      PyErr_SetString(budget_exhausted_type.ptr(), "the design's budget is spent");
+      throw py::error_already_set();
+    }
+    return PyEvaluator::to_dict(ev);
+  }
+  void end_iteration(int iteration) { ctx_.end_iteration(iteration); }
+  void set_message(const std::string& m) { ctx_.message = m; }
+  const std::optional<BudgetExhausted>& exhausted() const { return exhausted_; }
+
+ private:
+  DesignContext& ctx_;
+  std::optional<BudgetExhausted> exhausted_;
+};
+
+// A Designer whose run is a Python object's run(ctx).
+class PythonDesigner : public Designer {
+ public:
+  explicit PythonDesigner(py::object impl) : impl_(std::move(impl)) {}
+  ~PythonDesigner() override {
+    py::gil_scoped_acquire gil;
+    impl_ = py::object();
+  }
+
+ private:
+  void run(DesignContext& ctx) override {
+    py::gil_scoped_acquire gil;
+    PythonContext pc(ctx);
+    try {
+      impl_.attr("run")(py::cast(&pc, py::return_value_policy::reference));
+    } catch (py::error_already_set& e) {
+      if (pc.exhausted()) throw *pc.exhausted();  // the budget ended it
+      throw RuntimeFailure(std::string("Python designer failed: ") + e.what());
+    }
+  }
+  py::object impl_;
+};
+
+// Python designers by name: registered once with the registry, the object replaceable.
+std::map<std::string, py::object>& python_designers() {
+  static auto* m = new std::map<std::string, py::object>;  // see budget_exhausted_type
+  return *m;
+}
+
+void register_python_designer(const std::string& name, py::object impl) {
+  auto& m = python_designers();
+  const bool known = m.count(name) > 0;
+  m[name] = std::move(impl);
+  if (known) return;
+  DesignerInfo info;
+  info.name = name;
+  info.description = "a designer written in Python (docs/python.md)";
+  info.make = [name](const std::string&, const YAML::Node&, const std::string&,
+                     const std::string&) -> std::unique_ptr<Designer> {
+    py::gil_scoped_acquire gil;
+    return std::make_unique<PythonDesigner>(python_designers().at(name));
+  };
+  info.resolve = [](const YAML::Node& options, const std::string&, const std::string&) {
+    return options.IsDefined() ? options : YAML::Node(YAML::NodeType::Map);
+  };
+  info.describe = [] { return std::vector<OptionDoc>{}; };
+  DesignerRegistry::instance().add(std::move(info));
+}
+
+py::dict design(const Scenario& s, const std::string& designer, long budget, std::uint64_t seed,
+                int threads) {
+  DesignRequest req;
+  req.designer = designer;
+  req.budget.evaluations = budget;
+  req.seed = seed;
+  req.threads = threads;
+  DesignOutcome out;
+  {
+    py::gil_scoped_release release;
+    out = run_design(s, req);
+  }
+  py::dict d;
+  d["best_x"] = py::array_t<double>(out.result.best_x.size(), out.result.best_x.data());
+  d["fitness"] = out.result.best.fitness;
+  d["evaluations"] = out.result.evaluations;
+  d["termination"] = std::string(to_string(out.result.termination));
+  d["message"] = out.result.message;
+  d["result_json"] = out.result_json.dump(2) + "\n";
+  d["history_csv"] = out.history_csv;
+  d["result"] = py::module_::import("json").attr("loads")(out.result_json.dump());
+  return d;
+}
+
+}  // namespace
+}  // namespace ismc
+
+PYBIND11_MODULE(ismc, m) {
+  using namespace ismc;
+  m.doc() = "ismc: integral sliding surface design for a Stewart platform (docs/python.md)";
+  m.attr("__version__") = kVersion;
+  // the CLI's exit-2 errors are ValueErrors, its runtime failures RuntimeErrors, same messages
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<RuntimeFailure> runtime_failure(m, "RuntimeFailure", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const RuntimeFailure& e) {
+      PyErr_SetString(runtime_failure.ptr(), e.what());
+    }
+  });
+  budget_exhausted_type = PyErr_NewException("ismc.BudgetExhausted", PyExc_Exception, nullptr);
+  m.attr("BudgetExhausted") = py::reinterpret_borrow<py::object>(budget_exhausted_type);
+
+  py::class_<Scenario>(m, "Scenario", "a parsed, validated scenario (load_scenario)")
+      .def_readonly("name", &Scenario::name)
+      .def_readonly("source", &Scenario::source)
+      .def_readonly("controller", &Scenario::controller);
+  m.def(
+      "load_scenario",
+      [](const std::string& path, const std::vector<std::string>& set) {
+        return load_scenario(path, set);
+      },
+      py::arg("path"), py::arg("set") = std::vector<std::string>{},
+      "A scenario file with `key.path=value` overrides, as `--set` gives them.");
+
+  py::class_<PyEvaluator>(m, "Evaluator",
+                          "The scenario's design problem: its space, fitness and batch evaluator")
+      .def(py::init<const Scenario&, int>(), py::arg("scenario"), py::arg("threads") = 1)
+      .def_property_readonly("variables", &PyEvaluator::variables)
+      .def_property_readonly("lower", [](const PyEvaluator& e) { return e.bound(false); })
+      .def_property_readonly("upper", [](const PyEvaluator& e) { return e.bound(true); })
+      .def_property_readonly("term_names", [](const PyEvaluator&) { return fitness_term_names(); })
+      .def_property_readonly("path",
+                             [](const PyEvaluator& e) { return e.problem().fitness.evaluator(); })
+      .def("evaluate", &PyEvaluator::evaluate, py::arg("x"))
+      .def("evaluate_batch", &PyEvaluator::evaluate_batch, py::arg("X"));
+
+  m.def("simulate", &simulate, py::arg("scenario"), py::arg("controller") = "",
+        py::arg("duration") = -1.0,
+        "One closed-loop run with its time series (the scenario's controller by default).");
+
+  py::class_<PythonContext>(m, "DesignContext", "what a Python designer's run(ctx) is given")
+      .def_property_readonly("dimension", &PythonContext::dimension)
+      .def_property_readonly("lower", &PythonContext::lower)
+      .def_property_readonly("upper", &PythonContext::upper)
+      .def_property_readonly("remaining", &PythonContext::remaining)
+      .def_property_readonly("used", &PythonContext::used)
+      .def_property_readonly("seed", &PythonContext::seed)
+      .def("uniform_point", &PythonContext::uniform_point)
+      .def("evaluate", &PythonContext::evaluate, py::arg("X"), py::arg("iteration") = 0)
+      .def("end_iteration", &PythonContext::end_iteration, py::arg("iteration"))
+      .def("set_message", &PythonContext::set_message, py::arg("message"));
+
+  m.def("register_designer", &register_python_designer, py::arg("name"), py::arg("designer"),
+        "Register an object with a run(ctx) method as designer `name`, for design() and suites.");
+  m.def("design", &design, py::arg("scenario"), py::arg("designer") = "ga", py::arg("budget") = 420,
+        py::arg("seed") = 1, py::arg("threads") = 1,
+        "One design run, as `ismc design` makes it; returns its result and history.");
+}

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""The Python module against the CLI and the committed results (docs/python.md).
+
+Run by ctest with PYTHONPATH set to the build tree's python/ folder and ISMC_BINARY to the ismc
+program; from the repository root. Each check pins a value another path computed:
+- the committed paper GA design's history.csv (written by `ismc design`) gives each of its first
+  16 points' fitness and every term to 17 digits, and the module must return the same doubles;
+- `ismc simulate` on the quick scenario writes metrics.json, and the module's simulate must give
+  the same metrics;
+- a designer written in Python runs inside ismc's design loop: the budget is enforced, the
+  history has one row per evaluation, the best is the history's best, the result names the
+  designer, and its best point evaluated again gives the reported fitness;
+- bad input raises the CLI's messages as ValueError.
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+import ismc
+
+ROOT = os.getcwd()
+
+
+class PaperHistory(unittest.TestCase):
+    def test_terms_are_the_committed_designs_bits(self):
+        with open("results/paper/design/history.csv") as f:
+            rows = list(csv.DictReader(f))[:16]
+        s = ismc.load_scenario("experiments/scenarios/paper.yaml")
+        ev = ismc.Evaluator(s, threads=2)
+        self.assertEqual(len(ev.variables), 12)
+        X = np.array([[float(r[v]) for v in ev.variables] for r in rows])
+        out = ev.evaluate_batch(X)
+        for i, r in enumerate(rows):
+            self.assertEqual(out["fitness"][i], float(r["fitness"]), f"row {i} fitness")
+            for name in ev.term_names:
+                self.assertEqual(out["terms"][name][i], float(r[name]), f"row {i} {name}")
+            self.assertEqual(out["reason"][i], r["reason"])
+        one = ev.evaluate(X[3])
+        self.assertEqual(one["fitness"], float(rows[3]["fitness"]))
+        self.assertTrue(ev.path.startswith("lock-step") or ev.path.startswith("scalar"))
+
+
+class Simulate(unittest.TestCase):
+    def test_metrics_are_the_clis(self):
+        s = ismc.load_scenario("experiments/scenarios/quick.yaml")
+        r = ismc.simulate(s, "hybrid-ismc")
+        self.assertTrue(r["ok"], r["reason"])
+        n = len(r["t"])
+        self.assertGreater(n, 100)
+        for key in ("X", "X_desired", "X_hat", "q", "tau", "s", "u1"):
+            self.assertEqual(r[key].shape, (n, 6), key)
+        with tempfile.TemporaryDirectory() as out:
+            subprocess.run([os.environ["ISMC_BINARY"], "simulate", "--scenario",
+                            "experiments/scenarios/quick.yaml", "--controller", "hybrid-ismc",
+                            "--out", out, "--quiet"], check=True)
+            with open(os.path.join(out, "metrics.json")) as f:
+                cli = json.load(f)
+        for axis, value in cli["rmse"].items():
+            self.assertEqual(r["metrics"]["rmse"][axis], value, axis)
+        self.assertEqual(r["metrics"]["terms"]["chattering"], cli["terms"]["chattering"])
+
+
+class RandomInPython:
+    """Uniform random search in Python, seeded by the design's seed, in batches of 8."""
+
+    def run(self, ctx):
+        rng = np.random.default_rng(ctx.seed)
+        iteration = 0
+        while ctx.remaining > 0:
+            X = rng.uniform(ctx.lower, ctx.upper, size=(min(8, ctx.remaining), ctx.dimension))
+            ctx.evaluate(X, iteration)
+            ctx.end_iteration(iteration)
+            iteration += 1
+        ctx.set_message("sampled in Python")
+
+
+class PythonDesigner(unittest.TestCase):
+    def test_runs_inside_the_design_loop(self):
+        ismc.register_designer("py_random", RandomInPython())
+        s = ismc.load_scenario("experiments/scenarios/quick.yaml")
+        d = ismc.design(s, "py_random", budget=20, seed=3, threads=2)
+        self.assertEqual(d["evaluations"], 20)
+        self.assertEqual(d["result"]["designer"], "py_random")
+        self.assertEqual(d["message"], "sampled in Python")
+        rows = list(csv.DictReader(d["history_csv"].splitlines()))
+        self.assertEqual(len(rows), 20)
+        self.assertEqual(d["fitness"], max(float(r["fitness"]) for r in rows))
+        again = ismc.Evaluator(s).evaluate(d["best_x"])
+        self.assertEqual(again["fitness"], d["fitness"])
+        # the same seed, the same design; another seed, another one
+        self.assertEqual(ismc.design(s, "py_random", budget=20, seed=3)["fitness"], d["fitness"])
+        self.assertNotEqual(ismc.design(s, "py_random", budget=20, seed=4)["fitness"], d["fitness"])
+
+    def test_a_designer_that_overruns_the_budget_is_stopped(self):
+        class Greedy:
+            def run(self, ctx):
+                while True:
+                    ctx.evaluate(np.tile(ctx.lower, (5, 1)) + 1.0)
+
+        ismc.register_designer("py_greedy", Greedy())
+        d = ismc.design(ismc.load_scenario("experiments/scenarios/quick.yaml"), "py_greedy",
+                        budget=12, seed=1)
+        self.assertEqual(d["evaluations"], 12)
+        self.assertEqual(d["termination"], "budget")
+
+    def test_a_designer_that_raises_fails_with_its_message(self):
+        class Broken:
+            def run(self, ctx):
+                raise KeyError("no such thing")
+
+        ismc.register_designer("py_broken", Broken())
+        with self.assertRaises(ismc.RuntimeFailure) as e:
+            ismc.design(ismc.load_scenario("experiments/scenarios/quick.yaml"), "py_broken",
+                        budget=4)
+        self.assertIn("no such thing", str(e.exception))
+
+
+class BadInput(unittest.TestCase):
+    def test_a_missing_scenario_names_the_file(self):
+        with self.assertRaises(ValueError) as e:
+            ismc.load_scenario("experiments/scenarios/no-such.yaml")
+        self.assertIn("no-such.yaml", str(e.exception))
+
+    def test_a_bad_override_is_the_clis_message(self):
+        with self.assertRaises(ismc.InputError) as e:
+            ismc.load_scenario("experiments/scenarios/quick.yaml", ["simulation.step=-1"])
+        self.assertIn("simulation.step", str(e.exception))
+
+    def test_a_wrong_shape_names_the_shape_and_what_is_allowed(self):
+        ev = ismc.Evaluator(ismc.load_scenario("experiments/scenarios/quick.yaml"))
+        with self.assertRaises(ValueError) as e:
+            ev.evaluate_batch(np.zeros((3, 5)))
+        self.assertIn("(3, 5)", str(e.exception))
+        self.assertIn("(n, 12)", str(e.exception))
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
