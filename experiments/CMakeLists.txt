@@ -38,7 +38,7 @@ install(TARGETS ismc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(ISMC_HAVE_PYTHON)
   pybind11_add_module(ismc_python MODULE python/ismc_module.cpp)
   ismc_target_defaults(ismc_python)
-  target_link_libraries(ismc_python PRIVATE ismc_all)
+  target_link_libraries(ismc_python PRIVATE ismc_all ismc_bench_harness)
   set_target_properties(ismc_python PROPERTIES OUTPUT_NAME ismc
                         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
   install(TARGETS ismc_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 
+#include "benchmarks/harness/suite.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
@@ -267,6 +268,14 @@ py::dict design(const Scenario& s, const std::string& designer, long budget, std
   return d;
 }
 
+// A suite run in this process, so that designers registered from Python can take part: the runs
+// not done yet (at most max_runs), then the summary of every finished one, as `ismc bench suite`.
+int run_suite(const std::string& suite, const std::string& out, int max_runs, bool force) {
+  const bench::SuiteSpec spec = bench::load_suite(suite);
+  py::gil_scoped_release release;
+  return bench::run_suite(spec, out, false, max_runs, {}, force);
+}
+
 }  // namespace
 }  // namespace ismc
 
@@ -331,6 +340,10 @@ PYBIND11_MODULE(ismc, m) {
 
   m.def("register_designer", &register_python_designer, py::arg("name"), py::arg("designer"),
         "Register an object with a run(ctx) method as designer `name`, for design() and suites.");
+  m.def("run_suite", &run_suite, py::arg("suite"), py::arg("out"), py::arg("max_runs") = -1,
+        py::arg("force") = false,
+        "Run a suite file's pending runs here (Python designers included) and summarise it, as "
+        "`ismc bench suite`; returns the number of runs done now.");
   m.def("design", &design, py::arg("scenario"), py::arg("designer") = "ga", py::arg("budget") = 420,
         py::arg("seed") = 1, py::arg("threads") = 1,
         "One design run, as `ismc design` makes it; returns its result and history.");

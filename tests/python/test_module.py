@@ -10,6 +10,8 @@ program; from the repository root. Each check pins a value another path computed
 - a designer written in Python runs inside ismc's design loop: the budget is enforced, the
   history has one row per evaluation, the best is the history's best, the result names the
   designer, and its best point evaluated again gives the reported fitness;
+- a suite with the Python designer beside a C++ one, interrupted (one run stopped half-way) and
+  resumed, gives the same summary tables as the suite run whole;
 - bad input raises the CLI's messages as ValueError.
 """
 import csv
@@ -119,6 +121,46 @@ class PythonDesigner(unittest.TestCase):
             ismc.design(ismc.load_scenario("experiments/scenarios/quick.yaml"), "py_broken",
                         budget=4)
         self.assertIn("no such thing", str(e.exception))
+
+
+SUITE = """name: py-suite
+budget: 16
+seeds: [1, 2]
+threads: 1
+designers: [random, py_random]
+problems:
+  - {name: quick, scenario: %s}
+"""
+TABLES = ("fixed_budget.csv", "ranksum.csv", "ecdf.csv", "convergence.csv")
+
+
+class PythonDesignerInSuite(unittest.TestCase):
+    def test_resumes_after_an_interrupt_to_the_same_tables(self):
+        ismc.register_designer("py_random", RandomInPython())
+        with tempfile.TemporaryDirectory() as tmp:
+            suite = os.path.join(tmp, "suite.yaml")
+            with open(suite, "w") as f:
+                f.write(SUITE % os.path.join(ROOT, "experiments/scenarios/quick.yaml"))
+            whole, part = os.path.join(tmp, "whole"), os.path.join(tmp, "part")
+            self.assertEqual(ismc.run_suite(suite, whole), 4)
+            # interrupted: three runs done, and the Python designer's first run stopped half-way
+            # (its result.json not yet written, 7 of its 16 evaluations logged)
+            self.assertEqual(ismc.run_suite(suite, part, max_runs=3), 3)
+            run = os.path.join(part, "runs", "quick", "py_random", "seed-1")
+            os.remove(os.path.join(run, "result.json"))
+            with open(os.path.join(run, "history.csv")) as f:
+                lines = f.readlines()
+            self.assertEqual(len(lines), 17)
+            with open(os.path.join(run, "history.csv"), "w") as f:
+                f.writelines(lines[:8])
+            self.assertEqual(ismc.run_suite(suite, part), 2)  # the stopped run and the last one
+            for table in TABLES:
+                with open(os.path.join(whole, table)) as a, open(os.path.join(part, table)) as b:
+                    self.assertEqual(a.read(), b.read(), table)
+            with open(os.path.join(whole, "fixed_budget.csv")) as f:
+                rows = {r["designer"]: r for r in csv.DictReader(f)}
+            self.assertEqual(rows["py_random"]["runs"], "2")
+            self.assertEqual(rows["random"]["runs"], "2")
 
 
 class BadInput(unittest.TestCase):
