@@ -42,4 +42,9 @@ if(ISMC_HAVE_PYTHON)
   set_target_properties(ismc_python PROPERTIES OUTPUT_NAME ismc
                         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
   install(TARGETS ismc_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+  # designers written in Python, beside the module
+  configure_file(python/ismc_designers/__init__.py
+                 ${PROJECT_BINARY_DIR}/python/ismc_designers/__init__.py COPYONLY)
+  install(DIRECTORY python/ismc_designers
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 endif()

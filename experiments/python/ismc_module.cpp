@@ -214,6 +214,8 @@ class PythonDesigner : public Designer {
       if (pc.exhausted()) throw *pc.exhausted();  // the budget ended it
       throw RuntimeFailure(std::string("Python designer failed: ") + e.what());
     }
+    // a designer that caught BudgetExhausted itself was still ended by the budget
+    if (pc.exhausted()) throw *pc.exhausted();
   }
   py::object impl_;
 };

@@ -163,6 +163,25 @@ class PythonDesignerInSuite(unittest.TestCase):
             self.assertEqual(rows["random"]["runs"], "2")
 
 
+class ScipyDesigner(unittest.TestCase):
+    def test_differential_evolution_spends_the_budget_in_vectorised_generations(self):
+        from ismc_designers import ScipyDifferentialEvolution
+
+        ismc.register_designer("scipy_de", ScipyDifferentialEvolution(popsize=2))
+        s = ismc.load_scenario("experiments/scenarios/quick.yaml")
+        d = ismc.design(s, "scipy_de", budget=60, seed=5, threads=2)
+        self.assertEqual(d["evaluations"], 60)
+        self.assertEqual(d["termination"], "budget")
+        rows = list(csv.DictReader(d["history_csv"].splitlines()))
+        # popsize 2 x 12 variables: generations of 24 candidates, each one batch
+        sizes = {}
+        for r in rows:
+            sizes[r["iteration"]] = sizes.get(r["iteration"], 0) + 1
+        self.assertEqual(sorted(sizes.values()), [12, 24, 24])
+        self.assertEqual(d["fitness"], max(float(r["fitness"]) for r in rows))
+        self.assertEqual(ismc.design(s, "scipy_de", budget=60, seed=5)["fitness"], d["fitness"])
+
+
 class BadInput(unittest.TestCase):
     def test_a_missing_scenario_names_the_file(self):
         with self.assertRaises(ValueError) as e:
