@@ -24,3 +24,10 @@ problems:
            "controllers.hybrid-ismc={C1: [0, 0, 0, 0, 0, 0]}",
            "fitness.reference={controller: task-ismc}",
            "design.space=[{name: K_1, lower: 500, upper: 50000}, {name: K_2, lower: 500, upper: 50000}, {name: K_3, lower: 500, upper: 50000}, {name: K_4, lower: 500, upper: 50000}, {name: K_5, lower: 500, upper: 50000}, {name: K_6, lower: 500, upper: 50000}]"]}
+  # the hybrid's designs crowd the top of K's box above (K_i of 30,000 to 50,000 N per leg), so
+  # the same problem with a box 10 times higher says whether the box decided it
+  - {name: hybrid-ismc-wide, scenario: ../../experiments/scenarios/tracking-chattering.yaml,
+     set: ["trajectory.duration=10", "controller=hybrid-ismc",
+           "controllers.hybrid-ismc={C1: [0, 0, 0, 0, 0, 0]}",
+           "fitness.reference={controller: task-ismc}",
+           "design.space=[{name: K_1, lower: 500, upper: 500000}, {name: K_2, lower: 500, upper: 500000}, {name: K_3, lower: 500, upper: 500000}, {name: K_4, lower: 500, upper: 500000}, {name: K_5, lower: 500, upper: 500000}, {name: K_6, lower: 500, upper: 500000}]"]}
