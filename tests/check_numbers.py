@@ -84,7 +84,8 @@ def source_pool(root, folders=None, runs=False):
 
 
 # the results each README summarises (a results/ README: its own folder)
-HEADLINE_SOURCES = ["paper", "scaling", "suites/default", "suites/interior", "suites/interior-13"]
+HEADLINE_SOURCES = ["paper", "scaling", "suites/default", "suites/interior", "suites/interior-13",
+                    "suites/controllers", "suites/actuators"]
 
 
 def own_suite(folders):
