@@ -101,5 +101,5 @@ if(ISMC_HAVE_PYTHON)
   add_test(NAME python.module COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.module PROPERTIES LABELS cli
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISMC_BINARY=$<TARGET_FILE:ismc>")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISMC_BIN=$<TARGET_FILE:ismc>")
 endif()

@@ -7,6 +7,7 @@
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/io/scenario.hpp"
+#include "core/sim/lockstep.hpp"
 #include "core/sim/scenario.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/message_checks.hpp"
@@ -258,6 +259,29 @@ TEST(DesignCli, UnknownDesignSectionKeyRefused) {
   const std::string rest = test::without(err, "design.gaa");
   EXPECT_TRUE(test::contains_token(rest, "population: 3")) << err;
   EXPECT_TRUE(test::contains_token(rest, "ga")) << err;
+}
+// `ismc design` says which path evaluates (issue 26 item 5): the hybrid on the lock-step path
+// when this build has it, the unmatched_true factor on the scalar path with the reason.
+TEST(DesignCli, DesignPrintsItsEvaluator) {
+  test::TempDir dir;
+  const auto fast = test::run_cli(
+      "design --scenario experiments/scenarios/quick.yaml --designer random --budget 4 "
+      "--set controller=hybrid-ismc --set 'design.space=[{name: K_1, lower: 500, upper: 50000}]' "
+      "--out " +
+      dir.file("a"));
+  ASSERT_EQ(fast.code, 0) << fast.err;
+  const std::string expected =
+      simd_set() == SimdSet::none ? "design: evaluator scalar" : "design: evaluator lock-step";
+  EXPECT_NE(fast.err.find(expected), std::string::npos) << fast.err;
+  const auto scalar = test::run_cli(
+      "design --scenario experiments/scenarios/quick.yaml --designer random --budget 4 "
+      "--set 'fitness.factors=[c_s, unmatched_true]' --out " +
+      dir.file("b"));
+  ASSERT_EQ(scalar.code, 0) << scalar.err;
+  EXPECT_NE(scalar.err.find("design: evaluator scalar (lock-step not used: it does not compute "
+                            "unmatched_true"),
+            std::string::npos)
+      << scalar.err;
 }
 TEST(DesignCli, DesignersListsEveryDesignerWithDescription) {
   const auto r = test::run_cli("designers");

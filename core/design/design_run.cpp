@@ -49,8 +49,9 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   const Objective& seen = multi.set.empty() ? static_cast<const Objective&>(objective) : vector;
 
   DesignLog log(req.progress, req.progress_label);
-  if (req.progress && req.progress_label.empty())
-    std::cerr << "design: evaluator " << fitness.evaluator() << "\n";
+  // which path evaluates, once per run (issue 26: `ismc design` said nothing of it)
+  if (req.progress)
+    std::cerr << req.progress_label << ": evaluator " << fitness.evaluator() << "\n";
   if (!req.history_path.empty())
     log.stream_to(req.history_path, space.names(), names, replay.size());
   DesignOutcome out;

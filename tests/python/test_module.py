@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The Python module against the CLI and the committed results (docs/python.md).
 
-Run by ctest with PYTHONPATH set to the build tree's python/ folder and ISMC_BINARY to the ismc
+Run by ctest with PYTHONPATH set to the build tree's python/ folder and ISMC_BIN to the ismc
 program; from the repository root. Each check pins a value another path computed:
 - the committed paper GA design's history.csv (written by `ismc design`) gives each of its first
   16 points' fitness and every term to 17 digits, and the module must return the same doubles;
@@ -58,7 +58,7 @@ class Simulate(unittest.TestCase):
         for key in ("X", "X_desired", "X_hat", "q", "tau", "s", "u1"):
             self.assertEqual(r[key].shape, (n, 6), key)
         with tempfile.TemporaryDirectory() as out:
-            subprocess.run([os.environ["ISMC_BINARY"], "simulate", "--scenario",
+            subprocess.run([os.environ["ISMC_BIN"], "simulate", "--scenario",
                             "experiments/scenarios/quick.yaml", "--controller", "hybrid-ismc",
                             "--out", out, "--quiet"], check=True)
             with open(os.path.join(out, "metrics.json")) as f:
