@@ -8,6 +8,8 @@
 #include <map>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/cli_support.hpp"
 #include "tests/run_files.hpp"
 
@@ -123,6 +125,28 @@ TEST(Suite, MaxRunsDoesAPartAndTheSummarySaysHowMuchIsFinished) {
                             " --out " + out);
   ASSERT_EQ(none.code, 0) << none.err;
   EXPECT_EQ(count_results(out + "/runs"), 2);  // summarises only
+}
+
+// A suite's run folder is a design folder (issue 26 item 5): `simulate --design` reruns its best
+// design on the problem's own scenario, overrides included, and gets the run's terms.
+TEST(Suite, ARunFolderIsADesignFolderThatSimulateReruns) {
+  test::TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kSuite);
+  const std::string out = dir.file("o");
+  ASSERT_EQ(test::run_cli("bench suite --quiet --no-plots --max-runs 14 --suite " + suite +
+                          " --out " + out)
+                .code,
+            0);
+  // quick-chattering's overrides (factors with chattering) must come back from scenario.yaml
+  const std::string run = out + "/runs/quick-chattering/random/seed-1";
+  ASSERT_TRUE(std::filesystem::exists(run + "/scenario.yaml"));
+  const auto sim = test::run_cli("simulate --quiet --design " + run + " --out " + dir.file("s"));
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  const auto result = nlohmann::json::parse(test::slurp(run + "/result.json"));
+  const auto metrics = nlohmann::json::parse(test::slurp(dir.file("s/metrics.json")));
+  EXPECT_EQ(metrics["terms"]["c_s"], result["terms"]["c_s"]);
+  EXPECT_EQ(metrics["terms"]["chattering"], result["terms"]["chattering"]);
+  EXPECT_EQ(test::slurp(run + "/scenario.yaml").find("chattering") != std::string::npos, true);
 }
 
 // Every committed suite file is valid: designers known, scenarios and overrides load.

@@ -191,6 +191,9 @@ SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const 
   const bool partial = fs::exists(req.history_path);
   ensure_directory(dir);
   write_fingerprint(dir, fingerprint);
+  // the resolved scenario with the problem's overrides, as `ismc design` writes it, so that
+  // `simulate --design DIR` and `landscape --design DIR` rerun this run's problem
+  write_file_atomic(dir + "/scenario.yaml", to_yaml(design_scenario_yaml(sc, req)) + "\n");
   DesignOutcome o;
   try {
     if (partial) req.replay = logged_evaluations(sc, req.history_path);
