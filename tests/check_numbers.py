@@ -4,7 +4,8 @@
 Each measured number (one with a decimal point or an exponent) in the README's headline and in
 every results/**/README.md must match, to the digits it is written with, a number in the
 committed sources it summarises: results/paper/REPORT.md and its CSVs, each suite's summary.md
-and its horizon and landscape tables (a suite's own README: its runs' result.json too),
+and its horizon and landscape tables (a suite's own README: its runs' result.json too), each
+front study's fronts.md (results/fronts/<study>/),
 results/scaling/*.md; the headline MSE table row by row against results/paper/mse.csv. "Match" means the source number rounds to the
 quoted one (|source - quoted| <= half a unit of the quoted number's last digit); a quoted 0.4255
 is matched by 0.425532. Whole numbers (counts, seeds, equation numbers) are not checked: they
@@ -59,7 +60,8 @@ def source_pool(root, folders=None, runs=False):
     each suite's run results too (a suite's own README quotes single runs)."""
     folders = folders or ["paper", "scaling"] + [
         os.path.relpath(d, os.path.join(root, "results"))
-        for d in glob.glob(os.path.join(root, "results/suites/*/"))]
+        for d in glob.glob(os.path.join(root, "results/suites/*/"))
+        + glob.glob(os.path.join(root, "results/fronts/*/"))]
     files = []
     if "paper" in folders:
         files += [os.path.join(root, "results/paper/REPORT.md")]
@@ -74,6 +76,9 @@ def source_pool(root, folders=None, runs=False):
             files += glob.glob(os.path.join(suite, "runs/*/*/*/result.json"))
     if "scaling" in folders:
         files += glob.glob(os.path.join(root, "results/scaling/*.md"))
+    for f in folders:
+        if f.startswith("fronts/"):  # a front study's table (results/fronts/<study>/fronts.md)
+            files += [os.path.join(root, "results", f, "fronts.md")]
     files = [f for f in files if not any(d in os.path.basename(f) for d in DENSE)]
     pool = []
     for f in files:
@@ -85,7 +90,7 @@ def source_pool(root, folders=None, runs=False):
 
 # the results each README summarises (a results/ README: its own folder)
 HEADLINE_SOURCES = ["paper", "scaling", "suites/default", "suites/interior", "suites/interior-13",
-                    "suites/controllers", "suites/actuators"]
+                    "suites/controllers", "suites/actuators", "fronts/controllers"]
 
 
 def own_suite(folders):
