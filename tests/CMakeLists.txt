@@ -31,6 +31,19 @@ add_test(NAME layers.checker_reports_upward_include
 set_tests_properties(layers.no_upward_include layers.checker_reports_upward_include
                      PROPERTIES LABELS unit)
 
+# Numbers from one source (docs/testing.md): every figure quoted in the README's headline and in
+# results/**/README.md is found in the committed results; the checker's self-test; and a README
+# with one figure changed must fail it.
+add_test(NAME numbers.quoted_figures_are_in_the_results
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_numbers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME numbers.checker_self_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_numbers.py --self-test)
+add_test(NAME numbers.a_changed_figure_is_caught
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_numbers.py
+                 --changed-figures-caught ${PROJECT_SOURCE_DIR})
+set_tests_properties(numbers.quoted_figures_are_in_the_results numbers.checker_self_test
+                     numbers.a_changed_figure_is_caught PROPERTIES LABELS unit)
+
 # A test designer plugin as this ismc builds it, as one built for the next plugin ABI and as one
 # without an ABI (test_plugin_abi loads the first and must refuse the others).
 foreach(kind same other no)
