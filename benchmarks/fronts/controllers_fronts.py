@@ -137,6 +137,20 @@ def main():
                 "(recomputed from front.csv) | evaluations |\n|---|---|---|---|---|---|\n")
         for c, seed, n, hv, hv2, ev in rows:
             f.write(f"| {c} | {seed} | {n} | {hv:.6g} | {hv2:.6g} | {ev} |\n")
+        # the per-seed hypervolumes of the two controllers: exact two-sided Mann-Whitney and A12
+        task = [r[4] for r in rows if r[0] == "task-ismc"]
+        hybrid = [r[4] for r in rows if r[0] == "hybrid-ismc"]
+        u = sum((t > h) + 0.5 * (t == h) for t in task for h in hybrid)
+        a12 = u / (len(task) * len(hybrid))
+        try:
+            from scipy.stats import mannwhitneyu
+            p_exact = mannwhitneyu(task, hybrid, alternative="two-sided", method="exact").pvalue
+            p_text = f"{p_exact:.6g}"
+        except ImportError:
+            p_text = "(needs python3-scipy)"
+        f.write(f"\nPer-seed hypervolume, task-space against hybrid: U = {u:g} of "
+                f"{len(task) * len(hybrid)}, exact two-sided Mann-Whitney p = {p_text}, "
+                f"A12 = {a12:.3g} (one test, no correction needed).\n")
         f.write("\n| controller | union of its fronts: points | hypervolume | points on the "
                 "joint front |\n|---|---|---|---|\n")
         for c in fronts:
