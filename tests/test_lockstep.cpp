@@ -12,6 +12,7 @@
 #include "core/io/scenario.hpp"
 #include "core/sim/lockstep.hpp"
 #include "core/util/errors.hpp"
+#include "tests/evaluation_checks.hpp"
 
 namespace ismc {
 namespace {
@@ -41,10 +42,7 @@ struct LockstepBatch : ::testing::Test {
   }
 };
 
-bool same_bits(const Evaluation& a, const Evaluation& b) {
-  return a.reason == b.reason && a.t_end == b.t_end && a.fitness == b.fitness &&
-         a.terms == b.terms && a.residuals == b.residuals;
-}
+using test::same_bits;
 
 TEST_F(LockstepBatch, AgreesWithTheScalarPathOnEveryTermOfEveryCandidateIncludingFailingOnes) {
   ASSERT_EQ(f->evaluator().rfind("lock-step", 0), 0u) << f->evaluator();

@@ -14,14 +14,12 @@
 #include "core/design/fitness.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/lockstep.hpp"
+#include "tests/evaluation_checks.hpp"
 
 namespace ismc {
 namespace {
 
-bool same_bits(const Evaluation& a, const Evaluation& b) {
-  return a.reason == b.reason && a.t_end == b.t_end && a.fitness == b.fitness &&
-         a.terms == b.terms && a.residuals == b.residuals;
-}
+using test::same_bits;
 // Where two evaluations differ: the terms that do, with their relative difference.
 std::string difference(const Evaluation& a, const Evaluation& b) {
   std::string out = "'" + a.reason + "' / '" + b.reason + "'";

@@ -65,22 +65,29 @@ bool runs_here(SimdSet s) {
   return false;
 }
 
-lockstep::Kernel kernel(SimdSet s) {
+// One instruction set's entry points (the closed loop and the model probe); nulls if this build
+// has no kernel for it.
+struct Entries {
+  lockstep::Kernel run = nullptr;
+  lockstep::Probe probe = nullptr;
+};
+Entries entries(SimdSet s) {
 #ifdef ISMC_HAVE_LOCKSTEP
   switch (s) {
     case SimdSet::sse2:
-      return &lockstep::run_sse2;
+      return {&lockstep::run_sse2, &lockstep::probe_sse2};
     case SimdSet::avx2:
-      return &lockstep::run_avx2;
+      return {&lockstep::run_avx2, &lockstep::probe_avx2};
     case SimdSet::avx512:
-      return &lockstep::run_avx512;
+      return {&lockstep::run_avx512, &lockstep::probe_avx512};
     case SimdSet::none:
       break;
   }
 #endif
   (void)s;
-  return nullptr;
+  return {};
 }
+lockstep::Kernel kernel(SimdSet s) { return entries(s).run; }
 
 SimulationResult to_result(const lockstep::LaneResult& r, const lockstep::Setup& sp) {
   SimulationResult out;
@@ -276,12 +283,7 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
 std::vector<lockstep::ProbeResult> probe_model(const StewartModel& model, double h,
                                                const std::vector<lockstep::ProbeState>& states,
                                                SimdSet set) {
-  lockstep::Probe probe = nullptr;
-#ifdef ISMC_HAVE_LOCKSTEP
-  if (set == SimdSet::sse2) probe = &lockstep::probe_sse2;
-  if (set == SimdSet::avx2) probe = &lockstep::probe_avx2;
-  if (set == SimdSet::avx512) probe = &lockstep::probe_avx512;
-#endif
+  const lockstep::Probe probe = entries(set).probe;
   if (!probe) throw InputError("the lock-step evaluator is not available (" + to_string(set) + ")");
   const lockstep::BodyModel body = body_model(model);
   const int width = lanes_of(set);
