@@ -110,6 +110,64 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(sharded + "/" + f)) << f;
 }
 
+// Issue 26 item 5: SIGINT during a suite stops the run in progress after its batch, keeps its
+// logged evaluations (no result.json), writes the partial summary, says what is kept and the
+// command that resumes, and exits 128 + SIGINT; the resumed suite ends with the uninterrupted
+// run's history and result.
+TEST(Suite, SigintKeepsTheLoggedEvaluationsWritesThePartialSummaryAndSaysHowToResume) {
+  test::TempDir dir;
+  const std::string suite =
+      dir.write("suite.yaml", "name: sigint\nbudget: 1200\nseeds: [1]\nthreads: 1\n"
+                              "designers: [random]\nproblems:\n  - {name: quick, scenario: " +
+                                  test::repo_file("experiments/scenarios/quick.yaml") +
+                                  ", set: [\"design.random.batch=4\"]}\n");
+  const auto full =
+      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("full"));
+  ASSERT_EQ(full.code, 0) << full.err;
+  const std::string part = dir.file("part");
+  const std::string run = part + "/runs/quick/random/seed-1";
+  const pid_t pid = test::spawn_cli(
+      {"bench", "suite", "--no-plots", "--suite", suite, "--out", part}, dir.file("o"),
+      dir.file("e"));
+  auto rows = [](const std::string& path) {
+    const std::string t = test::slurp(path);
+    return static_cast<long>(std::count(t.begin(), t.end(), '\n'));
+  };
+  for (int i = 0; i < 20000 && rows(run + "/history.csv") < 1 + 3 * 4; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  kill(pid, SIGINT);
+  const int code = test::wait_cli(pid);
+  const std::string err = test::slurp(dir.file("e"));
+  EXPECT_EQ(code, 128 + SIGINT) << err;
+  ASSERT_FALSE(std::filesystem::exists(run + "/result.json")) << "finished before the interrupt";
+  const long kept = rows(run + "/history.csv") - 1;
+  EXPECT_GE(kept, 12);
+  EXPECT_NE(err.find("suite: interrupted: 0 of 1 runs are finished and kept; the run in progress "
+                     "keeps its " +
+                     std::to_string(kept) + " logged evaluations"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("Resume with the same command: ismc bench suite --suite " + suite +
+                     " --out " + part),
+            std::string::npos)
+      << err;
+  EXPECT_NE(test::slurp(part + "/summary.md").find("0 of 1 runs finished"), std::string::npos);
+
+  const auto resumed =
+      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  auto without_wall_times = [](const std::string& path) {
+    std::vector<std::string> out;
+    std::istringstream in(test::slurp(path));
+    for (std::string line; std::getline(in, line);) out.push_back(line.substr(0, line.rfind(',')));
+    return out;
+  };
+  EXPECT_EQ(without_wall_times(run + "/history.csv"),
+            without_wall_times(dir.file("full/runs/quick/random/seed-1/history.csv")));
+  for (const char* f : {"fixed_budget.csv", "ranksum.csv", "ecdf.csv", "convergence.csv"})
+    EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
+}
+
 TEST(Suite, MaxRunsDoesAPartAndTheSummarySaysHowMuchIsFinished) {
   test::TempDir dir;
   const std::string suite = dir.write("suite.yaml", kSuite);

@@ -144,8 +144,13 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     pending.push_back({r.problem, r.designer, r.seed, r.k});
   }
   int done_now = 0;
+  long interrupted_logged = -1;  // evaluations the interrupted run keeps (-1: none interrupted)
   const RunStore store = [&](const SuiteRun& r, const SuiteRunOutput& o) {
     store_run(spec, out, r, o);
+    if (o.interrupted) {
+      interrupted_logged = std::count(o.history_csv.begin(), o.history_csv.end(), '\n') - 1;
+      return;
+    }
     ++done_now;
     ++finished;
     if (progress) {
@@ -162,8 +167,20 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
   if (schedule)
     schedule(spec, pending, store);
   else
-    for (const SuiteRun& r : pending) store(r, execute_run(spec, out, r, progress));
+    for (const SuiteRun& r : pending) {
+      if (spec.stop && spec.stop->load()) break;
+      store(r, execute_run(spec, out, r, progress));
+    }
   summarise_suite(spec, out);
+  if (spec.stop && spec.stop->load())
+    std::cerr << "suite: interrupted: " << finished << " of " << runs.size()
+              << " runs are finished and kept"
+              << (interrupted_logged >= 0
+                      ? "; the run in progress keeps its " + std::to_string(interrupted_logged) +
+                            " logged evaluations and continues from them"
+                      : std::string())
+              << "; " << out << "/summary.md covers the finished runs. Resume with the same "
+              << "command: ismc bench suite --suite " << spec.file << " --out " << out << "\n";
   return done_now;
 }
 
@@ -182,6 +199,7 @@ SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const 
   req.budget = {spec.budget, 0};
   req.seed = run.seed;
   const Fingerprint fingerprint = design_fingerprint(sc, req);  // as run_suite checked it
+  req.budget.stop = spec.stop;
   req.threads = spec.threads;
   req.diagnose_bounds = true;  // does each bound the best design sits on bind?
   req.progress = progress;
@@ -205,7 +223,8 @@ SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const 
     o = run_design(sc, req);
   }
   if (progress) std::cerr << label.str() << ": " << o.result.brief(d) << "\n";
-  return {o.history_csv, o.result_json.dump(2) + "\n", o.result.best.fitness, o.result.wall_time};
+  return {o.history_csv, o.result_json.dump(2) + "\n", o.result.best.fitness, o.result.wall_time,
+          o.result.termination == Termination::interrupted};
 }
 
 void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& run,
@@ -214,7 +233,7 @@ void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& ru
       run_dir(out, spec.problems.at(run.problem), spec.designers.at(run.designer), run.seed);
   ensure_directory(dir);
   write_file_atomic(dir + "/history.csv", o.history_csv);
-  write_file_atomic(dir + "/result.json", o.result_json);  // marks it done
+  if (!o.interrupted) write_file_atomic(dir + "/result.json", o.result_json);  // marks it done
 }
 
 void summarise_suite(const SuiteSpec& spec, const std::string& out) {

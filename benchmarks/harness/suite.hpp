@@ -4,6 +4,7 @@
 // result.json exists is done, so an interrupted suite resumes without redoing finished runs, and
 // every file is written atomically. The summary (fixed-budget table, COCO-style fixed-target ECDFs,
 // convergence quartiles, pairwise rank-sum tests) is computed from the run files alone.
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -40,6 +41,11 @@ struct SuiteSpec {
   std::vector<std::string> designers;
   std::vector<SuiteProblem> problems;
   std::vector<std::string> plugins;  // designer plugins, resolved against the suite file's folder
+  // Not from the file: set asynchronously (SIGINT, SIGTERM) by the command running the suite.
+  // The run in progress stops after its batch and keeps its logged evaluations (no result.json,
+  // so it continues from them when the suite is resumed); no further run starts; the summary
+  // covers the finished runs.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Parse and validate the whole suite file before any run (benchmarks/harness/suite_file.cpp).
@@ -83,6 +89,7 @@ struct SuiteRun {
 struct SuiteRunOutput {
   std::string history_csv, result_json;
   double fitness = 0, wall_time = 0;
+  bool interrupted = false;  // stopped by SuiteSpec::stop: its history is kept, not its result
 };
 // Do one run here (spec.threads threads): writes its fingerprint and streams its history into its
 // folder under `out` (continuing a run stopped half-way), and returns its files; store_run writes

@@ -9,6 +9,7 @@
 #include "core/sim/outputs.hpp"
 #include "core/util/messages.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/interrupt.hpp"
 #include "experiments/cli/parallel.hpp"
 #include "experiments/cli/plots.hpp"
 
@@ -102,9 +103,14 @@ Runner add_bench(CLI::App& app) {
         std::cout << "suite summary: " << a->out << "/summary.md\n";
         return 0;
       }
+      // SIGINT, SIGTERM: the run in progress stops after its batch, the summary covers the
+      // finished runs, and run_suite says what is kept and how to resume (128 + signal)
+      InterruptGuard interrupt;
+      spec.stop = interrupt.flag();
       if (!run_suite_on_ranks(spec, a->out, !a->quiet, a->max_runs, shard, a->force)) return 0;
       if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
       std::cout << "suite summary: " << a->out << "/summary.md\n";
+      if (interrupt.signal() != 0) return interrupt.exit_code();
     }
     return 0;
   };
