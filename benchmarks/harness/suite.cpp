@@ -23,6 +23,7 @@
 #include "core/design/bound_diagnostics.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
+#include "core/io/plugins.hpp"
 #include "core/sim/outputs.hpp"
 
 namespace ismc::bench {
@@ -212,6 +213,7 @@ SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const 
   // the resolved scenario with the problem's overrides, as `ismc design` writes it, so that
   // `simulate --design DIR` and `landscape --design DIR` rerun this run's problem
   write_file_atomic(dir + "/scenario.yaml", to_yaml(design_scenario_yaml(sc, req)) + "\n");
+  record_plugins(dir);
   DesignOutcome o;
   try {
     if (partial) req.replay = logged_evaluations(sc, req.history_path);

@@ -41,7 +41,10 @@ void validate_design_section(const Scenario& s) {
       throw InputError(s.source + ": unknown key 'design." + k + "' (value '" + to_yaml(kv.second) +
                        "'); allowed keys in 'design': controller, space, "
                        "designer, budget, seed, wall_time, " +
-                       registry.names_list());
+                       registry.names_list() +
+                       " (the options of a plugin's designer 'design." + k +
+                       "': load its library with --plugin FILE, or list it under `plugins:` in "
+                       "a suite file; docs/plugins.md)");
   }
   const DesignRequest req = design_request_from(s);  // checks designer, budget, seed, wall_time
   const std::string family = req.designer.substr(0, req.designer.find(':'));

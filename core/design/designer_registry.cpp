@@ -58,7 +58,9 @@ std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name, const 
         throw InputError("designer '" + name + "': the " + family +
                          " family was not built; install the Debian package " + u.package +
                          " and configure with -D" + u.option + "=ON");
-    throw InputError("unknown designer '" + name + "'; known designers: " + names_list());
+    throw InputError("unknown designer '" + name + "'; known designers: " + names_list() +
+                     " (a plugin's designer: load its library with --plugin FILE, or list it "
+                     "under `plugins:` in a suite file; docs/plugins.md)");
   }
   const DesignerInfo& info = it->second;
   if (!info.takes_algorithm && !algorithm.empty())

@@ -2,11 +2,16 @@
 
 #include <dlfcn.h>
 
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "core/design/designer_registry.hpp"
 #include "core/design/plugin_abi.hpp"
+#include "core/sim/outputs.hpp"
 #include "core/util/errors.hpp"
 #include "core/util/version.hpp"
 
@@ -32,14 +37,23 @@ void check_abi(void* handle, const std::string& path) {
                      allowed);
 }
 
+std::vector<std::string>& loaded_list() {
+  static std::vector<std::string> loaded;
+  return loaded;
+}
+
 }  // namespace
+
+const std::vector<std::string>& loaded_plugins() { return loaded_list(); }
 
 void load_plugins(const std::vector<std::string>& paths) {
   static std::set<std::string> loaded;  // a plugin named twice is loaded once
   for (const std::string& path : paths) {
-    if (loaded.count(path)) continue;
+    // dlopen takes a name without a slash from its search path, not from here
+    const std::string file = std::filesystem::absolute(path).lexically_normal().string();
+    if (loaded.count(file)) continue;
     // RTLD_NOW: an unresolved symbol is reported here, not as a crash in the middle of a run
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle)
       throw InputError("plugin '" + path + "' cannot be loaded: " + dlerror() +
                        "; allowed: a shared library built against this ismc version");
@@ -55,7 +69,34 @@ void load_plugins(const std::vector<std::string>& paths) {
     } catch (const InputError& e) {
       throw InputError("plugin '" + path + "': " + e.what());
     }
-    loaded.insert(path);  // the handle stays open: its designers live until exit
+    loaded.insert(file);  // the handle stays open: its designers live until exit
+    loaded_list().push_back(file);
+  }
+}
+
+void record_plugins(const std::string& dir) {
+  if (loaded_plugins().empty()) return;
+  write_file_atomic(dir + "/plugins.json",
+                    nlohmann::json{{"plugins", loaded_plugins()}}.dump(2) + "\n");
+}
+
+void load_recorded_plugins(const std::string& dir) {
+  const std::string file = dir + "/plugins.json";
+  if (!std::filesystem::exists(file)) return;
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::vector<std::string> paths;
+  try {
+    paths = nlohmann::json::parse(text.str()).at("plugins").get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + ": key 'plugins': " + e.what() +
+                     "; allowed: {\"plugins\": [shared-library paths]}");
+  }
+  try {
+    load_plugins(paths);
+  } catch (const InputError& e) {
+    throw InputError(file + " (the plugins this design was made with): " + e.what());
   }
 }
 

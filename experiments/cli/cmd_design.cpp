@@ -119,6 +119,7 @@ int run_design_cmd(const DesignArgs& a) {
     write_file_atomic(a.out + "/scenario.yaml",
                       to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
     write_plant_model(a.out, *make_plant_engine(s));  // the MuJoCo plant's plant.mjcf.xml
+    record_plugins(a.out);  // --resume and simulate --design load them again
   }
   try {
     return design_into(s, req, a.out, a.quiet, !a.no_plots);
@@ -134,6 +135,7 @@ int resume_design_cmd(const DesignArgs& a) {
   if (!fs::exists(dir + "/fingerprint.json") || !fs::exists(dir + "/scenario.yaml"))
     throw InputError(bad_value("--resume", "", dir, "the --out folder of an `ismc design`",
                                "not a design folder (no fingerprint.json and scenario.yaml)"));
+  load_recorded_plugins(dir);
   const Scenario s = load_scenario(dir + "/scenario.yaml", {}, "--resume");
   validate_design_section(s);
   DesignRequest req = design_request_from(s);

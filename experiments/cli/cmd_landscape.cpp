@@ -10,6 +10,7 @@
 
 #include "core/design/design_run.hpp"
 #include "core/design/landscape.hpp"
+#include "core/io/plugins.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/format.hpp"
@@ -50,6 +51,7 @@ int run(const LandscapeArgs& a) {
   const DesignPoint d = read_design_point(a.design + "/result.json", "--design");
   if (a.rows_given) check_block("--rows", a.rows, d);
   if (a.columns_given) check_block("--columns", a.columns, d);
+  load_recorded_plugins(a.design);
   const Scenario s = a.scenario.empty()
                          ? load_scenario(a.design + "/scenario.yaml", a.sets, "--design")
                          : load_scenario(a.scenario, a.sets, "--scenario");

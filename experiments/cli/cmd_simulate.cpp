@@ -11,6 +11,7 @@
 #include "benchmarks/harness/fingerprint.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/design/fitness.hpp"
+#include "core/io/plugins.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/messages.hpp"
@@ -58,6 +59,7 @@ int run(const SimulateArgs& a) {
   if (a.scenario.empty() && a.design.empty())
     throw InputError(
         "ismc simulate needs --scenario (or --design DIR, whose scenario.yaml it uses)");
+  if (!a.design.empty()) load_recorded_plugins(a.design);
   Scenario s = a.scenario.empty() ? load_scenario(a.design + "/scenario.yaml", sets, "--design")
                                   : load_scenario(a.scenario, sets, "--scenario");
   const double duration =
