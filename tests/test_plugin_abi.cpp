@@ -97,10 +97,11 @@ TEST(PluginRecord, ADesignFolderRecordsItsPluginsSoResumeAndSimulateNeedNoFlag) 
 TEST(PluginRecord, ASuitePluginWithoutAFolderPartIsTheFileBesideTheSuite) {
   test::TempDir dir;
   std::filesystem::copy_file(kSame, dir.file("libprobe.so"));
-  dir.write("suite.yaml", "name: plugin-here\nbudget: 1\nseeds: [1]\nthreads: 1\n"
-                          "plugins: [libprobe.so]\ndesigners: [abi-probe]\nproblems:\n"
-                          "  - {name: quick, scenario: " +
-                              test::repo_file("experiments/scenarios/quick.yaml") + "}\n");
+  dir.write("suite.yaml",
+            "name: plugin-here\nbudget: 1\nseeds: [1]\nthreads: 1\n"
+            "plugins: [libprobe.so]\ndesigners: [abi-probe]\nproblems:\n"
+            "  - {name: quick, scenario: " +
+                test::repo_file("experiments/scenarios/quick.yaml") + "}\n");
   const char* bin = std::getenv("ISMC_BIN");
   ASSERT_NE(bin, nullptr);
   const std::string cmd = "cd " + dir.path.string() + " && " + bin +

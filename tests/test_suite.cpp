@@ -117,18 +117,19 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
 TEST(Suite, SigintKeepsTheLoggedEvaluationsWritesThePartialSummaryAndSaysHowToResume) {
   test::TempDir dir;
   const std::string suite =
-      dir.write("suite.yaml", "name: sigint\nbudget: 1200\nseeds: [1]\nthreads: 1\n"
-                              "designers: [random]\nproblems:\n  - {name: quick, scenario: " +
-                                  test::repo_file("experiments/scenarios/quick.yaml") +
-                                  ", set: [\"design.random.batch=4\"]}\n");
-  const auto full =
-      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("full"));
+      dir.write("suite.yaml",
+                "name: sigint\nbudget: 1200\nseeds: [1]\nthreads: 1\n"
+                "designers: [random]\nproblems:\n  - {name: quick, scenario: " +
+                    test::repo_file("experiments/scenarios/quick.yaml") +
+                    ", set: [\"design.random.batch=4\"]}\n");
+  const auto full = test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " +
+                                  dir.file("full"));
   ASSERT_EQ(full.code, 0) << full.err;
   const std::string part = dir.file("part");
   const std::string run = part + "/runs/quick/random/seed-1";
-  const pid_t pid = test::spawn_cli(
-      {"bench", "suite", "--no-plots", "--suite", suite, "--out", part}, dir.file("o"),
-      dir.file("e"));
+  const pid_t pid =
+      test::spawn_cli({"bench", "suite", "--no-plots", "--suite", suite, "--out", part},
+                      dir.file("o"), dir.file("e"));
   auto rows = [](const std::string& path) {
     const std::string t = test::slurp(path);
     return static_cast<long>(std::count(t.begin(), t.end(), '\n'));
@@ -147,8 +148,8 @@ TEST(Suite, SigintKeepsTheLoggedEvaluationsWritesThePartialSummaryAndSaysHowToRe
                      std::to_string(kept) + " logged evaluations"),
             std::string::npos)
       << err;
-  EXPECT_NE(err.find("Resume with the same command: ismc bench suite --suite " + suite +
-                     " --out " + part),
+  EXPECT_NE(err.find("Resume with the same command: ismc bench suite --suite " + suite + " --out " +
+                     part),
             std::string::npos)
       << err;
   EXPECT_NE(test::slurp(part + "/summary.md").find("0 of 1 runs finished"), std::string::npos);
@@ -207,7 +208,9 @@ TEST(Suite, ARunFolderIsADesignFolderThatSimulateReruns) {
   EXPECT_EQ(test::slurp(run + "/scenario.yaml").find("chattering") != std::string::npos, true);
 }
 
-// Every committed suite file is valid: designers known, scenarios and overrides load.
+// Every committed suite file of the command line is valid: designers known, scenarios and
+// overrides load. (benchmarks/suites/python/suite.yaml names designers its Python driver
+// registers: tests/python/test_module.py loads it.)
 TEST(Suite, EveryCommittedSuiteFileLoads) {
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator("benchmarks/suites")) {

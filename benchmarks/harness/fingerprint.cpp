@@ -94,7 +94,8 @@ Fingerprint simulate_fingerprint(const Scenario& s, const YAML::Node& resolved) 
 }
 
 std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& now,
-                                    std::size_t max_items) {
+                                    std::size_t max_items, const std::string& run_label,
+                                    const std::string& now_label) {
   std::vector<std::string> items;
   if (run.kind != now.kind) items.push_back("a " + run.kind + " run, not a " + now.kind + " run");
   auto a = run.values.begin(), b = now.values.begin();
@@ -112,15 +113,16 @@ std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& n
   while (a != run.values.end() || b != now.values.end()) {
     if (b == now.values.end() || (a != run.values.end() && a->first < b->first)) {
       if (!emptied(*a, now.values))
-        add(a->first + ": " + shown(a->second) + " in the run, not set now");
+        add(a->first + ": " + shown(a->second) + " " + run_label + ", not set " + now_label);
       ++a;
     } else if (a == run.values.end() || b->first < a->first) {
       if (!emptied(*b, run.values))
-        add(b->first + ": not set in the run, " + shown(b->second) + " now");
+        add(b->first + ": not set " + run_label + ", " + shown(b->second) + " " + now_label);
       ++b;
     } else {
       if (a->second != b->second)
-        add(a->first + ": " + shown(a->second) + " in the run, " + shown(b->second) + " now");
+        add(a->first + ": " + shown(a->second) + " " + run_label + ", " + shown(b->second) + " " +
+            now_label);
       ++a;
       ++b;
     }

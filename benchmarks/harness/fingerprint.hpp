@@ -33,9 +33,12 @@ Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req);
 Fingerprint simulate_fingerprint(const Scenario& s, const YAML::Node& resolved);
 
 // The differences of `now` against the fingerprint of a run folder, as
-// "key: A in the run, B now; ..." (at most `max_items`); empty if they are equal.
+// "key: A in the run, B now; ..." (at most `max_items`; the labels can be named); empty if
+// they are equal.
 std::string fingerprint_differences(const Fingerprint& run, const Fingerprint& now,
-                                    std::size_t max_items = 4);
+                                    std::size_t max_items = 4,
+                                    const std::string& run_label = "in the run",
+                                    const std::string& now_label = "now");
 
 // Whether `dir` is free for a run with fingerprint `fp`: "" if it is (missing, empty, holding no
 // run, or the same run), else why not.

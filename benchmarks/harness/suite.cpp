@@ -224,7 +224,8 @@ SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const 
     req.replay.clear();
     o = run_design(sc, req);
   }
-  if (progress) std::cerr << label.str() << ": " << o.result.brief(d) << "\n";
+  if (progress)
+    std::cerr << label.str() << ": " << o.result.brief(d) << "; " << reference_verdict(o) << "\n";
   return {o.history_csv, o.result_json.dump(2) + "\n", o.result.best.fitness, o.result.wall_time,
           o.result.termination == Termination::interrupted};
 }

@@ -36,6 +36,9 @@ struct DesignRequest {
   // probe every variable that ends on a bound with one inward step (extra evaluations, outside
   // the budget): does the bound bind? Without it active_bounds only lists them.
   bool diagnose_bounds = false;
+  // how many processes evaluate (MPI ranks), recorded in result.json; set by the caller that
+  // spreads the batches
+  int ranks = 1;
 };
 
 }  // namespace ismc

@@ -5,6 +5,7 @@
 #include "core/design/design_replay.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/design/front.hpp"
+#include "core/util/format.hpp"
 #include "core/util/version.hpp"
 
 namespace ismc {
@@ -17,6 +18,29 @@ nlohmann::json named(const std::vector<std::string>& names, const std::vector<do
 }
 
 }  // namespace
+
+std::string reference_verdict(const DesignOutcome& o) {
+  const double f = o.result.best.fitness, r = o.reference.fitness;
+  std::string v = "the scenario's own gains score " + format_number(r, digits::summary);
+  if (!o.reference.reason.empty()) return v + " (their run failed: " + o.reference.reason + ")";
+  return v + (f > r ? "; the design beats them" : "; the design does not beat them");
+}
+
+long zero_fitness_evaluations(const DesignOutcome& o) {
+  long zeros = 0;
+  for (const auto& rec : o.history) zeros += rec.eval.fitness == 0.0;
+  return zeros;
+}
+
+std::string zero_fitness_warning(const DesignOutcome& o) {
+  const long zeros = zero_fitness_evaluations(o), n = static_cast<long>(o.history.size());
+  if (n == 0 || 2 * zeros <= n) return "";
+  return "design: warning: " + std::to_string(zeros) + " of " + std::to_string(n) +
+         " evaluations scored fitness 0 (failed runs, or a product fitness that underflowed): "
+         "the designer had almost nothing to climb. A problem whose fitness varies over the box "
+         "(docs/first_design.md), a smaller box or fixed weights (fitness.reference) give it "
+         "more";
+}
 
 DesignProblem::DesignProblem(const Scenario& s, int threads)
     : space(design_space_from(s.design, s.controller, s.source)),
@@ -55,6 +79,14 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   if (!req.history_path.empty())
     log.stream_to(req.history_path, space.names(), names, replay.size());
   DesignOutcome out;
+  const long per_iteration = designer->evaluations_per_iteration(space.dimension());
+  if (req.budget.evaluations < per_iteration)
+    out.warnings.push_back(
+        "design: warning: a budget of " + std::to_string(req.budget.evaluations) +
+        " evaluations is below one iteration of " + req.designer + " (" +
+        std::to_string(per_iteration) + " evaluations on " + std::to_string(space.dimension()) +
+        " variables: a finite-difference gradient or a generation), so it stops before its "
+        "first step; give it a budget of several iterations");
   out.result = designer->design(seen, req.budget, req.seed, &log);
   spread.reset();  // the other ranks are free now
   if (objective.replayed() < replay.size())
@@ -63,6 +95,8 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
                          std::to_string(replay.size()) + " logged evaluations");
   out.history = std::move(log.records);
   out.reference = fitness.evaluate_reference();
+  if (const std::string zeros = zero_fitness_warning(out); !zeros.empty())
+    out.warnings.push_back(zeros);
   if (!out.result.best_x.empty())
     // on this process's own evaluator: the other ranks were released above (`batch` may be
     // the spread objective, gone now)
@@ -78,6 +112,9 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   j["version"] = kVersion;
   j["seed"] = req.seed;
   j["threads"] = req.threads;
+  j["mpi_ranks"] = req.ranks;
+  j["plant_engine"] = s.plant.engine;
+  j["evaluator"] = fitness.evaluator();
   j["budget"] = req.budget.evaluations;
   j["evaluations"] = out.result.evaluations;
   j["termination"] = to_string(out.result.termination);
@@ -97,9 +134,13 @@ DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {
   if (fitness.config().reference.given())
     j["fitness_reference"] = {{"controller", fitness.config().reference.controller},
                               {"terms", named(terms, fitness.reference_terms())}};
-  j["reference"] = {{"fitness", out.reference.fitness},
-                    {"terms", named(terms, out.reference.terms)},
-                    {"reason", out.reference.reason}};
+  j["reference"] = {
+      {"fitness", out.reference.fitness},
+      {"terms", named(terms, out.reference.terms)},
+      {"reason", out.reference.reason},
+      {"beaten", out.reference.reason.empty() && out.result.best.fitness > out.reference.fitness}};
+  j["zero_fitness_evaluations"] = zero_fitness_evaluations(out);
+  j["warnings"] = out.warnings;
   j["space"] = nlohmann::json::array();
   for (const auto& v : space.variables)
     j["space"].push_back({{"name", v.name}, {"lower", v.lower}, {"upper", v.upper}});

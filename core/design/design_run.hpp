@@ -40,7 +40,19 @@ struct DesignOutcome {
   // a multi-objective problem's front.csv and hypervolume.csv (core/design/front.hpp); empty
   // for a single-objective one
   std::string front_csv, hypervolume_csv;
+  // what the user should know of this run, one line each (also result.json's "warnings"): a
+  // budget below one iteration of the designer, most evaluations scoring 0
+  std::vector<std::string> warnings;
 };
+
+// The closing words on the reference (the scenario's own gains, the paper's in the paper
+// scenario): "the scenario's own gains score F; the design beats them" (or "does not beat
+// them"), for the command's closing line and a suite's progress.
+std::string reference_verdict(const DesignOutcome& o);
+// How many logged evaluations scored fitness 0 exactly (failed runs, or a product fitness that
+// underflowed), and the warning printed when they are more than half of them ("" otherwise).
+long zero_fitness_evaluations(const DesignOutcome& o);
+std::string zero_fitness_warning(const DesignOutcome& o);
 
 // The checks run_design makes before any evaluation (the design section, the request, the
 // designer name and options); returns the designer.

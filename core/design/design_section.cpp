@@ -41,8 +41,7 @@ void validate_design_section(const Scenario& s) {
       throw InputError(s.source + ": unknown key 'design." + k + "' (value '" + to_yaml(kv.second) +
                        "'); allowed keys in 'design': controller, space, "
                        "designer, budget, seed, wall_time, " +
-                       registry.names_list() +
-                       " (the options of a plugin's designer 'design." + k +
+                       registry.names_list() + " (the options of a plugin's designer 'design." + k +
                        "': load its library with --plugin FILE, or list it under `plugins:` in "
                        "a suite file; docs/plugins.md)");
   }

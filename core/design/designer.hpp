@@ -125,6 +125,10 @@ class Designer {
   // generator): a suite runs it once and lets that run stand for every seed. Tested for every
   // designer that says so (tests/test_seed_independence.cpp).
   virtual bool uses_seed() const { return true; }
+  // The fewest evaluations one iteration of this designer takes on a problem of `dimension`
+  // variables (a finite-difference gradient, a generation), or 0 if it has no such unit. A
+  // budget below it ends the design before the designer's first step: run_design warns.
+  virtual long evaluations_per_iteration(int /*dimension*/) const { return 0; }
 
  private:
   virtual void run(DesignContext& ctx) = 0;

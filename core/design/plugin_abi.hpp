@@ -11,7 +11,7 @@
 
 namespace ismc {
 
-inline constexpr int kPluginAbi = 1;
+inline constexpr int kPluginAbi = 2;  // 2: Designer::evaluations_per_iteration
 
 class DesignerRegistry;
 

@@ -28,6 +28,7 @@
 #include <map>
 
 #include "core/design/designer_registry.hpp"
+#include "designers/common/budget_stop.hpp"
 #include "designers/common/finite_differences.hpp"
 #include "designers/common/objective_values.hpp"
 
@@ -175,6 +176,10 @@ class CeresDesigner : public Designer {
   }
   // deterministic from its start point, which the seed draws only with random_start
   bool uses_seed() const override { return o_.random_start; }
+  // the residuals and their finite-difference Jacobian at the start point
+  long evaluations_per_iteration(int n) const override {
+    return designers::gradient_evaluations(o_.fd_scheme, n);
+  }
 
  private:
   void run(DesignContext& ctx) override {
@@ -252,11 +257,12 @@ class CeresDesigner : public Designer {
           break;
       }
     }
-    ctx.message = "Ceres " + o_.trust_region + " returned " + tname + " (" + summary.message +
-                  ") after " + std::to_string(ctx.used()) + " evaluations";
-    if (state.stopped)
-      ctx.message += state.why == Termination::wall_time ? "; wall-time budget spent"
-                                                         : "; evaluation budget spent";
+    const std::string counts = std::to_string(state.iteration) + " Ceres iterations and " +
+                               std::to_string(ctx.used()) + " evaluations";
+    const std::string status = tname + ": " + summary.message;
+    ctx.message = state.stopped ? designers::budget_stop_message(state.why, counts, "Ceres", status)
+                                : "Ceres " + o_.trust_region + " returned " + tname + " (" +
+                                      summary.message + ") after " + counts;
   }
   CeresOptions o_;
 };

@@ -91,6 +91,7 @@ class GeneticAlgorithm : public Designer {
           bad_value(args.file, args.path + "elite", std::to_string(o.elite),
                     "an integer <= population (" + std::to_string(o.population) + ")"));
   }
+  long evaluations_per_iteration(int) const override { return o_.population; }  // a generation
 
  private:
   void run(DesignContext& ctx) override {

@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "core/design/designer_registry.hpp"
+#include "designers/common/budget_stop.hpp"
 #include "designers/common/finite_differences.hpp"
 #include "designers/common/objective_values.hpp"
 
@@ -236,6 +237,10 @@ class IpoptDesigner : public Designer {
   }
   // deterministic from its start point, which the seed draws only with random_start
   bool uses_seed() const override { return o_.random_start; }
+  // the objective and its finite-difference gradient at the start point
+  long evaluations_per_iteration(int n) const override {
+    return designers::gradient_evaluations(o_.fd_scheme, n);
+  }
 
  private:
   void run(DesignContext& ctx) override {
@@ -295,11 +300,12 @@ class IpoptDesigner : public Designer {
           break;
       }
     }
-    ctx.message = "Ipopt returned " + sname + " after " + std::to_string(nlp->iterations) +
-                  " iterations, " + std::to_string(ctx.used()) + " evaluations";
-    if (nlp->stopped)
-      ctx.message += nlp->why == Termination::wall_time ? "; wall-time budget spent"
-                                                        : "; evaluation budget spent";
+    const std::string counts = std::to_string(nlp->iterations) + " Ipopt iterations and " +
+                               std::to_string(ctx.used()) + " evaluations";
+    // a budget stop is not a solver failure: the status Ipopt gives when its callbacks refuse
+    // to evaluate only says that it was cut off
+    ctx.message = nlp->stopped ? designers::budget_stop_message(nlp->why, counts, "Ipopt", sname)
+                               : "Ipopt returned " + sname + " after " + counts;
   }
   IpoptOptions o_;
 };

@@ -220,6 +220,7 @@ class ReplayOracle : public pagmo_bridge::Oracle {
 
 class PagmoDesigner : public Designer {
  public:
+  long evaluations_per_iteration(int) const override { return o_.population; }  // a generation
   PagmoDesigner(const PagmoOptions& o, const DesignerArgs& args)
       : algorithm_(args.algorithm), o_(o), file_(args.file), path_(args.path) {
     const auto names = pagmo_bridge::algorithm_names();

@@ -82,10 +82,11 @@ int design_into(const Scenario& s, DesignRequest req, const std::string& dir, bo
   if (!quiet)
     std::cerr << "design: " << o.result.brief(req.designer)
               << (world().size > 1 ? " on " + std::to_string(world().size) + " MPI ranks" : "")
-              << "; results in " << dir << "\n";
+              << "; " << reference_verdict(o) << "; results in " << dir << "\n";
   // printed even with --quiet: a design decided by the box is a result the user must see
   const std::string warning = bound_warning(o.bounds, static_cast<int>(o.result.best_x.size()));
   if (!warning.empty()) std::cerr << warning << "\n";
+  for (const std::string& w : o.warnings) std::cerr << w << "\n";
   return 0;
 }
 

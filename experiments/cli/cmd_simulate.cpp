@@ -48,6 +48,26 @@ void design_objectives(const DesignPoint& d, const FitnessEvaluator& fitness, co
   if (d.pick >= 0) out["pick"] = d.pick;
 }
 
+// --design DIR with --scenario FILE simulates the design on FILE instead of DIR/scenario.yaml
+// (the design's problem with its overrides, a suite run's `set` list included): say so when they
+// differ, so that dropped overrides are not silent.
+void say_what_the_scenario_replaces(const SimulateArgs& a, const Scenario& given) {
+  const std::string own_file = a.design + "/scenario.yaml";
+  if (!std::filesystem::exists(own_file)) return;
+  auto comparable = [](const Scenario& sc) {
+    YAML::Node n = resolved_yaml(sc);
+    for (const char* k : {"name", "design", "controller", "controllers"}) n.remove(k);
+    return bench::simulate_fingerprint(sc, n);
+  };
+  const Scenario own = load_scenario(own_file, {}, "--design");
+  const std::string diff = bench::fingerprint_differences(comparable(own), comparable(given), 4,
+                                                          "in the design's", "in --scenario");
+  if (diff.empty()) return;
+  std::cerr << "simulate: note: --scenario " << a.scenario << " is not the design's own scenario ("
+            << own_file << "): " << diff << ". The design is simulated on --scenario; without it, "
+            << "on its own problem\n";
+}
+
 int run(const SimulateArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (!a.controller.empty()) sets.insert(sets.begin(), "controller=" + a.controller);
@@ -62,6 +82,7 @@ int run(const SimulateArgs& a) {
   if (!a.design.empty()) load_recorded_plugins(a.design);
   Scenario s = a.scenario.empty() ? load_scenario(a.design + "/scenario.yaml", sets, "--design")
                                   : load_scenario(a.scenario, sets, "--scenario");
+  if (!a.design.empty() && !a.scenario.empty()) say_what_the_scenario_replaces(a, s);
   const double duration =
       a.duration.empty() ? s.trajectory.duration : number_in(a.duration, positive(), "--duration");
   nlohmann::json design_fitness;

@@ -116,6 +116,7 @@ std::optional<DesignOutcome> run_design_on_ranks(const Scenario& s, const Design
     return std::nullopt;
   }
   DesignRequest spread = req;
+  spread.ranks = g_world.size;
   spread.distribute = [](const BatchEvaluator& local) -> std::unique_ptr<Objective> {
     start_together();
     return std::make_unique<mpi::MpiBatchEvaluator>(local);

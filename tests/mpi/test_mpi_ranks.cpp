@@ -55,9 +55,13 @@ std::string without_wall_times(const std::string& csv) {
   return out;
 }
 
+// result.json without what records how it ran: the wall time, and the rank count (checked to be
+// the number of ranks, then dropped)
 nlohmann::json result_without_wall_time(const std::string& path) {
   nlohmann::json j = nlohmann::json::parse(test::slurp(path));
   j.erase("wall_time_s");
+  EXPECT_EQ(j["mpi_ranks"], path.find("/three/") != std::string::npos ? 3 : 1) << path;
+  j.erase("mpi_ranks");
   return j;
 }
 

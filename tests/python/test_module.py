@@ -182,6 +182,73 @@ class ScipyDesigner(unittest.TestCase):
         self.assertEqual(ismc.design(s, "scipy_de", budget=60, seed=5)["fitness"], d["fitness"])
 
 
+PEERS_SUITE = """name: peers
+budget: 16
+seeds: [1, 2]
+threads: 2
+designers: [scipy_de, optuna_tpe, optuna_cmaes]
+problems:
+  - {name: quick, scenario: %s}
+"""
+
+
+class PythonPeers(unittest.TestCase):
+    """Optuna's samplers and SciPy's differential evolution in a short suite (issue 26 item 2)."""
+
+    def setUp(self):
+        from ismc_designers import OptunaSampler, ScipyDifferentialEvolution
+
+        ismc.register_designer("scipy_de", ScipyDifferentialEvolution(population=12))
+        ismc.register_designer("optuna_tpe", OptunaSampler("tpe", batch=8))
+        ismc.register_designer("optuna_cmaes", OptunaSampler("cmaes", batch=8))
+
+    def test_they_run_in_a_suite_with_the_budget_in_batches_and_seeded(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            suite = os.path.join(tmp, "suite.yaml")
+            with open(suite, "w") as f:
+                f.write(PEERS_SUITE % os.path.join(ROOT, "experiments/scenarios/quick.yaml"))
+            self.assertEqual(ismc.run_suite(suite, os.path.join(tmp, "out")), 6)
+            with open(os.path.join(tmp, "out", "fixed_budget.csv")) as f:
+                rows = {r["designer"]: r for r in csv.DictReader(f)}
+            for name in ("scipy_de", "optuna_tpe", "optuna_cmaes"):
+                self.assertEqual(rows[name]["runs"], "2", name)
+                run = os.path.join(tmp, "out", "runs", "quick", name, "seed-1")
+                with open(os.path.join(run, "history.csv")) as f:
+                    history = list(csv.DictReader(f))
+                self.assertEqual(len(history), 16, name)
+                sizes = {}
+                for r in history:
+                    sizes[r["iteration"]] = sizes.get(r["iteration"], 0) + 1
+                # Optuna: two asks of 8; SciPy: generations of 12 (the last one cut by the budget)
+                self.assertEqual(sorted(sizes.values()), [8, 8] if name != "scipy_de" else [4, 12],
+                                 name)
+                with open(os.path.join(run, "result.json")) as f:
+                    result = json.load(f)
+                self.assertEqual(result["designer"], name)
+                # the same seed outside the suite: the same run
+                d = ismc.design(ismc.load_scenario(os.path.join(run, "scenario.yaml")), name,
+                                budget=16, seed=1, threads=1)
+                self.assertEqual(d["fitness"], result["fitness"], name)
+
+    def test_a_bad_sampler_names_what_is_allowed(self):
+        from ismc_designers import OptunaSampler
+
+        with self.assertRaises(ValueError) as e:
+            OptunaSampler("grid")
+        self.assertIn("'grid' is not one of tpe, cmaes", str(e.exception))
+
+    def test_the_committed_python_suite_file_loads(self):
+        sys.path.insert(0, os.path.join(ROOT, "benchmarks", "suites", "python"))
+        import run as python_suite
+
+        python_suite.register()
+        with tempfile.TemporaryDirectory() as tmp:
+            suite = os.path.join(ROOT, "benchmarks", "suites", "python", "suite.yaml")
+            self.assertEqual(ismc.run_suite(suite, tmp, max_runs=0), 0)
+            with open(os.path.join(tmp, "summary.md")) as f:
+                self.assertIn("0 of 120 runs finished", f.read())
+
+
 class BadInput(unittest.TestCase):
     def test_a_missing_scenario_names_the_file(self):
         with self.assertRaises(ValueError) as e:

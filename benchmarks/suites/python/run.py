@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""Runs benchmarks/suites/python/suite.yaml: the Python designers beside C++ ones (docs/python.md).
+
+Registers SciPy's differential evolution and Optuna's TPE and CMA-ES samplers, then runs the
+suite in this process with ismc.run_suite (it resumes).
+
+  PYTHONPATH=build/release/python python3 benchmarks/suites/python/run.py --out results/suites/python
+"""
+import argparse
+import os
+import sys
+
+import ismc
+from ismc_designers import OptunaSampler, ScipyDifferentialEvolution
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# One generation or batch size for every Python designer, near the GA's and PSO's populations.
+DESIGNERS = {
+    "scipy_de": ScipyDifferentialEvolution(population=24),
+    "optuna_tpe": OptunaSampler("tpe", batch=8),
+    "optuna_cmaes": OptunaSampler("cmaes", batch=8),
+}
+
+
+def register():
+    for name, designer in DESIGNERS.items():
+        ismc.register_designer(name, designer)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--suite", default=os.path.join(HERE, "suite.yaml"))
+    p.add_argument("--out", required=True)
+    p.add_argument("--max-runs", type=int, default=-1)
+    a = p.parse_args()
+    register()
+    done = ismc.run_suite(a.suite, a.out, max_runs=a.max_runs)
+    print(f"python suite: {done} runs done now", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
