@@ -9,6 +9,7 @@ add_executable(ismc
   cli/cmd_design.cpp
   cli/cmd_landscape.cpp
   cli/cmd_export.cpp
+  cli/cmd_plot.cpp
   cli/design_point.cpp
   cli/cmd_bench.cpp
   cli/plots.cpp

@@ -154,5 +154,29 @@ TEST(FirstHour, SimulateADesignOnAnotherScenarioSaysWhatItReplaces) {
   EXPECT_EQ(own.err.find("is not the design's own scenario"), std::string::npos) << own.err;
 }
 
+// The suite summary prints the reference, and how many runs beat it, counted here from the runs'
+// own result.json files.
+TEST(FirstHour, ASuiteSummarySaysHowManyRunsBeatTheReference) {
+  test::TempDir dir;
+  const std::string suite =
+      dir.write("suite.yaml", "name: r\nbudget: 6\nseeds: [1, 2, 3]\nthreads: 1\n"
+                              "designers: [random]\nproblems:\n  - {name: first, scenario: " +
+                                  test::repo_file("experiments/scenarios/first-design.yaml") +
+                                  "}\n");
+  const auto r =
+      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("s"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  int beat = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const auto j = result_of(dir.file("s/runs/first/random/seed-" + std::to_string(seed)));
+    beat += j["fitness"].get<double>() > std::exp(-2.0);
+  }
+  const std::string md = test::slurp(dir.file("s/summary.md"));
+  EXPECT_NE(md.find("The reference gains (the scenario's own) score 0.135335; " +
+                    std::to_string(beat) + " of 3 runs beat them."),
+            std::string::npos)
+      << md;
+}
+
 }  // namespace
 }  // namespace ismc

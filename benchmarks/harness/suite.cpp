@@ -280,6 +280,9 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
     std::map<std::string, std::vector<std::vector<double>>> curves;  // designer -> runs
     std::map<std::string, std::vector<double>> walls, evals;
     double f_best = 0;
+    // the reference gains' fitness (the scenario's own gains, the same in every run of the
+    // problem)
+    double reference = std::nan("");
     HeldOutSet held_out(p);  // evaluated only if the problem lists held-out instances
     std::vector<HeldOutRun> held_out_runs;
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
@@ -305,6 +308,8 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
         curves[d].push_back(h.best_so_far);
         runs[di].distinct.push_back(static_cast<double>(h.distinct));
         runs[di].finals.push_back(j["fitness"].get<double>());
+        if (j.contains("reference") && j["reference"].contains("fitness"))
+          reference = j["reference"]["fitness"].get<double>();
         best_keys[di].push_back(j["best"].dump());
         if (!p.held_out.empty())
           held_out_runs.push_back({d, seed, j["fitness"].get<double>(), held_out.of_run(dir, j)});
@@ -337,7 +342,17 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
       }
     md << "## Problem `" << p.name << "`\n\nScenario `" << p.scenario << "`";
     for (const auto& s : p.sets) md << ", `" << s << "`";
-    md << ". Best fitness reached by any run: " << fmt(f_best) << ".\n\n";
+    md << ". Best fitness reached by any run: " << fmt(f_best) << ".";
+    int beat_reference = 0, counted_runs = 0;  // runs as the tables count them (after collapse)
+    for (const auto& r : runs)
+      for (double f : r.finals) {
+        beat_reference += f > reference;
+        ++counted_runs;
+      }
+    if (!std::isnan(reference) && counted_runs > 0)
+      md << " The reference gains (the scenario's own) score " << fmt(reference) << "; "
+         << beat_reference << " of " << counted_runs << " runs beat them.";
+    md << "\n\n";
     write_fixed_budget(md, fixed, p.name, runs);
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
       const std::string& d = spec.designers[di];

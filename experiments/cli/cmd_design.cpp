@@ -36,6 +36,7 @@ struct DesignArgs {
   bool quiet = false, force = false;
   bool diagnose_bounds = false;
   bool no_plots = false;  // a multi-objective design draws front.png unless given
+  bool plot = false;      // draw convergence.png (and front.png) as `ismc plot OUT`
   // which of designer, budget, seed, wall time were given (else the scenario's `design` section)
   bool has_designer = false, has_budget = false, has_seed = false, has_wall = false;
 };
@@ -248,17 +249,24 @@ Runner add_design(CLI::App& app) {
   sub->add_flag("--no-plots", a->no_plots,
                 "a multi-objective design: write front.csv and hypervolume.csv without drawing "
                 "front.png");
+  sub->add_flag("--plot", a->plot,
+                "draw the design's convergence against the reference gains (PNG, as `ismc plot "
+                "OUT`)");
   sub->add_option("--plugin", a->plugins, "designer plugin (shared library) to load; repeatable");
   for (auto* o : {scenario, designer, budget, wall, seed, sets, out}) resume->excludes(o);
   return [a, scenario, out, designer, budget, seed, wall] {
-    if (!a->resume.empty()) return resume_design_cmd(*a);
+    const auto plotted = [&a](int code, const std::string& dir) {
+      if (code == 0 && a->plot && world().rank == 0) run_plot_script("plot_folder.py", dir);
+      return code;
+    };
+    if (!a->resume.empty()) return plotted(resume_design_cmd(*a), a->resume);
     if (scenario->count() == 0 || out->count() == 0)
       throw InputError("ismc design needs --scenario and --out (or --resume DIR)");
     a->has_designer = designer->count() > 0;
     a->has_budget = budget->count() > 0;
     a->has_seed = seed->count() > 0;
     a->has_wall = wall->count() > 0;
-    return run_design_cmd(*a);
+    return plotted(run_design_cmd(*a), a->out);
   };
 }
 

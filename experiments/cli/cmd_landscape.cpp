@@ -18,6 +18,7 @@
 #include "core/util/schema.hpp"
 #include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/plots.hpp"
 #include "experiments/cli/design_point.hpp"
 
 namespace ismc::cli {
@@ -27,7 +28,7 @@ struct LandscapeArgs {
   std::string design, scenario, out, rows = "C1", columns = "K";
   std::vector<std::string> sets;
   int points = 9, map = 7, threads = 1;
-  bool quiet = false;
+  bool quiet = false, plot = false;
   bool rows_given = false, columns_given = false;  // set on the command line, not the defaults
 };
 
@@ -200,10 +201,13 @@ Runner add_landscape(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   sub->add_option("--out", a->out, "output directory")->required();
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->add_flag("--plot", a->plot, "draw the slices and the map (PNG, as `ismc plot OUT`)");
   return [a, rows, columns] {
     a->rows_given = rows->count() > 0;
     a->columns_given = columns->count() > 0;
-    return run(*a);
+    const int code = run(*a);
+    if (code == 0 && a->plot) run_plot_script("plot_folder.py", a->out);
+    return code;
   };
 }
 

@@ -18,6 +18,7 @@
 #include "core/util/schema.hpp"
 #include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/plots.hpp"
 #include "experiments/cli/design_point.hpp"
 
 namespace ismc::cli {
@@ -28,7 +29,7 @@ struct SimulateArgs {
   std::vector<std::string> sets;
   std::string duration;  // as given: checked, and quoted in its message, as the user wrote it
   long pick = -1;        // a design of the front (evaluation index in DIR/front.csv)
-  bool quiet = false, force = false;
+  bool quiet = false, force = false, plot = false;
 };
 
 int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateArgs& a,
@@ -207,7 +208,14 @@ Runner add_simulate(CLI::App& app) {
   sub->add_option("--duration", a->duration, "simulated time, s > 0 (default: the scenario's)");
   sub->add_option("--out", a->out, "output directory")->required();
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
-  return [a] { return run(*a); };
+  sub->add_flag("--plot", a->plot,
+                "draw the tracking errors, s/phi and the switching forces (PNG, as `ismc plot "
+                "OUT`)");
+  return [a] {
+    const int code = run(*a);
+    if (code == 0 && a->plot) run_plot_script("plot_folder.py", a->out);
+    return code;
+  };
 }
 
 }  // namespace ismc::cli

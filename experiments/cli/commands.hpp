@@ -15,5 +15,6 @@ Runner add_bench(CLI::App& app);
 Runner add_reproduce(CLI::App& app);
 Runner add_landscape(CLI::App& app);
 Runner add_export(CLI::App& app);
+Runner add_plot(CLI::App& app);
 
 }  // namespace ismc::cli

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   add(ismc::cli::add_reproduce);
   add(ismc::cli::add_landscape);
   add(ismc::cli::add_export);
+  add(ismc::cli::add_plot);
   // every rank parses the same command line; only rank 0 prints what parsing says
   try {
     app.parse(argc, argv);
