@@ -8,8 +8,10 @@
 
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include "benchmarks/harness/suite.hpp"
+#include "benchmarks/harness/suite_export.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
@@ -278,6 +280,14 @@ int run_suite(const std::string& suite, const std::string& out, int max_runs, bo
   return bench::run_suite(spec, out, false, max_runs, {}, force);
 }
 
+// `ismc export SUITE_DIR` from Python: the CSV text, one row per run (pandas.read_csv(io.StringIO
+// (text)) gives the table).
+std::string export_suite(const std::string& dir) {
+  std::ostringstream csv;
+  bench::export_suite(dir, csv);
+  return csv.str();
+}
+
 }  // namespace
 }  // namespace ismc
 
@@ -346,6 +356,8 @@ PYBIND11_MODULE(ismc, m) {
         py::arg("force") = false,
         "Run a suite file's pending runs here (Python designers included) and summarise it, as "
         "`ismc bench suite`; returns the number of runs done now.");
+  m.def("export_suite", &export_suite, py::arg("suite_dir"),
+        "The CSV of `ismc export SUITE_DIR` as text: one row per run of a suite folder.");
   m.def("design", &design, py::arg("scenario"), py::arg("designer") = "ga", py::arg("budget") = 420,
         py::arg("seed") = 1, py::arg("threads") = 1,
         "One design run, as `ismc design` makes it; returns its result and history.");

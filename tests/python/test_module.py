@@ -249,6 +249,22 @@ class PythonPeers(unittest.TestCase):
                 self.assertIn("0 of 120 runs finished", f.read())
 
 
+class Export(unittest.TestCase):
+    def test_export_suite_is_the_clis_csv(self):
+        suite = os.path.join(ROOT, "results", "suites", "controllers")
+        text = ismc.export_suite(suite)
+        cli = subprocess.run([os.environ["ISMC_BIN"], "export", suite], capture_output=True,
+                             text=True, check=True).stdout
+        self.assertEqual(text, cli)
+        rows = list(csv.DictReader(text.splitlines()))
+        self.assertEqual(len(rows), 60)  # 3 problems x 2 designers x 10 seeds
+        with open(os.path.join(suite, "runs", "task-ismc", "ga", "seed-1", "result.json")) as f:
+            result = json.load(f)
+        ga1 = [r for r in rows if r["problem"] == "task-ismc" and r["designer"] == "ga"
+               and r["seed"] == "1"]
+        self.assertEqual(float(ga1[0]["fitness"]), result["fitness"])
+
+
 class BadInput(unittest.TestCase):
     def test_a_missing_scenario_names_the_file(self):
         with self.assertRaises(ValueError) as e:
