@@ -5,7 +5,8 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # binaries that run the ismc program, designs, suites or the reproduction
 set(cli_tests test_bad_input test_design test_designer_options test_export test_reproduce test_scenario test_suite
     test_seed_independence test_run_folders test_design_resume test_cli_conventions
-    test_verdict_rules test_actuator test_fronts_cli test_plugin_abi test_first_hour test_plots)
+    test_verdict_rules test_actuator test_fronts_cli test_plugin_abi test_first_hour test_plots
+    test_suite_fronts)
 # test_mujoco_*.cpp reach into the MuJoCo plant itself (through ismc_all): built only with it.
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -84,6 +85,7 @@ if(TARGET Pagmo::pagmo)
 endif()
 # the suite statistics live in the benchmark harness
 target_link_libraries(test_stats PRIVATE ismc_bench_harness)
+target_link_libraries(test_suite_fronts PRIVATE ismc_bench_harness)
 target_link_libraries(test_interior_problems PRIVATE ismc_bench_harness)
 target_link_libraries(test_run_folders PRIVATE ismc_bench_harness)
 target_link_libraries(test_suite_weights PRIVATE ismc_bench_harness)

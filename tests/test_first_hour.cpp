@@ -159,10 +159,10 @@ TEST(FirstHour, SimulateADesignOnAnotherScenarioSaysWhatItReplaces) {
 TEST(FirstHour, ASuiteSummarySaysHowManyRunsBeatTheReference) {
   test::TempDir dir;
   const std::string suite =
-      dir.write("suite.yaml", "name: r\nbudget: 6\nseeds: [1, 2, 3]\nthreads: 1\n"
-                              "designers: [random]\nproblems:\n  - {name: first, scenario: " +
-                                  test::repo_file("experiments/scenarios/first-design.yaml") +
-                                  "}\n");
+      dir.write("suite.yaml",
+                "name: r\nbudget: 6\nseeds: [1, 2, 3]\nthreads: 1\n"
+                "designers: [random]\nproblems:\n  - {name: first, scenario: " +
+                    test::repo_file("experiments/scenarios/first-design.yaml") + "}\n");
   const auto r =
       test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("s"));
   ASSERT_EQ(r.code, 0) << r.err;

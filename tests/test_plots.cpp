@@ -50,14 +50,14 @@ TEST(Plots, SimulateDesignAndLandscapeDrawTheirFiguresWithPlot) {
 TEST(Plots, PlotDrawsASuiteFolderAndRefusesAFolderWithoutOutputs) {
   test::TempDir dir;
   const std::string suite =
-      dir.write("suite.yaml", "name: p\nbudget: 8\nseeds: [1, 2]\nthreads: 1\n"
-                              "designers: [random]\nproblems:\n  - {name: first, scenario: " +
-                                  test::repo_file("experiments/scenarios/first-design.yaml") +
-                                  "}\n");
-  ASSERT_EQ(test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " +
-                          dir.file("s"))
-                .code,
-            0);
+      dir.write("suite.yaml",
+                "name: p\nbudget: 8\nseeds: [1, 2]\nthreads: 1\n"
+                "designers: [random]\nproblems:\n  - {name: first, scenario: " +
+                    test::repo_file("experiments/scenarios/first-design.yaml") + "}\n");
+  ASSERT_EQ(
+      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("s"))
+          .code,
+      0);
   ASSERT_FALSE(std::filesystem::exists(dir.file("s/convergence_first.png")));
   const auto p = test::run_cli("plot " + dir.file("s"));
   ASSERT_EQ(p.code, 0) << p.err;

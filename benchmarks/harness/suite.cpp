@@ -40,7 +40,7 @@ std::string dir_name(std::string designer) {
 
 std::string run_dir(const std::string& out, const SuiteProblem& p, const std::string& d,
                     std::uint64_t seed) {
-  return out + "/runs/" + p.name + "/" + dir_name(d) + "/seed-" + std::to_string(seed);
+  return run_folder(out, p, d, seed);
 }
 
 // A designer that does not use the seed has one run per problem, at the first seed, which stands
@@ -67,6 +67,11 @@ std::vector<EvaluationRecord> logged_evaluations(const Scenario& s, const std::s
 }
 
 }  // namespace
+
+std::string run_folder(const std::string& out, const SuiteProblem& p, const std::string& designer,
+                       std::uint64_t seed) {
+  return out + "/runs/" + p.name + "/" + dir_name(designer) + "/seed-" + std::to_string(seed);
+}
 
 SuiteShard parse_shard(const std::string& text, const std::string& what) {
   SuiteShard s;
@@ -241,7 +246,13 @@ void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& ru
 
 void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   std::ostringstream md, fixed, ecdf, conv, ranks, timing, held_csv;
+  std::ostringstream hv_runs, hv_fixed, hv_ranks, hv_ecdf, attainment;  // fronts (suite_fronts)
   held_csv << held_out_csv_header();
+  hv_runs << hypervolume_runs_header();
+  hv_fixed << "budget," << fixed_budget_header();
+  hv_ranks << "budget," << rank_sum_header();
+  hv_ecdf << hypervolume_ecdf_header();
+  attainment << attainment_header();
   md << "# Suite `" << spec.name << "`\n\nBudget " << spec.budget << " evaluations, seeds";
   for (auto s : spec.seeds) md << " " << s;
   md << ", " << spec.threads << " thread(s). Fitness is maximised (f in [0, 1]).\n\n";
@@ -353,6 +364,14 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
       md << " The reference gains (the scenario's own) score " << fmt(reference) << "; "
          << beat_reference << " of " << counted_runs << " runs beat them.";
     md << "\n\n";
+    if (p.front.given()) {
+      // a multi-objective problem: its designers are compared on fronts, not on the scalar
+      // fitness they do not optimise
+      md << "A multi-objective problem: the scalar fitness tables are left out; its designers "
+            "are compared by the hypervolume of their fronts.\n\n";
+      write_fronts(spec, p, out, {md, hv_runs, hv_fixed, hv_ranks, hv_ecdf, attainment});
+      continue;
+    }
     write_fixed_budget(md, fixed, p.name, runs);
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
       const std::string& d = spec.designers[di];
@@ -397,9 +416,19 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   write_file_atomic(out + "/convergence.csv", conv.str());
   write_file_atomic(out + "/ranksum.csv", ranks.str());
   write_file_atomic(out + "/timing.csv", timing.str());
-  bool any_held_out = false;
-  for (const auto& p : spec.problems) any_held_out = any_held_out || !p.held_out.empty();
+  bool any_held_out = false, any_front = false;
+  for (const auto& p : spec.problems) {
+    any_held_out = any_held_out || !p.held_out.empty();
+    any_front = any_front || p.front.given();
+  }
   if (any_held_out) write_file_atomic(out + "/held_out.csv", held_csv.str());
+  if (any_front) {
+    write_file_atomic(out + "/hypervolume.csv", hv_runs.str());
+    write_file_atomic(out + "/hypervolume_fixed_budget.csv", hv_fixed.str());
+    write_file_atomic(out + "/hypervolume_ranksum.csv", hv_ranks.str());
+    write_file_atomic(out + "/hypervolume_ecdf.csv", hv_ecdf.str());
+    write_file_atomic(out + "/attainment.csv", attainment.str());
+  }
   write_file_atomic(out + "/summary.md", md.str());
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/harness/suite_fronts.hpp"
 #include "core/io/scenario.hpp"
 
 namespace ismc::bench {
@@ -30,6 +31,7 @@ struct SuiteProblem {
   // the seed (Designer::uses_seed), so its run at the first seed stands for every seed
   std::vector<bool> uses_seed;
   std::vector<HeldOutInstance> held_out;  // empty: no held-out validation
+  FrontNormalisation front;  // a multi-objective problem's fixed ideal and nadir (fronts tables)
 };
 
 struct SuiteSpec {
@@ -47,6 +49,10 @@ struct SuiteSpec {
   // covers the finished runs.
   const std::atomic<bool>* stop = nullptr;
 };
+
+// The folder of one run: OUT/runs/<problem>/<designer, ':' as '_'>/seed-<k>.
+std::string run_folder(const std::string& out, const SuiteProblem& p, const std::string& designer,
+                       std::uint64_t seed);
 
 // Parse and validate the whole suite file before any run (benchmarks/harness/suite_file.cpp).
 SuiteSpec load_suite(const std::string& path);

@@ -18,6 +18,34 @@
 
 namespace ismc::bench {
 namespace fs = std::filesystem;
+
+namespace {
+
+// problems[i].front: {ideal: [...], nadir: [...]}, one value per objective of the problem,
+// nadir above ideal in each.
+FrontNormalisation front_normalisation(const YAML::Node& node, std::size_t objectives,
+                                       const std::string& path, const std::string& at) {
+  FrontNormalisation n;
+  SchemaReader r(node, path, at);
+  r.vector_field("ideal", n.ideal, -1, any_finite());
+  r.vector_field("nadir", n.nadir, -1, any_finite());
+  r.finish();
+  if (objectives == 0)
+    r.fail("ideal", to_yaml(node["ideal"]),
+           "a front normalisation only for a problem with fitness.objectives");
+  if (n.ideal.size() != objectives)
+    r.fail("ideal", to_yaml(node["ideal"]),
+           "one value per objective (" + std::to_string(objectives) + ")");
+  if (n.nadir.size() != objectives)
+    r.fail("nadir", to_yaml(node["nadir"]),
+           "one value per objective (" + std::to_string(objectives) + ")");
+  for (std::size_t i = 0; i < objectives; ++i)
+    if (!(n.nadir[i] > n.ideal[i]))
+      r.fail("nadir", to_yaml(node["nadir"]), "each value above the ideal's");
+  return n;
+}
+
+}  // namespace
 namespace {
 
 // "key 'designers[2]' has value 'ga'" for messages
@@ -106,9 +134,10 @@ SuiteSpec load_suite(const std::string& path) {
     SchemaReader pr(problems[i], path, at + ".");
     pr.field("name", p.name, {});
     pr.field("scenario", p.scenario, {});
-    YAML::Node set_node, held_out;
+    YAML::Node set_node, held_out, front;
     pr.raw("set", set_node);
     pr.raw("held_out", held_out);
+    pr.raw("front", front);
     pr.finish();
     if (p.name.empty()) pr.fail("name", p.name, "a non-empty problem name");
     if (p.scenario.empty()) pr.fail("scenario", p.scenario, "a scenario file");
@@ -147,6 +176,9 @@ SuiteSpec load_suite(const std::string& path) {
         }
       }
       p.held_out = held_out_instances(held_out, sc, p.scenario_file, p.sets, path, at);
+      if (front.IsDefined() && !front.IsNull())
+        p.front = front_normalisation(front, fitness_config_from(sc).objectives.size(), path,
+                                      at + ".front.");
     } catch (const InputError& e) {
       throw InputError(path + ": " + at + " (problem '" + p.name + "', scenario '" + p.scenario +
                        "'): " + e.what());

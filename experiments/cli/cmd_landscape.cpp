@@ -18,8 +18,8 @@
 #include "core/util/schema.hpp"
 #include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/plots.hpp"
 #include "experiments/cli/design_point.hpp"
+#include "experiments/cli/plots.hpp"
 
 namespace ismc::cli {
 namespace {
