@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include "benchmarks/harness/suite.hpp"
 #include "benchmarks/harness/suite_heldout.hpp"
@@ -126,6 +128,48 @@ TEST(HeldOut, BadInstancesAreRefusedBeforeAnyRun) {
   refused("[{name: a, set: [\"design.space=extended\"]}]", "design space");
   refused("[{name: a}]", "key.path=value");
   refused("{name: a}", "a non-empty list of {name, set}");
+  refused("[{name: a, draw: {seed: 1.5}}]", "an integer >= 0");
+  refused("[{name: a, draw: {sed: 1}}]", "sed");
+}
+
+// A plant drawn from the uncertainty set by a seed (issue 23 item 2): the same seed gives the
+// same overrides, another seed others; every value within its stated range; and the instances
+// the suite file names with `draw` are those overrides, followed by the instance's own.
+TEST(HeldOut, PlantDrawsAreSeededWithinTheUncertaintySetAndBecomeInstances) {
+  const std::map<std::string, std::pair<double, double>> range{
+      {"perturbation.platform_mass_factor", {0.8, 1.4}},
+      {"perturbation.platform_inertia_factor", {0.8, 1.4}},
+      {"perturbation.leg_mass_factor", {0.9, 1.2}},
+      {"perturbation.friction.viscous", {0, 60}},
+      {"perturbation.friction.coulomb", {0, 15}},
+      {"measurement.length_quantization", {1e-6, 1e-5}},
+      {"measurement.fk_iterations", {1, 3}}};
+  std::set<std::string> masses;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    const auto sets = plant_draw(seed);
+    EXPECT_EQ(sets, plant_draw(seed));
+    ASSERT_EQ(sets.size(), range.size());
+    for (const auto& s : sets) {
+      const auto eq = s.find('=');
+      const std::string key = s.substr(0, eq);
+      ASSERT_TRUE(range.count(key)) << s;
+      const double v = std::stod(s.substr(eq + 1));
+      EXPECT_GE(v, range.at(key).first) << s;
+      EXPECT_LE(v, range.at(key).second) << s;
+    }
+    masses.insert(sets[0]);
+  }
+  EXPECT_EQ(masses.size(), 50u);  // every seed its own plant
+  test::TempDir dir;
+  const SuiteSpec spec = load_suite(dir.write(
+      "draws.yaml", suite_text("[{name: d1, draw: {seed: 1}}, {name: d2, draw: {seed: 2}, set: "
+                               "[\"trajectory.kind=step-hold\"]}]")));
+  const auto& h = spec.problems[0].held_out;
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_EQ(h[0].sets, plant_draw(1));
+  auto second = plant_draw(2);
+  second.push_back("trajectory.kind=step-hold");
+  EXPECT_EQ(h[1].sets, second);
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 #include "benchmarks/harness/suite_heldout.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -64,6 +66,25 @@ double spearman(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
+std::vector<std::string> plant_draw(std::uint64_t seed) {
+  // std::mt19937_64 is specified bit for bit; the uniform draws are made from its raw output (a
+  // library distribution may differ between standard libraries), in this fixed order
+  std::mt19937_64 rng(seed);
+  auto u = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+  };
+  auto set = [](const std::string& key, double v) { return key + "=" + format_number(v, 17); };
+  std::vector<std::string> out;
+  out.push_back(set("perturbation.platform_mass_factor", u(0.8, 1.4)));
+  out.push_back(set("perturbation.platform_inertia_factor", u(0.8, 1.4)));
+  out.push_back(set("perturbation.leg_mass_factor", u(0.9, 1.2)));
+  out.push_back(set("perturbation.friction.viscous", u(0.0, 60.0)));
+  out.push_back(set("perturbation.friction.coulomb", u(0.0, 15.0)));
+  out.push_back(set("measurement.length_quantization", std::pow(10.0, u(-6.0, -5.0))));
+  out.push_back("measurement.fk_iterations=" + std::to_string(1 + static_cast<int>(rng() % 3)));
+  return out;
+}
+
 std::vector<HeldOutInstance> held_out_instances(const YAML::Node& node, const Scenario& training,
                                                 const std::string& scenario_file,
                                                 const std::vector<std::string>& sets,
@@ -82,16 +103,29 @@ std::vector<HeldOutInstance> held_out_instances(const YAML::Node& node, const Sc
     HeldOutInstance h;
     SchemaReader r(node[i], suite_file, ik + ".");
     r.field("name", h.name, {});
-    YAML::Node set;
+    YAML::Node set, draw;
     r.raw("set", set);
+    r.raw("draw", draw);
     r.finish();
     if (h.name.empty()) r.fail("name", "", "a non-empty instance name");
     for (const auto& o : out)
       if (o.name == h.name) r.fail("name", h.name, "distinct instance names");
-    if (!set.IsSequence() || set.size() == 0)
+    // a plant drawn from the uncertainty set by a seed, then the instance's own overrides
+    if (draw.IsDefined() && !draw.IsNull()) {
+      double seed = -1;
+      SchemaReader dr(draw, suite_file, ik + ".draw.");
+      dr.field("seed", seed, closed(0, 9007199254740992.0));
+      dr.finish();
+      if (seed != std::floor(seed)) dr.fail("seed", format_number(seed), "an integer >= 0");
+      h.sets = plant_draw(static_cast<std::uint64_t>(seed));
+    }
+    if (h.sets.empty() && (!set.IsSequence() || set.size() == 0))
       r.fail("set", set.IsDefined() ? to_yaml(set) : "(missing)",
-             "a non-empty list of key.path=value overrides");
-    for (const auto& x : set) h.sets.push_back(x.as<std::string>());
+             "a non-empty list of key.path=value overrides (or a plant draw: {seed: N})");
+    if (set.IsDefined() && !set.IsNull() && !set.IsSequence())
+      r.fail("set", to_yaml(set), "a list of key.path=value overrides");
+    if (set.IsSequence())
+      for (const auto& x : set) h.sets.push_back(x.as<std::string>());
     Scenario sc;
     try {
       sc = load_scenario(scenario_file, joined(sets, h.sets));

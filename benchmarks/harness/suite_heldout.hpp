@@ -24,6 +24,13 @@ namespace ismc::bench {
 // each instance loads with the problem's `set` list and its own, keeps the training design space,
 // and differs from the training scenario (else it would not be held out). `at` names the problem
 // in messages.
+// The overrides of a plant drawn from the uncertainty set by `seed` (docs/suites.md#held-out-
+// validation): platform mass and inertia factors in [0.8, 1.4], leg mass factor in [0.9, 1.2],
+// viscous friction in [0, 60] N s/m, Coulomb friction in [0, 15] N (uniform), length
+// quantisation log-uniform in [1e-6, 1e-5] m, and 1 to 3 forward-kinematics iterations: the
+// ranges of the robust problem's corners (docs/design_problems.md).
+std::vector<std::string> plant_draw(std::uint64_t seed);
+
 std::vector<HeldOutInstance> held_out_instances(const YAML::Node& node, const Scenario& training,
                                                 const std::string& scenario_file,
                                                 const std::vector<std::string>& sets,

@@ -136,6 +136,13 @@ YAML::Node resolved_yaml(const Scenario& s) {
   // the trajectory's scale and phase likewise only when they are not the paper's
   if (s.trajectory.scale == 1.0) out["trajectory"].remove("scale");
   if (s.trajectory.phase == 0.0) out["trajectory"].remove("phase");
+  // the manoeuvres' keys only for their kind (and the kind only when it is not the paper's)
+  const TrajectoryKind kind = s.trajectory.kind;
+  if (kind == TrajectoryKind::paper) out["trajectory"].remove("kind");
+  if (kind != TrajectoryKind::step_hold)
+    for (const char* k : {"rise", "hold"}) out["trajectory"].remove(k);
+  if (kind != TrajectoryKind::random)
+    for (const char* k : {"seed", "bandwidth", "components"}) out["trajectory"].remove(k);
   // plant.actuator likewise only when the legs have actuator dynamics
   if (!s.plant.actuator.enabled()) out["plant"].remove("actuator");
   if (s.plant.engine == PlantParams{}.engine && !s.plant.actuator.enabled()) out.remove("plant");

@@ -57,11 +57,17 @@ void visit(V& v, Perturbation& p) {
 }
 template <class V>
 void visit(V& v, TrajectoryParams& p) {
+  v.field("kind", p.kind, trajectory_kind_choices());
   v.field("h0", p.h0, any_finite());
   v.field("gamma0", p.gamma0, closed(-1.5, 1.5));
   v.field("duration", p.duration, positive());
   v.field("scale", p.scale, closed(0.0, 1.5));
   v.field("phase", p.phase, closed(-2 * kPi, 2 * kPi));
+  v.field("rise", p.rise, positive());
+  v.field("hold", p.hold, nonnegative());
+  v.field("seed", p.seed);
+  v.field("bandwidth", p.bandwidth, closed(1e-3, 50.0));
+  v.field("components", p.components, closed(1, 100));
 }
 template <class V>
 void visit(V& v, FkSolverParams& p) {

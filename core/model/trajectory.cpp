@@ -1,6 +1,8 @@
 #include "core/model/trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace ismc {
 namespace {
@@ -21,9 +23,99 @@ Value ramped(double A, double w, double t, bool use_cos, double phase = 0.0) {
   return {A * E * f, A * (Ed * f + E * fd), A * (Edd * f + 2.0 * Ed * fd + E * fdd)};
 }
 
+// The paper's amplitude on each pose axis (x, y, z, alpha, beta, gamma); z: the heave
+// oscillation's initial amplitude.
+Vec6 paper_amplitudes(const TrajectoryParams& p) {
+  Vec6 a;
+  a << 0.5, 0.5, 0.02, 0.0, 0.5, p.gamma0;
+  return a;
+}
+
 }  // namespace
 
+PaperTrajectory::PaperTrajectory(const TrajectoryParams& p) : p_(p) {
+  if (p_.kind != TrajectoryKind::random) return;
+  // one generator, drawn in a fixed order (axis by axis, component by component), so a seed
+  // names one trajectory on every machine: std::mt19937_64 is specified bit for bit, and the
+  // uniform draws are made from its raw output here rather than by a library distribution
+  std::mt19937_64 rng(p_.seed);
+  auto u01 = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const Vec6 amp = paper_amplitudes(p_);
+  for (int axis : {0, 1, 2, 4, 5}) {
+    double weights = 0;
+    std::vector<Component> axis_components;
+    for (int k = 0; k < p_.components; ++k) {
+      const double f = p_.bandwidth * (1.0 - u01());  // (0, bandwidth]
+      const double weight = 0.5 + u01();
+      axis_components.push_back({axis, weight, 2.0 * kPi * f, 2.0 * kPi * u01()});
+      weights += weight;
+    }
+    // scaled so that the amplitudes sum (a bound on the excursion) to the paper's amplitude on
+    // this axis (times scale): the platform stays within the paper's range of motion per axis
+    const double norm = p_.scale * amp[axis] / weights;
+    for (auto& c : axis_components) {
+      c.a *= norm;
+      components_.push_back(c);
+    }
+  }
+}
+
 TrajectoryPoint PaperTrajectory::at(double t) const {
+  switch (p_.kind) {
+    case TrajectoryKind::step_hold:
+      return step_hold(t);
+    case TrajectoryKind::random:
+      return random(t);
+    case TrajectoryKind::paper:
+      break;
+  }
+  return paper(t);
+}
+
+TrajectoryPoint PaperTrajectory::step_hold(double t) const {
+  // the offsets visited, cyclically (rest between axes keeps every step a single-axis move)
+  static const double kSteps[][6] = {
+      {0.1, 0, 0, 0, 0, 0},  {0, 0, 0, 0, 0, 0}, {0, 0.1, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0},
+      {0, 0, 0.05, 0, 0, 0}, {0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0.1, 0}, {0, 0, 0, 0, 0, 0},
+      {0, 0, 0, 0, 0, 0.2},  {0, 0, 0, 0, 0, 0}};
+  constexpr int kCount = sizeof(kSteps) / sizeof(kSteps[0]);
+  const double period = p_.rise + p_.hold;
+  const long k = t <= 0 ? 0 : static_cast<long>(std::floor(t / period));
+  const double tau = t <= 0 ? 0.0 : std::min((t - static_cast<double>(k) * period) / p_.rise, 1.0);
+  const double* to = kSteps[k % kCount];
+  const double* from = k == 0 ? kSteps[kCount - 1] : kSteps[(k - 1) % kCount];
+  // quintic blend 10 tau^3 - 15 tau^4 + 6 tau^5 and its derivatives in t
+  const double b = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+  const double bd = (tau < 1 && t > 0) ? 30 * tau * tau * (1 - tau) * (1 - tau) / p_.rise : 0.0;
+  const double bdd =
+      (tau < 1 && t > 0) ? 60 * tau * (1 - tau) * (1 - 2 * tau) / (p_.rise * p_.rise) : 0.0;
+  TrajectoryPoint out;
+  for (int i = 0; i < 6; ++i) {
+    const double delta = p_.scale * (to[i] - from[i]);
+    out.X[i] = p_.scale * from[i] + delta * b;
+    out.Xd[i] = delta * bd;
+    out.Xdd[i] = delta * bdd;
+  }
+  out.X[2] += p_.h0;
+  return out;
+}
+
+TrajectoryPoint PaperTrajectory::random(double t) const {
+  TrajectoryPoint out;
+  out.X.setZero();
+  out.Xd.setZero();
+  out.Xdd.setZero();
+  for (const auto& c : components_) {
+    const Value v = ramped(c.a, c.w, t, false, c.phase);
+    out.X[c.axis] += v.v;
+    out.Xd[c.axis] += v.d;
+    out.Xdd[c.axis] += v.dd;
+  }
+  out.X[2] += p_.h0;
+  return out;
+}
+
+TrajectoryPoint PaperTrajectory::paper(double t) const {
   TrajectoryPoint out;
   const double wxy = 1.88 * kPi;
   const double A = p_.scale, ph0 = p_.phase;  // (1 and 0: the paper's, bit for bit)
