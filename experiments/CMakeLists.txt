@@ -17,6 +17,7 @@ add_executable(ismc
   cli/interrupt.cpp
   reproduction/reproduction.cpp
   reproduction/claims.cpp
+  reproduction/beyond.cpp
   reproduction/verdict_rules.cpp
   reproduction/analysis.cpp
   reproduction/report.cpp

@@ -95,6 +95,7 @@ target_sources(test_verdict_rules PRIVATE
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/verdict_rules.cpp
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/claims.cpp
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/reproduction.cpp
+  ${PROJECT_SOURCE_DIR}/experiments/reproduction/beyond.cpp
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/analysis.cpp)
 # the reproduction's analyses, pinned on their own (issue 25)
 target_sources(test_pinned_analysis PRIVATE

@@ -157,3 +157,44 @@ TEST(Reproduce, QuickReportHasEverySectionParsableTablesAndValidFigures) {
 
 }  // namespace
 }  // namespace ismc
+
+namespace ismc {
+namespace {
+
+// The report's sections beyond the paper (issue 23 item 5): the true unmatched perturbation is 0
+// on this matched plant while the estimate is not; the paper's gains track worse the slower the
+// legs, and 20 Hz legs stop the run (docs/model.md#actuators); the designed hybrid's table is the
+// committed controllers suite's medians; a missing fronts suite is said to be missing.
+TEST(Reproduce, QuickReportSaysWhatLiesBeyondThePaper) {
+  test::TempDir dir;
+  const auto r = test::run_cli("reproduce --quick --quiet --no-plots --fronts-suite " +
+                               dir.file("no-fronts") + " --out " + dir.file("paper"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = test::slurp(dir.file("paper/REPORT.md"));
+  const auto t = tables(md);
+  const auto& um = t.at("The true unmatched perturbation").at(0);
+  ASSERT_EQ(um.rows.size(), 2u);
+  for (const auto& row : um.rows) {
+    EXPECT_GT(std::stod(row[2]), 0.0) << row[0];  // the estimate
+    EXPECT_EQ(row[3], "0") << row[0];             // the true term
+  }
+  const auto& act = t.at("The paper's gains on lagging actuators").at(0);
+  ASSERT_EQ(act.rows.size(), 5u);
+  EXPECT_EQ(act.rows[0][0], "ideal");
+  EXPECT_EQ(act.rows[0][1], "finished");
+  for (std::size_t i = 1; i < 4; ++i) {
+    EXPECT_EQ(act.rows[i][1], "finished") << act.rows[i][0];
+    EXPECT_GT(std::stod(act.rows[i][2]), std::stod(act.rows[i - 1][2])) << act.rows[i][0];
+  }
+  EXPECT_EQ(act.rows[4][0], "20 Hz");
+  EXPECT_EQ(act.rows[4][1].rfind("stopped: ", 0), 0u) << act.rows[4][1];
+  const auto& hybrid = t.at("Both controllers designed, on one scale").at(0);
+  ASSERT_EQ(hybrid.rows.size(), 6u);
+  EXPECT_EQ(hybrid.rows[0][0], "task-ismc");
+  EXPECT_EQ(hybrid.rows[0][1], "ga");
+  EXPECT_EQ(hybrid.rows[0][3], "0.2094");  // results/suites/controllers/summary.md's GA median
+  EXPECT_NE(md.find("(No committed fronts suite in `" + dir.file("no-fronts")), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ismc

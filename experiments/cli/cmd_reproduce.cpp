@@ -23,6 +23,11 @@ Runner add_reproduce(CLI::App& app) {
   sub->add_option("--seed-designs", o->seed_designs,
                   "folder of the same GA's runs at other seeds (seed-K/result.json): every claim "
                   "is judged again on each; empty: none");
+  sub->add_option("--controllers-suite", o->controllers_suite,
+                  "the committed suite of both controllers designed (its runs/ are read for the "
+                  "report; missing: the report says so)");
+  sub->add_option("--fronts-suite", o->fronts_suite,
+                  "the committed fronts suite (its hypervolume.csv is read for the report)");
   sub->add_option("--plant", o->plant,
                   "plant engine of the design, the u_m study and the slices: closed-form | mujoco "
                   "(the comparison runs on the scenario's plant and, if built, also on MuJoCo)");

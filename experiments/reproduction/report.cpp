@@ -498,6 +498,10 @@ void write_outputs(const Reproduction& r) {
         "default for bounded problems is adaptive-feasible mutation, selectable as "
         "design.ga.mutation=adaptive_feasible.\n\n";
 
+  unmatched_true_section(md, r.beyond);
+  actuator_section(md, r.beyond);
+  designed_hybrid_section(md, r.options.controllers_suite);
+  fronts_section(md, r.options.fronts_suite);
   md << "## Files\n\n`mse.csv`, `effort.csv`, `gains.csv`, `claims.csv`, `study.csv`, "
         "`slices.csv` (each factor beside the fitness), `phi_study.csv`, `timeseries_*.csv` "
         "(decimated time series of every run), `design/` (the GA's "

@@ -243,6 +243,10 @@ Reproduction run(const Options& o) {
   say(o, "control-step timings, eq. 21 bound");
   r.timing = time_control_steps(s, o.quick ? 200 : 5000);
   r.eq21 = eq21_bound(s, o.quick ? 200 : 10000);
+
+  // 8. beyond the paper: the true unmatched perturbation, the gains on lagging actuators
+  say(o, "unmatched_true and lagging actuators");
+  r.beyond = beyond_the_paper(s, o.threads);
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

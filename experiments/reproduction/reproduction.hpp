@@ -13,6 +13,7 @@
 #include "core/design/landscape.hpp"
 #include "core/sim/simulation.hpp"
 #include "experiments/reproduction/analysis.hpp"
+#include "experiments/reproduction/beyond.hpp"
 
 namespace ismc::repro {
 
@@ -29,6 +30,9 @@ struct Options {
   // suite's): each design is simulated and every claim judged again, so the report says in how
   // many seeds each verdict holds. Empty, or a missing folder: not done (the report says so).
   std::string seed_designs = "results/suites/default/runs/paper/ga";
+  // the committed suites the report's sections beyond the paper read (missing: it says so)
+  std::string controllers_suite = "results/suites/controllers";
+  std::string fronts_suite = "results/suites/fronts";
 };
 
 // One GA design of another seed, simulated like the comparison's "task-ismc (GA gains)" run.
@@ -81,6 +85,7 @@ struct Reproduction {
   StepTiming timing;                       // control-step timings
   Eq21Bound eq21;                          // the lumped perturbation against the K bound
   std::vector<SeedDesign> ga_seeds;        // Options::seed_designs, in seed order
+  Beyond beyond;                           // unmatched_true, lagging actuators
   double wall_time = 0;
 };
 
