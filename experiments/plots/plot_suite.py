@@ -101,6 +101,48 @@ def main(d):
         ax.set_ylim(-0.02, 1.02)
         written.append(finish(fig, ax, "fraction of (run, target) pairs reached",
                               f"fixed-target ECDF: {p}", os.path.join(d, f"ecdf_{p}.png")))
+    written.extend(fronts(d))
+    return written
+
+
+def fronts(d):
+    """A suite with fronts (docs/suites.md#fronts): anytime hypervolume ECDFs per problem, and
+    every problem's median attainment fronts in one figure (problems on one normalisation
+    compare)."""
+    written = []
+    path = os.path.join(d, "hypervolume_ecdf.csv")
+    if not os.path.exists(path):
+        return written
+    ecdf = read(path)
+    for p in sorted({r["problem"] for r in ecdf}):
+        fig, ax = plt.subplots(figsize=(9, 4.8))
+        for i, (name, rows) in enumerate(by_designer(ecdf, p).items()):
+            ax.step([int(r["evaluations"]) for r in rows], [float(r["fraction"]) for r in rows],
+                    where="post", label=name, **style(i, name))
+        ax.set_ylim(-0.02, 1.02)
+        written.append(finish(fig, ax, "fraction of (run, hypervolume target) pairs reached",
+                              f"anytime hypervolume: {p}",
+                              os.path.join(d, f"hypervolume_ecdf_{p}.png")))
+    att = read(os.path.join(d, "attainment.csv"))
+    if att:
+        fig, ax = plt.subplots(figsize=(8, 5))
+        keys = sorted({(r["problem"], r["designer"]) for r in att})
+        for i, (p, name) in enumerate(keys):
+            rows = [r for r in att if r["problem"] == p and r["designer"] == name]
+            pts = [(float(r["objective_1"]), float(r["objective_2"])) for r in rows]
+            st = style(i, name)
+            st["markevery"] = 1
+            ax.step([x for x, _ in pts], [y for _, y in pts], where="post",
+                    label=f"{p}, {name} (median of {rows[0]['of_runs']} runs)", **st)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("objective 1 (see summary.md)")
+        ax.set_ylabel("objective 2")
+        ax.set_title("median attainment fronts", fontsize=10)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        written.append(save(fig, os.path.join(d, "attainment.png")))
     return written
 
 
