@@ -1,6 +1,6 @@
 # The harnesses behind `ismc bench` (always built: the CLI links them).
 add_library(ismc_bench_harness STATIC harness/scaling.cpp harness/micro.cpp harness/suite.cpp harness/stats.cpp
-  harness/fingerprint.cpp harness/suite_file.cpp
+  harness/suite_file.cpp
   harness/suite_tables.cpp harness/run_history.cpp harness/suite_export.cpp
   harness/suite_weights.cpp harness/suite_heldout.cpp harness/suite_fronts.cpp)
 ismc_target_defaults(ismc_bench_harness)

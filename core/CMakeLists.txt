@@ -46,7 +46,7 @@ ismc_add_layer(design SOURCES design/design_space.cpp design/fitness.cpp design/
   DEPS ismc_sim OpenMP::OpenMP_CXX)
 # multi-objective design: Pareto utilities, objectives, fronts (docs/multi_objective.md)
 target_sources(ismc_design PRIVATE design/pareto.cpp design/objectives.cpp design/front.cpp)
-ismc_add_layer(io SOURCES io/scenario.cpp io/scenario_checks.cpp io/plugins.cpp
+ismc_add_layer(io SOURCES io/scenario.cpp io/scenario_checks.cpp io/plugins.cpp io/run_folder.cpp
   DEPS ismc_design ${CMAKE_DL_LIBS})
 
 # Everything of core, for the designer families, benchmarks, the CLI and tests.

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "benchmarks/harness/fingerprint.hpp"
+#include "core/io/run_folder.hpp"
 #include "tests/cli_support.hpp"
 
 namespace ismc {
@@ -268,17 +268,17 @@ TEST(RunFolders, AFingerprintOfTheOlderFormHoldsTheSameRun) {
   DesignRequest req;
   req.designer = "random";
   req.budget = {4, 0};
-  const bench::Fingerprint now = bench::design_fingerprint(s, req);
+  const Fingerprint now = design_fingerprint(s, req);
   ASSERT_FALSE(now.legacy.empty());
   ASSERT_NE(now.values, now.legacy);
   const std::string d = dir.file("old");
   fs::create_directories(d);
-  bench::write_fingerprint(d, bench::Fingerprint{"design", now.legacy, {}});
-  EXPECT_EQ(bench::run_folder_conflict(d, now), "");
+  write_fingerprint(d, Fingerprint{"design", now.legacy, {}});
+  EXPECT_EQ(run_folder_conflict(d, now), "");
   req.budget = {5, 0};
-  EXPECT_NE(bench::run_folder_conflict(d, bench::design_fingerprint(s, req))
-                .find("design.budget: 4 in the run, 5 now"),
-            std::string::npos);
+  EXPECT_NE(
+      run_folder_conflict(d, design_fingerprint(s, req)).find("design.budget: 4 in the run, 5 now"),
+      std::string::npos);
 }
 
 }  // namespace

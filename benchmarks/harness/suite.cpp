@@ -14,7 +14,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "benchmarks/harness/fingerprint.hpp"
 #include "benchmarks/harness/run_history.hpp"
 #include "benchmarks/harness/stats.hpp"
 #include "benchmarks/harness/suite_heldout.hpp"
@@ -24,6 +23,7 @@
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/io/plugins.hpp"
+#include "core/io/run_folder.hpp"
 #include "core/sim/outputs.hpp"
 
 namespace ismc::bench {

@@ -9,10 +9,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "benchmarks/harness/fingerprint.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/io/plugins.hpp"
+#include "core/io/run_folder.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/messages.hpp"
@@ -116,10 +116,9 @@ int run_design_cmd(const DesignArgs& a) {
   const bool writer = world().rank == 0;  // under MPI, rank 0 alone touches the folder
   const bool fresh = !fs::exists(a.out);
   if (writer) {
-    bench::claim_run_folder(a.out, bench::design_fingerprint(s, req), a.force, "--out");
+    claim_run_folder(a.out, design_fingerprint(s, req), a.force, "--out");
     fs::remove(a.out + "/result.json");  // the folder's earlier run of the same design is redone
-    write_file_atomic(a.out + "/scenario.yaml",
-                      to_yaml(bench::design_scenario_yaml(s, req)) + "\n");
+    write_file_atomic(a.out + "/scenario.yaml", to_yaml(design_scenario_yaml(s, req)) + "\n");
     write_plant_model(a.out, *make_plant_engine(s));  // the MuJoCo plant's plant.mjcf.xml
     record_plugins(a.out);  // --resume and simulate --design load them again
   }
@@ -143,7 +142,7 @@ int resume_design_cmd(const DesignArgs& a) {
   DesignRequest req = design_request_from(s);
   req.threads = a.threads;
   req.progress = !a.quiet;
-  const std::string why = bench::run_folder_conflict(dir, bench::design_fingerprint(s, req));
+  const std::string why = run_folder_conflict(dir, design_fingerprint(s, req));
   if (!why.empty())
     throw InputError(bad_value(
         "--resume", "", dir, "an unmodified design folder",

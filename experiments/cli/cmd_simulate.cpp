@@ -8,10 +8,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "benchmarks/harness/fingerprint.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/design/fitness.hpp"
 #include "core/io/plugins.hpp"
+#include "core/io/run_folder.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/messages.hpp"
@@ -58,11 +58,11 @@ void say_what_the_scenario_replaces(const SimulateArgs& a, const Scenario& given
   auto comparable = [](const Scenario& sc) {
     YAML::Node n = resolved_yaml(sc);
     for (const char* k : {"name", "design", "controller", "controllers"}) n.remove(k);
-    return bench::simulate_fingerprint(sc, n);
+    return simulate_fingerprint(sc, n);
   };
   const Scenario own = load_scenario(own_file, {}, "--design");
-  const std::string diff = bench::fingerprint_differences(comparable(own), comparable(given), 4,
-                                                          "in the design's", "in --scenario");
+  const std::string diff = fingerprint_differences(comparable(own), comparable(given), 4,
+                                                   "in the design's", "in --scenario");
   if (diff.empty()) return;
   std::cerr << "simulate: note: --scenario " << a.scenario << " is not the design's own scenario ("
             << own_file << "): " << diff << ". The design is simulated on --scenario; without it, "
@@ -140,7 +140,7 @@ int run(const SimulateArgs& a) {
   s.trajectory.duration = duration;
   const YAML::Node resolved = resolved_yaml(s);
   const bool fresh = !std::filesystem::exists(a.out);
-  bench::claim_run_folder(a.out, bench::simulate_fingerprint(s, resolved), a.force, "--out");
+  claim_run_folder(a.out, simulate_fingerprint(s, resolved), a.force, "--out");
   try {
     return simulate_into(s, resolved, a, design_fitness);
   } catch (const InputError&) {

@@ -1,4 +1,4 @@
-#include "benchmarks/harness/fingerprint.hpp"
+#include "core/io/run_folder.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include "core/util/messages.hpp"
 #include "core/util/version.hpp"
 
-namespace ismc::bench {
+namespace ismc {
 namespace fs = std::filesystem;
 namespace {
 
@@ -203,4 +203,4 @@ void claim_run_folder(const std::string& dir, const Fingerprint& fp, bool force,
   write_fingerprint(dir, fp);
 }
 
-}  // namespace ismc::bench
+}  // namespace ismc

@@ -1,6 +1,7 @@
 #pragma once
-// Run fingerprints: what made a run folder (the resolved scenario with its `set` overrides, the
-// designer and its options, the budget, the seed, the format), kept in its fingerprint.json. A
+// Run folders and their fingerprints, in the layer that owns scenarios and design runs: what made
+// a run folder (the resolved scenario with its `set` overrides, the designer and its options, the
+// budget, the seed, the format), kept in its fingerprint.json. A
 // folder is reused only for the same fingerprint; a folder holding another run is refused (exit
 // 2, naming what differs) or, when asked, moved aside, never deleted or mixed.
 #include <map>
@@ -10,7 +11,7 @@
 #include "core/design/design_run.hpp"
 #include "core/io/scenario.hpp"
 
-namespace ismc::bench {
+namespace ismc {
 
 constexpr int kFingerprintFormat = 1;
 
@@ -54,4 +55,4 @@ void move_aside(const std::string& from, const std::string& to);
 // The first `base`-N (N = 1, 2, ...) that does not exist.
 std::string free_stale_name(const std::string& base);
 
-}  // namespace ismc::bench
+}  // namespace ismc
