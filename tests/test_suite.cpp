@@ -4,8 +4,10 @@
 
 #include <sys/stat.h>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -167,6 +169,45 @@ TEST(Suite, SigintKeepsTheLoggedEvaluationsWritesThePartialSummaryAndSaysHowToRe
             without_wall_times(dir.file("full/runs/quick/random/seed-1/history.csv")));
   for (const char* f : {"fixed_budget.csv", "ranksum.csv", "ecdf.csv", "convergence.csv"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
+}
+
+// Issue 23 item 1: a problem on a shorter horizon than the 10 s task (quick.yaml: 1 s) has each
+// best design re-evaluated on the full task; the value is the one `simulate --design` gives the
+// run's design on the scenario at 10 s, and the reference gains score exp(-2) there.
+TEST(Suite, AShortHorizonProblemsDesignsAreReEvaluatedOnTheFullTask) {
+  test::TempDir dir;
+  const std::string suite =
+      dir.write("suite.yaml",
+                "name: full\nbudget: 4\nseeds: [1]\nthreads: 1\n"
+                "designers: [random]\nproblems:\n  - {name: quick, scenario: " +
+                    test::repo_file("experiments/scenarios/quick.yaml") + "}\n");
+  ASSERT_EQ(
+      test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + dir.file("o"))
+          .code,
+      0);
+  const std::string md = test::slurp(dir.file("o/summary.md"));
+  EXPECT_NE(md.find("### Re-evaluated on the full task"), std::string::npos) << md;
+  std::istringstream csv(test::slurp(dir.file("o/full_task.csv")));
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_EQ(header,
+            "problem,designer,seed,in_sample,held_out,reference_held_out,"
+            "loses_to_reference");
+  std::vector<std::string> cells;
+  std::istringstream r(row);
+  for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+  ASSERT_EQ(cells.size(), 7u) << row;
+  const std::string run = dir.file("o/runs/quick/random/seed-1");
+  const auto sim = test::run_cli("simulate --quiet --design " + run +
+                                 " --set trajectory.duration=10 --out " + dir.file("s"));
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  const auto m = nlohmann::json::parse(test::slurp(dir.file("s/metrics.json")));
+  const double on_task = m["design"]["fitness"].get<double>();
+  EXPECT_NEAR(std::stod(cells[4]), on_task, 1e-5 * std::max(on_task, 1e-300)) << row;
+  EXPECT_NEAR(std::stod(cells[5]), std::exp(-2.0), 1e-6);
+  const auto cached = nlohmann::json::parse(test::slurp(run + "/full_task.json"));
+  EXPECT_EQ(cached["fitness"][0].get<double>(), on_task);  // every digit, in the cache
 }
 
 TEST(Suite, MaxRunsDoesAPartAndTheSummarySaysHowMuchIsFinished) {

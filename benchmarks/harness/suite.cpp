@@ -247,7 +247,9 @@ void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& ru
 void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   std::ostringstream md, fixed, ecdf, conv, ranks, timing, held_csv;
   std::ostringstream hv_runs, hv_fixed, hv_ranks, hv_ecdf, attainment;  // fronts (suite_fronts)
+  std::ostringstream full_csv;  // the full-task re-evaluation, as held_out.csv
   held_csv << held_out_csv_header();
+  full_csv << held_out_csv_header();
   hv_runs << hypervolume_runs_header();
   hv_fixed << "budget," << fixed_budget_header();
   hv_ranks << "budget," << rank_sum_header();
@@ -296,6 +298,11 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
     double reference = std::nan("");
     HeldOutSet held_out(p);  // evaluated only if the problem lists held-out instances
     std::vector<HeldOutRun> held_out_runs;
+    // a problem on a shorter horizon: its best designs on the full task, as one more instance
+    SuiteProblem on_full_task = p;
+    on_full_task.held_out = p.full_task;
+    HeldOutSet full_task(on_full_task, "full_task.json");
+    std::vector<HeldOutRun> full_task_runs;
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
       const std::string& d = spec.designers[di];
       runs[di].name = d;
@@ -324,6 +331,8 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
         best_keys[di].push_back(j["best"].dump());
         if (!p.held_out.empty())
           held_out_runs.push_back({d, seed, j["fitness"].get<double>(), held_out.of_run(dir, j)});
+        if (!p.full_task.empty())
+          full_task_runs.push_back({d, seed, j["fitness"].get<double>(), full_task.of_run(dir, j)});
         walls[d].push_back(j["wall_time_s"].get<double>());
         evals[d].push_back(j["evaluations"].get<double>());
         f_best = std::max(f_best, j["fitness"].get<double>());
@@ -399,6 +408,10 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
     md << "\n";
     write_rank_sum_tests(md, ranks, p.name, runs);
     write_held_out(md, held_csv, p, spec.designers, held_out_runs);
+    write_held_out(md, full_csv, on_full_task, spec.designers, full_task_runs,
+                   "Re-evaluated on the full task",
+                   "instance, the problem on the full " + format_number(kFullTaskDuration) +
+                       " s task (the horizon the designs are for; fitness normalised there)");
   }
   md << weights_note(scales);
   if (!inconsistent.empty()) {
@@ -416,12 +429,14 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
   write_file_atomic(out + "/convergence.csv", conv.str());
   write_file_atomic(out + "/ranksum.csv", ranks.str());
   write_file_atomic(out + "/timing.csv", timing.str());
-  bool any_held_out = false, any_front = false;
+  bool any_held_out = false, any_front = false, any_full_task = false;
   for (const auto& p : spec.problems) {
     any_held_out = any_held_out || !p.held_out.empty();
+    any_full_task = any_full_task || !p.full_task.empty();
     any_front = any_front || p.front.given();
   }
   if (any_held_out) write_file_atomic(out + "/held_out.csv", held_csv.str());
+  if (any_full_task) write_file_atomic(out + "/full_task.csv", full_csv.str());
   if (any_front) {
     write_file_atomic(out + "/hypervolume.csv", hv_runs.str());
     write_file_atomic(out + "/hypervolume_fixed_budget.csv", hv_fixed.str());

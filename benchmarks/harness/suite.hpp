@@ -32,6 +32,8 @@ struct SuiteProblem {
   std::vector<bool> uses_seed;
   std::vector<HeldOutInstance> held_out;  // empty: no held-out validation
   FrontNormalisation front;  // a multi-objective problem's fixed ideal and nadir (fronts tables)
+  // a problem on a shorter horizon than the full task: its best designs re-evaluated on it
+  std::vector<HeldOutInstance> full_task;
 };
 
 struct SuiteSpec {

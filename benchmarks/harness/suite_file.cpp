@@ -176,6 +176,8 @@ SuiteSpec load_suite(const std::string& path) {
         }
       }
       p.held_out = held_out_instances(held_out, sc, p.scenario_file, p.sets, path, at);
+      if (!front.IsDefined() || front.IsNull())
+        p.full_task = full_task_instances(sc.trajectory.duration);
       if (front.IsDefined() && !front.IsNull())
         p.front = front_normalisation(front, fitness_config_from(sc).objectives.size(), path,
                                       at + ".front.");

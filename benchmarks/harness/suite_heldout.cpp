@@ -163,7 +163,7 @@ void HeldOutSet::build() {
 }
 
 HeldOutEvaluation HeldOutSet::of_run(const std::string& run_dir, const nlohmann::json& result) {
-  const std::string cache = run_dir + "/held_out.json";
+  const std::string cache = run_dir + "/" + cache_;
   const nlohmann::json instances = instances_json(p_);
   HeldOutEvaluation e;
   if (fs::exists(cache)) {
@@ -203,9 +203,14 @@ std::string held_out_csv_header() {
   return "problem,designer,seed,in_sample,held_out,reference_held_out,loses_to_reference\n";
 }
 
+std::vector<HeldOutInstance> full_task_instances(double duration) {
+  if (duration >= kFullTaskDuration) return {};
+  return {{"full task", {"trajectory.duration=" + format_number(kFullTaskDuration)}}};
+}
+
 void write_held_out(std::ostream& md, std::ostream& csv, const SuiteProblem& p,
-                    const std::vector<std::string>& designers,
-                    const std::vector<HeldOutRun>& runs) {
+                    const std::vector<std::string>& designers, const std::vector<HeldOutRun>& runs,
+                    const std::string& title, const std::string& what) {
   if (p.held_out.empty() || runs.empty()) return;
   std::map<std::string, std::vector<double>> in, out;
   std::map<std::string, int> loses;
@@ -228,8 +233,8 @@ void write_held_out(std::ostream& md, std::ostream& csv, const SuiteProblem& p,
       med_out.push_back(quantile(out[d], 0.5));
     }
   const auto rank_in = ranks_descending(med_in), rank_out = ranks_descending(med_out);
-  md << "### Held-out validation\n\nEach run's best design on " << p.held_out.size()
-     << " held-out instance(s) the designers never saw:";
+  md << "### " << title << "\n\nEach run's best design on " << p.held_out.size() << " " << what
+     << ":";
   for (std::size_t k = 0; k < p.held_out.size(); ++k) {
     const HeldOutInstance& h = p.held_out[k];
     md << (k ? ", `" : " `") << h.name << "` (";

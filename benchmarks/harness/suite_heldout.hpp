@@ -48,9 +48,11 @@ struct HeldOutEvaluation {
 // The held-out instances of one problem, their evaluators built once, when first needed.
 class HeldOutSet {
  public:
-  explicit HeldOutSet(const SuiteProblem& p) : p_(p) {}
-  // The run's best design (from its result.json) on every instance; cached in the run's folder as
-  // held_out.json and recomputed when the instances differ from the cached ones.
+  // `cache`: the file in each run's folder that keeps its evaluations
+  explicit HeldOutSet(const SuiteProblem& p, std::string cache = "held_out.json")
+      : p_(p), cache_(std::move(cache)) {}
+  // The run's best design (from its result.json) on every instance; cached in the run's folder
+  // and recomputed when the instances differ from the cached ones.
   HeldOutEvaluation of_run(const std::string& run_dir, const nlohmann::json& result);
   // The scenario of instance i (the problem's, then the instance's overrides).
   Scenario scenario(std::size_t i) const;
@@ -58,6 +60,7 @@ class HeldOutSet {
  private:
   void build();
   const SuiteProblem& p_;
+  std::string cache_;
   std::vector<std::unique_ptr<FitnessEvaluator>> evaluators_;
   std::vector<double> reference_;
 };
@@ -70,8 +73,17 @@ struct HeldOutRun {
 };
 
 std::string held_out_csv_header();
-// The summary's section for one problem and its rows of held_out.csv (one per run).
+// The summary's section for one problem and its rows of held_out.csv (one per run); `title` and
+// `what` name the section and its instances (the full-task re-evaluation uses the same table).
 void write_held_out(std::ostream& md, std::ostream& csv, const SuiteProblem& p,
-                    const std::vector<std::string>& designers, const std::vector<HeldOutRun>& runs);
+                    const std::vector<std::string>& designers, const std::vector<HeldOutRun>& runs,
+                    const std::string& title = "Held-out validation",
+                    const std::string& what = "held-out instance(s) the designers never saw");
+
+// The full task: the paper's 10 s trajectory. A problem on a shorter horizon gets its best
+// designs re-evaluated there (docs/suites.md#the-full-task).
+inline constexpr double kFullTaskDuration = 10.0;
+// The full-task "instance" of a problem whose horizon is `duration` (none if it is the full task).
+std::vector<HeldOutInstance> full_task_instances(double duration);
 
 }  // namespace ismc::bench
