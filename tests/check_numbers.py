@@ -90,7 +90,8 @@ def source_pool(root, folders=None, runs=False):
 
 # the results each README summarises (a results/ README: its own folder)
 HEADLINE_SOURCES = ["paper", "scaling", "suites/default", "suites/interior", "suites/interior-13",
-                    "suites/controllers", "suites/actuators", "fronts/controllers"]
+                    "suites/controllers", "suites/actuators", "fronts/controllers",
+                    "suites/python", "suites/fronts"]
 
 
 def own_suite(folders):
