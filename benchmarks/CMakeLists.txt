@@ -2,9 +2,11 @@
 add_library(ismc_bench_harness STATIC harness/scaling.cpp harness/micro.cpp harness/suite.cpp harness/stats.cpp
   harness/suite_file.cpp
   harness/suite_tables.cpp harness/run_history.cpp harness/suite_export.cpp
-  harness/suite_weights.cpp harness/suite_heldout.cpp harness/suite_fronts.cpp)
+  harness/suite_weights.cpp harness/suite_heldout.cpp harness/suite_fronts.cpp
+  harness/history_file.cpp)
 ismc_target_defaults(ismc_bench_harness)
-target_link_libraries(ismc_bench_harness PUBLIC ismc_core)
+find_package(ZLIB REQUIRED)  # compressed run histories (harness/history_file.hpp)
+target_link_libraries(ismc_bench_harness PUBLIC ismc_core PRIVATE ZLIB::ZLIB)
 target_compile_definitions(ismc_bench_harness PRIVATE
   ISMC_MICRO_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 if(ISMC_WITH_MPI)  # a suite over MPI ranks (docs/parallel.md)

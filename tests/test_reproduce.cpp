@@ -164,11 +164,12 @@ namespace {
 // The report's sections beyond the paper (issue 23 item 5): the true unmatched perturbation is 0
 // on this matched plant while the estimate is not; the paper's gains track worse the slower the
 // legs, and 20 Hz legs stop the run (docs/model.md#actuators); the designed hybrid's table is the
-// committed controllers suite's medians; a missing fronts suite is said to be missing.
+// committed controllers suite's medians; missing fronts folders are said to be missing.
 TEST(Reproduce, QuickReportSaysWhatLiesBeyondThePaper) {
   test::TempDir dir;
-  const auto r = test::run_cli("reproduce --quick --quiet --no-plots --fronts-suite " +
-                               dir.file("no-fronts") + " --out " + dir.file("paper"));
+  const auto r =
+      test::run_cli("reproduce --quick --quiet --no-plots --fronts-suite " + dir.file("no-fronts") +
+                    " --all-fronts " + dir.file("no-all") + " --out " + dir.file("paper"));
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string md = test::slurp(dir.file("paper/REPORT.md"));
   const auto t = tables(md);
@@ -194,6 +195,8 @@ TEST(Reproduce, QuickReportSaysWhatLiesBeyondThePaper) {
   EXPECT_EQ(hybrid.rows[0][1], "ga");
   EXPECT_EQ(hybrid.rows[0][3], "0.2094");  // results/suites/controllers/summary.md's GA median
   EXPECT_NE(md.find("(No committed fronts suite in `" + dir.file("no-fronts")), std::string::npos);
+  EXPECT_NE(md.find("(No committed fronts of the four controllers in `" + dir.file("no-all")),
+            std::string::npos);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -110,6 +111,76 @@ TEST(Suite, InterruptedSuiteResumesToTablesIdenticalToAnUninterruptedRun) {
   for (const char* f :
        {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(sharded + "/" + f)) << f;
+}
+
+// A CSV without one column (the wall time, which differs between two runs of the same suite).
+std::string without_column(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string out, line;
+  long drop = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    if (drop < 0) drop = std::find(cells.begin(), cells.end(), name) - cells.begin();
+    for (long i = 0; i < static_cast<long>(cells.size()); ++i)
+      if (i != drop) out += cells[static_cast<std::size_t>(i)] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+// Issue 23 item 6 (compact suites): with `histories: gzip` each finished run keeps only
+// history.csv.gz, which gzip itself (not ismc's reader) decompresses to the plain suite's
+// history.csv (but for the wall times); the summary tables and the export are those of the plain
+// suite; a damaged file is refused naming it, exit 2.
+TEST(Suite, GzipHistoriesDecompressToThePlainHistoryAndGiveTheSameTables) {
+  test::TempDir dir;
+  const std::string plain = dir.write("plain.yaml", kSuite);
+  const std::string packed = dir.write("packed.yaml", kSuite + "histories: gzip\n");
+  ASSERT_EQ(test::run_cli("bench suite --quiet --no-plots --suite " + plain + " --out " +
+                          dir.file("plain"))
+                .code,
+            0);
+  const auto r = test::run_cli("bench suite --quiet --no-plots --suite " + packed + " --out " +
+                               dir.file("packed"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  int compressed = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.file("packed/runs"))) {
+    if (e.path().filename() != "result.json") continue;
+    const auto run = e.path().parent_path();
+    EXPECT_FALSE(std::filesystem::exists(run / "history.csv")) << run;
+    const std::string rel = std::filesystem::relative(run, dir.file("packed")).string();
+    FILE* p = popen(("gzip -dc " + (run / "history.csv.gz").string()).c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    std::string text;
+    char buf[4096];
+    for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+    EXPECT_EQ(pclose(p), 0) << rel;
+    EXPECT_EQ(without_column(text, "wall_time"),
+              without_column(test::slurp(dir.file("plain/" + rel + "/history.csv")), "wall_time"))
+        << rel;
+    ++compressed;
+  }
+  EXPECT_EQ(compressed, 14);
+  for (const char* f :
+       {"fixed_budget.csv", "ecdf.csv", "convergence.csv", "ranksum.csv", "summary.md"})
+    EXPECT_EQ(test::slurp(dir.file(std::string("plain/") + f)),
+              test::slurp(dir.file(std::string("packed/") + f)))
+        << f;
+  const auto ex_plain = test::run_cli("export " + dir.file("plain"));
+  const auto ex_packed = test::run_cli("export " + dir.file("packed"));
+  ASSERT_EQ(ex_packed.code, 0) << ex_packed.err;
+  EXPECT_EQ(without_column(ex_plain.out, "wall_time_s"),
+            without_column(ex_packed.out, "wall_time_s"));
+  // (distinct_points comes from each history: equal rows mean the .gz files were read)
+  // a damaged history is named
+  const std::string victim = dir.file("packed/runs/quick/ga/seed-1/history.csv.gz");
+  dir.write("packed/runs/quick/ga/seed-1/history.csv.gz", "not gzip at all, but long enough");
+  const auto bad = test::run_cli("bench suite --quiet --no-plots --summary-only --suite " + packed +
+                                 " --out " + dir.file("packed"));
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find(victim), std::string::npos) << bad.err;
 }
 
 // Issue 26 item 5: SIGINT during a suite stops the run in progress after its batch, keeps its

@@ -51,14 +51,15 @@ def sets(controller):
              f"fitness.objectives=[{objectives}]"] + CONTROLLERS[controller])
 
 
-def design(ismc, out, controller, seed, budget, threads):
+def design(ismc, out, controller, seed, budget, threads, overrides=None):
+    """One NSGA-II design of tracking-chattering with `overrides` (default: this script's)."""
     folder = os.path.join(out, controller, f"seed-{seed}")
     if os.path.exists(os.path.join(folder, "result.json")):
         return folder
     cmd = [ismc, "design", "--scenario", "experiments/scenarios/tracking-chattering.yaml",
            "--designer", "pagmo_mo:nsga2", "--budget", str(budget), "--seed", str(seed),
            "--threads", str(threads), "--out", folder, "--quiet", "--force"]
-    for s in sets(controller):
+    for s in overrides if overrides is not None else sets(controller):
         cmd += ["--set", s]
     subprocess.run(cmd, check=True)
     with open(os.path.join(folder, "history.csv"), "rb") as f, \

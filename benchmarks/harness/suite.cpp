@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "benchmarks/harness/history_file.hpp"
 #include "benchmarks/harness/run_history.hpp"
 #include "benchmarks/harness/stats.hpp"
 #include "benchmarks/harness/suite_heldout.hpp"
@@ -240,7 +241,10 @@ void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& ru
   const std::string dir =
       run_dir(out, spec.problems.at(run.problem), spec.designers.at(run.designer), run.seed);
   ensure_directory(dir);
-  write_file_atomic(dir + "/history.csv", o.history_csv);
+  if (spec.gzip_histories && !o.interrupted)
+    write_compressed_history(dir, o.history_csv);  // a finished run's: never appended again
+  else
+    write_file_atomic(dir + "/history.csv", o.history_csv);
   if (!o.interrupted) write_file_atomic(dir + "/result.json", o.result_json);  // marks it done
 }
 
@@ -322,7 +326,7 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
           }
           continue;
         }
-        const HistorySummary h = read_history(slurp(dir + "/history.csv"));
+        const HistorySummary h = read_history(read_run_history(dir));
         curves[d].push_back(h.best_so_far);
         runs[di].distinct.push_back(static_cast<double>(h.distinct));
         runs[di].finals.push_back(j["fitness"].get<double>());

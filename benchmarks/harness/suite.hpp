@@ -45,6 +45,7 @@ struct SuiteSpec {
   std::vector<std::string> designers;
   std::vector<SuiteProblem> problems;
   std::vector<std::string> plugins;  // designer plugins, resolved against the suite file's folder
+  bool gzip_histories = false;       // `histories: gzip`: finished runs keep history.csv.gz
   // Not from the file: set asynchronously (SIGINT, SIGTERM) by the command running the suite.
   // The run in progress stops after its batch and keeps its logged evaluations (no result.json,
   // so it continues from them when the suite is resumed); no further run starts; the summary

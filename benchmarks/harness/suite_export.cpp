@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "benchmarks/harness/history_file.hpp"
 #include "benchmarks/harness/run_history.hpp"
 #include "core/design/bound_diagnostics.hpp"
 #include "core/util/errors.hpp"
@@ -63,8 +64,8 @@ long export_suite(const std::string& dir, std::ostream& csv) {
     r.problem = seed_dir.parent_path().parent_path().filename().string();
     r.designer = r.result.value("designer", seed_dir.parent_path().filename().string());
     r.seed = std::stol(seed_dir.filename().string().substr(5));
-    if (fs::exists(seed_dir / "history.csv"))
-      r.distinct = read_history(slurp(seed_dir / "history.csv")).distinct;
+    if (has_run_history(seed_dir.string()))
+      r.distinct = read_history(read_run_history(seed_dir.string())).distinct;
     const nlohmann::json t = r.result.value("terms", nlohmann::json::object());
     const nlohmann::json best = r.result.value("best", nlohmann::json::object());
     for (auto it = t.begin(); it != t.end(); ++it) terms.insert(it.key());

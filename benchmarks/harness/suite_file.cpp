@@ -77,6 +77,9 @@ SuiteSpec load_suite(const std::string& path) {
   r.raw("designers", designers);
   r.raw("problems", problems);
   r.raw("plugins", plugins);
+  std::string histories = "plain";
+  r.field("histories", histories, {"plain", "gzip"});
+  s.gzip_histories = histories == "gzip";
   r.finish();
   // designer plugins (paths relative to the suite file), loaded before the designers are checked
   if (plugins.IsDefined() && !plugins.IsNull()) {

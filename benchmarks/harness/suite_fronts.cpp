@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 
+#include "benchmarks/harness/history_file.hpp"
 #include "benchmarks/harness/suite.hpp"
 #include "benchmarks/harness/suite_tables.hpp"
 #include "core/design/design_history.hpp"
@@ -22,13 +22,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string fmt(double v) { return format_number(v, 6); }
 
@@ -141,7 +134,7 @@ void write_fronts(const SuiteSpec& spec, const SuiteProblem& p, const std::strin
       FrontRun r;
       r.seed = seed;
       for (const auto& rec :
-           parse_history_csv(slurp(dir + "/history.csv"), dir + "/history.csv", vars, terms))
+           parse_history_csv(read_run_history(dir), dir + "/history.csv", vars, terms))
         r.objectives.push_back(objectives.of(rec.eval));
       runs[di].push_back(std::move(r));
     }

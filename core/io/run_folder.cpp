@@ -48,7 +48,8 @@ std::string slurp(const std::string& path) {
 
 // Files only a run writes: a folder holding one of them without a fingerprint holds a run of
 // unknown origin.
-const char* const kRunFiles[] = {"result.json", "history.csv", "metrics.json", "timeseries.csv"};
+const char* const kRunFiles[] = {"result.json", "history.csv", "history.csv.gz", "metrics.json",
+                                 "timeseries.csv"};
 
 // A value for a message: numbers at 15 significant digits (the YAML text has 17: 0.2 is
 // written 0.20000000000000001), anything else as it is.

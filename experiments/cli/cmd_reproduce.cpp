@@ -28,6 +28,9 @@ Runner add_reproduce(CLI::App& app) {
                   "report; missing: the report says so)");
   sub->add_option("--fronts-suite", o->fronts_suite,
                   "the committed fronts suite (its hypervolume.csv is read for the report)");
+  sub->add_option("--all-fronts", o->all_fronts,
+                  "the four controllers' committed fronts (benchmarks/fronts/all_controllers.py; "
+                  "its summary.json is read for the report)");
   sub->add_option("--plant", o->plant,
                   "plant engine of the design, the u_m study and the slices: closed-form | mujoco "
                   "(the comparison runs on the scenario's plant and, if built, also on MuJoCo)");

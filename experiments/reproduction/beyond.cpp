@@ -216,3 +216,67 @@ void fronts_section(std::ostream& md, const std::string& dir) {
 }
 
 }  // namespace ismc::repro
+
+namespace ismc::repro {
+
+void all_fronts_section(std::ostream& md, const std::string& dir) {
+  md << "## Four controllers, front against front\n\n";
+  const std::string file = dir + "/summary.json";
+  if (!fs::exists(file)) {
+    md << "(No committed fronts of the four controllers in `" << dir << "`: `python3 "
+       << "benchmarks/fronts/all_controllers.py --ismc ismc --out " << dir << "` makes them.)\n\n";
+    return;
+  }
+  const auto j = nlohmann::json::parse(slurp(file));
+  const auto& c = j["controllers"];
+  md << "The task-space ISMC, the hybrid ISMC, simple SMC and PID, each designed by NSGA-II ("
+     << j["budget"].get<int>() << " evaluations, " << j["seeds"].size()
+     << " seeds) on the same two objectives, defined for every controller: the true tracking "
+        "error (deviation, m s) and the total variation of the commanded leg forces (tv_tau, "
+        "N), full 10 s task, each controller's six feedback gains free (`"
+     << dir
+     << "`, `benchmarks/fronts/all_controllers.py`). Hypervolume normalised by the box "
+        "from (0, 0) to the fixed reference point ("
+     << g(j["reference"][0].get<double>()) << " m s, " << g(j["reference"][1].get<double>())
+     << " N):\n\n| controller | median hypervolume | min | max | pooled front | points on the "
+        "joint front | paper's gains dominated by its front |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, v] : c.items())
+    md << "| " << name << " | " << g(v["hypervolume_median"].get<double>()) << " | "
+       << g(v["hypervolume_min"].get<double>()) << " | " << g(v["hypervolume_max"].get<double>())
+       << " | " << g(v["pooled_hypervolume"].get<double>()) << " | "
+       << v["on_joint_front"].get<int>() << " of " << v["joint_front"].get<int>() << " | "
+       << (v["paper_gains_dominated"].get<bool>() ? "yes" : "no") << " |\n";
+  md << "\nPairwise (exact Mann-Whitney over the seeds' hypervolumes, Holm over the pairs):\n\n"
+        "| first | second | Holm p | A12 |\n|---|---|---|---|\n";
+  for (const auto& p : j["pairs"])
+    md << "| " << p["first"].get<std::string>() << " | " << p["second"].get<std::string>() << " | "
+       << g(p["holm_p"].get<double>(), 3) << " | " << g(p["a12"].get<double>(), 3) << " |\n";
+  md << "\nWho holds the joint front of all four (the pooled points no other point dominates), "
+        "by leg-force chattering:\n\n| controller | tv_tau (N) | deviation (m s) | points |\n"
+        "|---|---|---|---|\n";
+  for (const auto& r : j["joint"])
+    md << "| " << r["controller"].get<std::string>() << " | " << g(r["tv_tau"][0].get<double>())
+       << " to " << g(r["tv_tau"][1].get<double>()) << " | " << g(r["deviation"][0].get<double>())
+       << " to " << g(r["deviation"][1].get<double>()) << " | " << r["points"].get<int>() << " |\n";
+  md << "\nHeld out: each pooled front re-evaluated on instances no designer saw; normalised "
+        "hypervolume, and the joint front's share:\n\n| instance |";
+  for (const auto& [name, v] : c.items()) md << " " << name << " |";
+  md << " joint front held by |\n|---|";
+  for (std::size_t i = 0; i <= c.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [inst, h] : j["held_out"].items()) {
+    md << "| " << inst << " |";
+    std::string holders;
+    for (const auto& [name, v] : h["controllers"].items()) {
+      md << " " << g(v["hypervolume"].get<double>()) << " |";
+      if (v["on_joint_front"].get<int>() > 0)
+        holders += (holders.empty() ? "" : ", ") + name + " (" +
+                   std::to_string(v["on_joint_front"].get<int>()) + " of " +
+                   std::to_string(v["joint_front"].get<int>()) + ")";
+    }
+    md << " " << holders << " |\n";
+  }
+  md << "\n" << dir << "/README.md says what the fronts show; fronts.md has every table.\n\n";
+}
+
+}  // namespace ismc::repro

@@ -35,11 +35,15 @@ struct Beyond {
 Beyond beyond_the_paper(const Scenario& s, int threads);
 
 // The REPORT.md sections: from the rows above, and from the committed suites' run files
-// (`controllers_suite`: results/suites/controllers; `fronts_suite`: results/suites/fronts),
+// (`controllers_suite`: results/suites/controllers; `fronts_suite`: results/suites/fronts;
+// `all_fronts`: results/fronts/all-controllers),
 // which say so when a folder is missing or unfinished.
 void unmatched_true_section(std::ostream& md, const Beyond& b);
 void actuator_section(std::ostream& md, const Beyond& b);
 void designed_hybrid_section(std::ostream& md, const std::string& controllers_suite);
 void fronts_section(std::ostream& md, const std::string& fronts_suite);
+// The four controllers' fronts on tracking against leg-force chattering, on the full task and
+// held out, from the summary.json of benchmarks/fronts/all_controllers.py.
+void all_fronts_section(std::ostream& md, const std::string& all_fronts);
 
 }  // namespace ismc::repro

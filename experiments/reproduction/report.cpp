@@ -502,6 +502,7 @@ void write_outputs(const Reproduction& r) {
   actuator_section(md, r.beyond);
   designed_hybrid_section(md, r.options.controllers_suite);
   fronts_section(md, r.options.fronts_suite);
+  all_fronts_section(md, r.options.all_fronts);
   md << "## Files\n\n`mse.csv`, `effort.csv`, `gains.csv`, `claims.csv`, `study.csv`, "
         "`slices.csv` (each factor beside the fitness), `phi_study.csv`, `timeseries_*.csv` "
         "(decimated time series of every run), `design/` (the GA's "

@@ -33,6 +33,7 @@ struct Options {
   // the committed suites the report's sections beyond the paper read (missing: it says so)
   std::string controllers_suite = "results/suites/controllers";
   std::string fronts_suite = "results/suites/fronts";
+  std::string all_fronts = "results/fronts/all-controllers";
 };
 
 // One GA design of another seed, simulated like the comparison's "task-ismc (GA gains)" run.
