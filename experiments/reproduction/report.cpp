@@ -62,17 +62,13 @@ void geometry_section(std::ostream& md, const Scenario& s) {
      << s.simulation.step << " s RK4 step.\n\n";
 }
 
-}  // namespace
-
-void write_outputs(const Reproduction& r) {
+// The title, how the report was made, and the geometry.
+void header_section(std::ostream& md, const Reproduction& r) {
   const std::string& out = r.options.out;
-  ensure_directory(out);
-  std::ostringstream md, mse, mse_mujoco, effort, gains, study, slices, claims_csv;
   const Scenario& s = r.scenario;
   const std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
-
   md << "# Reproduction: GA-based integral sliding surface design on a Stewart platform\n\n"
      << "Dereje, Pattanshetti, Jain and Mitra, \"Genetic Algorithm based Integral Sliding Surface "
         "Design and Its Application to Stewart Platform Manipulator Control\".\n\n"
@@ -85,8 +81,11 @@ void write_outputs(const Reproduction& r) {
                          : "")
      << "\n\n";
   geometry_section(md, s);
+}
 
-  // designed gains
+// The GA's gains beside the paper's eq. 43-44 (gains.csv).
+void designed_gains_section(std::ostream& md, const Reproduction& r) {
+  std::ostringstream gains;
   md << "## Designed gains\n\nThe paper's GA result (eq. 43-44) beside this run's GA (paper box: "
         "C1 in [100, 400], K in [5000, 15000]; "
      << r.design.result.evaluations << " evaluations, termination `" << r.design.result.termination
@@ -107,8 +106,12 @@ void write_outputs(const Reproduction& r) {
      << ", w2 = " << g(r.design.result_json["fitness_weights"][1].get<double>())
      << " are the terms at the paper's gains, so the paper's design scores exp(-2) = 0.1353 "
         "(evaluated in the extended box, since its C1_3 = 87 is outside the paper's own box).\n\n";
+  write_file_atomic(r.options.out + "/gains.csv", gains.str());
+}
 
-  // the two readings of the GA's mutation
+// The GA under both readings of its mutation rate (design_adaptive/).
+void mutation_section(std::ostream& md, const Reproduction& r) {
+  const std::string& out = r.options.out;
   {
     std::vector<double> widths;
     for (const auto& v : paper_box("task-ismc").variables) widths.push_back(v.upper - v.lower);
@@ -134,8 +137,13 @@ void write_outputs(const Reproduction& r) {
                       r.design_adaptive.result_json.dump(2) + "\n");
     write_file_atomic(out + "/design_adaptive/history.csv", r.design_adaptive.history_csv);
   }
+}
 
-  // tracking and effort tables
+// Per-axis MSE and control effort of every run (mse.csv, effort.csv, timeseries_*.csv).
+void tracking_section(std::ostream& md, const Reproduction& r) {
+  const std::string& out = r.options.out;
+  const Scenario& s = r.scenario;
+  std::ostringstream mse, effort;
   md << "## Tracking: per-axis mean square error\n\nTrue pose against the desired one over the "
         "whole run (m^2 for x, y, z; rad^2 for alpha, beta, gamma).\n\n"
      << "| controller | x | y | z | alpha | beta | gamma | status "
@@ -177,6 +185,14 @@ void write_outputs(const Reproduction& r) {
     md << "| " << c.label << " | " << g(T > 0 ? std::sqrt(m.effort / (6 * T)) : 0.0) << " | "
        << g(m.effort) << " | " << g(m.tv_u1) << " | " << g(m.unmatched) << " |\n";
   }
+  write_file_atomic(out + "/mse.csv", mse.str());
+  write_file_atomic(out + "/effort.csv", effort.str());
+}
+
+// The ISM controllers across boundary layers phi (phi_study.csv).
+void boundary_layer_section(std::ostream& md, const Reproduction& r) {
+  const std::string& out = r.options.out;
+  const Scenario& s = r.scenario;
   md << "\n## The boundary layer: where the controller slides\n\nThe ISM controllers at the "
         "paper's gains with boundary layer phi in s/(|s| + phi), and the discontinuous sign law "
         "(phi = 0). max |s_i|/phi is the largest ratio over time (the worst axis shown); "
@@ -209,8 +225,10 @@ void write_outputs(const Reproduction& r) {
   }
   write_file_atomic(out + "/phi_study.csv", phi_csv.str());
   md << "\n";
+}
 
-  // figures
+// The list of figures, numbered as the paper's.
+void figures_section(std::ostream& md) {
   md << "## Figures\n\n";
   const char* axes[] = {"x", "y", "z", "roll (alpha)", "pitch (beta)", "yaw (gamma)"};
   for (int a = 0; a < 6; ++a)
@@ -225,8 +243,10 @@ void write_outputs(const Reproduction& r) {
     md << "- Fig. " << 15 + a << ": tracking in " << axes[a] << ", task-space vs hybrid ISMC: ![fig"
        << 15 + a << "](fig" << 15 + a << "_" << kAxisNames[a] << ".png)\n";
   md << "- Landscape slices: ![slices](slices.png)\n\n";
+}
 
-  // where the optimum lies
+// Where the optimum of the paper's fitness lies: the box vertex against the GA.
+void optimum_section(std::ostream& md, const Reproduction& r) {
   {
     const VertexCheck& v = r.vertex;
     const auto& gb = r.design.bounds;
@@ -266,8 +286,11 @@ void write_outputs(const Reproduction& r) {
           "vertex (the paper's, and this one) has simply stopped early. The slices below show "
           "each factor beside the fitness.\n\n";
   }
+}
 
-  // claims
+// The verdict rules and the paper's claims judged (claims.csv).
+void claims_section(std::ostream& md, const Reproduction& r) {
+  std::ostringstream claims_csv;
   md << "## Verdict rules\n\nEvery claim below is judged by these rules, applied by the "
         "program to the claim's own numbers:\n\n";
   for (const auto& rule : verdict_rule_text()) md << "- " << rule << "\n";
@@ -298,53 +321,60 @@ void write_outputs(const Reproduction& r) {
                << "\"," << (r.ga_seeds.empty() ? "" : std::to_string(seed_holds[k - 1])) << ","
                << n_seeds << "\n";
   }
+  write_file_atomic(r.options.out + "/claims.csv", claims_csv.str());
+}
 
-  // the comparison and the claims on the MuJoCo plant
-  if (!r.mujoco_runs.empty()) {
-    md << "\n## The comparison on the MuJoCo plant\n\nThe same runs (controllers, gains, "
-          "measurement chain) with the plant simulated by MuJoCo (scenario key plant.engine: "
-          "mujoco; the generated model is `plant.mjcf.xml`, docs/plant_mujoco.md): per-axis mean "
-          "square error, and the RMSE on MuJoCo relative to the closed-form plant's. The designed "
-          "gains are the GA's and those of the best designers: under the paper's fitness they "
-          "end on the vertex of the paper box (`task-ismc (box vertex)`, every C1 at 100 and "
-          "every K at 15000; see the paper box's vertex above).\n\n"
-       << "| controller | x | y | z | alpha | beta | gamma | RMSE ratio (min-max) | status |\n"
-          "|---|---|---|---|---|---|---|---|---|\n";
-    mse_mujoco << "controller,x,y,z,alpha,beta,gamma,rmse_ratio_min,rmse_ratio_max,status\n";
-    for (std::size_t i = 0; i < r.mujoco_runs.size(); ++i) {
-      const ControllerRun& c = r.mujoco_runs[i];
-      const Metrics& m = c.result.metrics;
-      const Metrics& ref = r.runs[i].result.metrics;
-      double lo = INFINITY, hi = 0;
-      for (int a = 0; a < 6; ++a) {
-        const double ratio = ref.rmse[a] > 0 ? m.rmse[a] / ref.rmse[a] : INFINITY;
-        lo = std::min(lo, ratio);
-        hi = std::max(hi, ratio);
-      }
-      md << "| " << c.label;
-      mse_mujoco << c.label;
-      for (int a = 0; a < 6; ++a) {
-        md << " | " << g(m.mse[a], 3);
-        mse_mujoco << "," << m.mse[a];
-      }
-      const std::string st = c.result.ok ? "ok" : "failed: " + c.result.reason;
-      md << " | " << g(lo, 3) << "-" << g(hi, 3) << " | " << st << " |\n";
-      mse_mujoco << "," << lo << "," << hi << "," << (c.result.ok ? "ok" : "failed") << "\n";
+// The comparison and the claims again on the MuJoCo plant (mse_mujoco.csv).
+void mujoco_section(std::ostream& md, const Reproduction& r) {
+  if (r.mujoco_runs.empty()) return;
+  const std::string& out = r.options.out;
+  std::ostringstream mse_mujoco;
+  md << "\n## The comparison on the MuJoCo plant\n\nThe same runs (controllers, gains, "
+        "measurement chain) with the plant simulated by MuJoCo (scenario key plant.engine: "
+        "mujoco; the generated model is `plant.mjcf.xml`, docs/plant_mujoco.md): per-axis mean "
+        "square error, and the RMSE on MuJoCo relative to the closed-form plant's. The designed "
+        "gains are the GA's and those of the best designers: under the paper's fitness they "
+        "end on the vertex of the paper box (`task-ismc (box vertex)`, every C1 at 100 and "
+        "every K at 15000; see the paper box's vertex above).\n\n"
+     << "| controller | x | y | z | alpha | beta | gamma | RMSE ratio (min-max) | status |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  mse_mujoco << "controller,x,y,z,alpha,beta,gamma,rmse_ratio_min,rmse_ratio_max,status\n";
+  for (std::size_t i = 0; i < r.mujoco_runs.size(); ++i) {
+    const ControllerRun& c = r.mujoco_runs[i];
+    const Metrics& m = c.result.metrics;
+    const Metrics& ref = r.runs[i].result.metrics;
+    double lo = INFINITY, hi = 0;
+    for (int a = 0; a < 6; ++a) {
+      const double ratio = ref.rmse[a] > 0 ? m.rmse[a] / ref.rmse[a] : INFINITY;
+      lo = std::min(lo, ratio);
+      hi = std::max(hi, ratio);
     }
-    Reproduction on_mujoco = r;
-    on_mujoco.runs = r.mujoco_runs;
-    const std::vector<Claim> closed_form = assess_claims(r), mujoco = assess_claims(on_mujoco);
-    md << "\nThe paper's claims re-judged on the MuJoCo plant (claim 6 concerns the design "
-          "alone and reads the same on both):\n\n"
-          "| # | claim | verdict, closed-form plant | verdict, MuJoCo plant | numbers on MuJoCo |\n"
-          "|---|---|---|---|---|\n";
-    for (std::size_t i = 0; i < mujoco.size(); ++i)
-      md << "| " << i + 1 << " | " << mujoco[i].text << " | " << closed_form[i].verdict << " | **"
-         << mujoco[i].verdict << "** | " << mujoco[i].evidence << " |\n";
-    write_file_atomic(out + "/mse_mujoco.csv", mse_mujoco.str());
+    md << "| " << c.label;
+    mse_mujoco << c.label;
+    for (int a = 0; a < 6; ++a) {
+      md << " | " << g(m.mse[a], 3);
+      mse_mujoco << "," << m.mse[a];
+    }
+    const std::string st = c.result.ok ? "ok" : "failed: " + c.result.reason;
+    md << " | " << g(lo, 3) << "-" << g(hi, 3) << " | " << st << " |\n";
+    mse_mujoco << "," << lo << "," << hi << "," << (c.result.ok ? "ok" : "failed") << "\n";
   }
+  Reproduction on_mujoco = r;
+  on_mujoco.runs = r.mujoco_runs;
+  const std::vector<Claim> closed_form = assess_claims(r), mujoco = assess_claims(on_mujoco);
+  md << "\nThe paper's claims re-judged on the MuJoCo plant (claim 6 concerns the design "
+        "alone and reads the same on both):\n\n"
+        "| # | claim | verdict, closed-form plant | verdict, MuJoCo plant | numbers on MuJoCo |\n"
+        "|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < mujoco.size(); ++i)
+    md << "| " << i + 1 << " | " << mujoco[i].text << " | " << closed_form[i].verdict << " | **"
+       << mujoco[i].verdict << "** | " << mujoco[i].evidence << " |\n";
+  write_file_atomic(out + "/mse_mujoco.csv", mse_mujoco.str());
+}
 
-  // the fitness-definition study
+// A GA design for each reading of the undefined u_m (study.csv).
+void study_section(std::ostream& md, const Reproduction& r) {
+  std::ostringstream study;
   md << "\n## What the paper leaves open: the uncertainty term u_m\n\nThe paper multiplies a "
         "sliding-variable term and an uncertainty term but does not define the latter. A GA design "
         "for each choice ("
@@ -369,8 +399,12 @@ void write_outputs(const Reproduction& r) {
     md << " |\n";
     study << "\n";
   }
+  write_file_atomic(r.options.out + "/study.csv", study.str());
+}
 
-  // slices
+// 1-D fitness slices through the GA design with each factor (slices.csv).
+void slices_section(std::ostream& md, const Reproduction& r) {
+  std::ostringstream slices;
   md << "\n## Landscape: 1-D fitness slices through the GA design\n\nEach variable swept over its "
         "box with the others at the GA's design. A slice whose fitness varies by less than 1 % of "
         "its maximum is called flat. Each fitness factor is shown beside it (its value at the "
@@ -401,8 +435,11 @@ void write_outputs(const Reproduction& r) {
       md << " " << g(sl.factors.front()[k]) << " | " << g(sl.factors.back()[k]) << " |";
     md << "\n";
   }
+  write_file_atomic(r.options.out + "/slices.csv", slices.str());
+}
 
-  // the two-block map and the fits of each factor
+// The common C1 scale against the common K scale around the GA design.
+void map_section(std::ostream& md, const Reproduction& r) {
   md << "\n## Landscape: the common C1 scale against the common K scale\n\nThe GA design with "
         "every C1_i times the row scale and every K_i times the column scale (1, 1: the design; "
         "the scales span the box along that ray). `ismc landscape --design DIR` draws the same map "
@@ -421,6 +458,10 @@ void write_outputs(const Reproduction& r) {
       md << "\n";
     }
   }
+}
+
+// Least-squares fits of each fitness factor against the variables.
+void fits_section(std::ostream& md, const Reproduction& r) {
   md << "\n## Fits of each factor against the variables\n\nLeast squares over the GA's "
         "successful evaluations: `linear` is an intercept and each variable, "
         "`linear+reciprocal` adds 1/x_i for every variable with a positive lower bound: in the "
@@ -452,8 +493,11 @@ void write_outputs(const Reproduction& r) {
       md << (k ? "," : "") << " " << effect[k].second << " " << g(effect[k].first, 3);
     md << " |\n";
   }
+}
 
-  // deviations
+// The deviations from the paper, and why.
+void deviations_section(std::ostream& md, const Reproduction& r) {
+  const Scenario& s = r.scenario;
   md << "\n## Deviations from the paper, and why\n\n"
      << "1. **Heave offset.** Eq. 39.3 prints z = 3 + ...; the text states an initial height of "
         "1.5 m and the leg inertias imply legs of about 1.5-1.8 m, so z(t) = h0 + ... with h0 = "
@@ -497,7 +541,29 @@ void write_outputs(const Reproduction& r) {
         "redrawn in its bounds with probability 0.01, MATLAB's mutationuniform); MATLAB's own "
         "default for bounded problems is adaptive-feasible mutation, selectable as "
         "design.ga.mutation=adaptive_feasible.\n\n";
+}
 
+}  // namespace
+
+void write_outputs(const Reproduction& r) {
+  const std::string& out = r.options.out;
+  const Scenario& s = r.scenario;
+  ensure_directory(out);
+  std::ostringstream md;
+  header_section(md, r);
+  designed_gains_section(md, r);
+  mutation_section(md, r);
+  tracking_section(md, r);
+  boundary_layer_section(md, r);
+  figures_section(md);
+  optimum_section(md, r);
+  claims_section(md, r);
+  mujoco_section(md, r);
+  study_section(md, r);
+  slices_section(md, r);
+  map_section(md, r);
+  fits_section(md, r);
+  deviations_section(md, r);
   unmatched_true_section(md, r.beyond);
   actuator_section(md, r.beyond);
   designed_hybrid_section(md, r.options.controllers_suite);
@@ -518,12 +584,6 @@ void write_outputs(const Reproduction& r) {
     on_mujoco.plant.engine = "mujoco";
     write_plant_model(out, *make_plant_engine(on_mujoco));
   }
-  write_file_atomic(out + "/mse.csv", mse.str());
-  write_file_atomic(out + "/effort.csv", effort.str());
-  write_file_atomic(out + "/gains.csv", gains.str());
-  write_file_atomic(out + "/claims.csv", claims_csv.str());
-  write_file_atomic(out + "/study.csv", study.str());
-  write_file_atomic(out + "/slices.csv", slices.str());
   write_file_atomic(out + "/REPORT.md", md.str());
 }
 
