@@ -3,22 +3,16 @@
 #include <zlib.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/util/errors.hpp"
+#include "core/util/text_file.hpp"
 
 namespace ismc::bench {
 namespace fs = std::filesystem;
 
 std::string read_run_history(const std::string& dir) {
   const std::string plain = dir + "/history.csv", packed = plain + ".gz";
-  if (fs::exists(plain)) {
-    std::ifstream in(plain, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
+  if (fs::exists(plain)) return read_text_file(plain);
   if (!fs::exists(packed))
     throw InputError(dir + ": no history.csv or history.csv.gz in this run folder");
   gzFile f = gzopen(packed.c_str(), "rb");

@@ -26,6 +26,7 @@
 #include "core/io/plugins.hpp"
 #include "core/io/run_folder.hpp"
 #include "core/sim/outputs.hpp"
+#include "core/util/text_file.hpp"
 
 namespace ismc::bench {
 namespace fs = std::filesystem;
@@ -51,18 +52,12 @@ bool has_own_run(const SuiteSpec& spec, const SuiteProblem& p, std::size_t desig
   return p.uses_seed[designer] || seed == spec.seeds.front();
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The evaluations an interrupted run logged, the file rewritten to exactly them (an unfinished
 // last line dropped) so that the resumed run appends after them.
 std::vector<EvaluationRecord> logged_evaluations(const Scenario& s, const std::string& history) {
   const DesignSpace space = design_space_from(s.design, s.controller, s.source);
-  auto log = parse_history_csv(slurp(history), history, space.names(), fitness_term_names());
+  auto log =
+      parse_history_csv(read_text_file(history), history, space.names(), fitness_term_names());
   write_file_atomic(history, history_csv(log, space.names(), fitness_term_names()));
   return log;
 }
@@ -315,12 +310,12 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
       for (std::uint64_t seed : spec.seeds) {
         const std::string dir = run_dir(out, p, d, seed);
         if (!fs::exists(dir + "/result.json")) continue;
-        const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
+        const auto j = nlohmann::json::parse(read_text_file(dir + "/result.json"));
         if (scales.empty() || scales.back().problem != p.name)
           scales.push_back(problem_scale(p.name, j));
         if (!has_own_run(spec, p, di, seed)) {  // a real run at this seed too: the same result?
           if (fs::exists(first + "/result.json")) {
-            const auto jf = nlohmann::json::parse(slurp(first + "/result.json"));
+            const auto jf = nlohmann::json::parse(read_text_file(first + "/result.json"));
             if (jf["fitness"] != j["fitness"] || jf["best"] != j["best"])
               inconsistent.push_back(p.name + " " + d + " seed " + std::to_string(seed));
           }

@@ -12,17 +12,11 @@
 #include "benchmarks/harness/run_history.hpp"
 #include "core/design/bound_diagnostics.hpp"
 #include "core/util/errors.hpp"
+#include "core/util/text_file.hpp"
 
 namespace ismc::bench {
 namespace fs = std::filesystem;
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 struct Row {
   std::string problem, designer;
@@ -56,7 +50,7 @@ long export_suite(const std::string& dir, std::ostream& csv) {
   for (const fs::path& f : files) {
     Row r;
     try {
-      r.result = nlohmann::json::parse(slurp(f));
+      r.result = nlohmann::json::parse(read_text_file(f.string()));
     } catch (const std::exception& ex) {
       throw InputError(f.string() + " is not a run's result.json (" + ex.what() + ")");
     }

@@ -13,6 +13,7 @@
 #include "core/design/plugin_abi.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/errors.hpp"
+#include "core/util/text_file.hpp"
 #include "core/util/version.hpp"
 
 namespace ismc {
@@ -83,12 +84,10 @@ void record_plugins(const std::string& dir) {
 void load_recorded_plugins(const std::string& dir) {
   const std::string file = dir + "/plugins.json";
   if (!std::filesystem::exists(file)) return;
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
   std::vector<std::string> paths;
   try {
-    paths = nlohmann::json::parse(text.str()).at("plugins").get<std::vector<std::string>>();
+    paths =
+        nlohmann::json::parse(read_text_file(file)).at("plugins").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file + ": key 'plugins': " + e.what() +
                      "; allowed: {\"plugins\": [shared-library paths]}");

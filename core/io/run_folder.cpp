@@ -9,6 +9,7 @@
 #include "core/sim/outputs.hpp"
 #include "core/util/format.hpp"
 #include "core/util/messages.hpp"
+#include "core/util/text_file.hpp"
 #include "core/util/version.hpp"
 
 namespace ismc {
@@ -37,13 +38,6 @@ Fingerprint from_yaml(const std::string& kind, const YAML::Node& scenario) {
   f.kind = kind;
   flatten(scenario, "", f.values);
   return f;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // Files only a run writes: a folder holding one of them without a fingerprint holds a run of
@@ -139,7 +133,7 @@ std::string run_folder_conflict(const std::string& dir, const Fingerprint& fp) {
   if (fs::exists(file)) {
     Fingerprint run;
     try {
-      const auto j = nlohmann::json::parse(slurp(file));
+      const auto j = nlohmann::json::parse(read_text_file(file));
       if (j.at("format").get<int>() != kFingerprintFormat)
         return "its fingerprint.json has format " + j.at("format").dump() + ", this ismc writes " +
                std::to_string(kFingerprintFormat);

@@ -17,6 +17,7 @@
 #include "core/sim/outputs.hpp"
 #include "core/util/messages.hpp"
 #include "core/util/schema.hpp"
+#include "core/util/text_file.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/interrupt.hpp"
 #include "experiments/cli/parallel.hpp"
@@ -40,13 +41,6 @@ struct DesignArgs {
   // which of designer, budget, seed, wall time were given (else the scenario's `design` section)
   bool has_designer = false, has_budget = false, has_seed = false, has_wall = false;
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A multi-objective design's front.csv, hypervolume.csv and (unless --no-plots) front.png
 // (docs/multi_objective.md#outputs).
@@ -148,7 +142,7 @@ int resume_design_cmd(const DesignArgs& a) {
         "--resume", "", dir, "an unmodified design folder",
         "its scenario.yaml is not the design its fingerprint.json records (" + why + ")"));
   if (fs::exists(dir + "/result.json")) {
-    const auto j = nlohmann::json::parse(slurp(dir + "/result.json"));
+    const auto j = nlohmann::json::parse(read_text_file(dir + "/result.json"));
     if (j.value("termination", "") != "interrupted") {
       if (world().rank == 0)
         std::cerr << "design: " << dir
@@ -159,7 +153,7 @@ int resume_design_cmd(const DesignArgs& a) {
   }
   const DesignSpace space = design_space_from(s.design, s.controller, s.source);
   req.replay = parse_history_csv(fs::exists(dir + "/history.csv")
-                                     ? slurp(dir + "/history.csv")
+                                     ? read_text_file(dir + "/history.csv")
                                      : history_csv_header(space.names(), fitness_term_names()),
                                  dir + "/history.csv", space.names(), fitness_term_names());
   // the log as read (an unfinished last line dropped), before new rows are appended to it

@@ -6,14 +6,12 @@
 #include "core/design/front.hpp"
 #include "core/util/errors.hpp"
 #include "core/util/messages.hpp"
+#include "core/util/text_file.hpp"
 
 namespace ismc::cli {
 
 bool is_design_result(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+  const auto j = nlohmann::json::parse(read_text_file(path), nullptr, false);
   return !j.is_discarded() && j.is_object() && j.contains("best") && j.contains("space") &&
          j.contains("designer");
 }

@@ -15,19 +15,13 @@
 #include "core/design/fitness.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/format.hpp"
+#include "core/util/text_file.hpp"
 
 namespace ismc::repro {
 namespace fs = std::filesystem;
 namespace {
 
 std::string g(double v, int p = 4) { return format_number(v, p); }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The paper box's point with every C1 at `c1` and the paper's K.
 Point paper_point(const DesignSpace& space, const YAML::Node& gains, double c1) {
@@ -160,7 +154,7 @@ void designed_hybrid_section(std::ostream& md, const std::string& dir) {
       for (const auto& run : fs::directory_iterator(d)) {
         const std::string file = (run.path() / "result.json").string();
         if (!fs::exists(file)) continue;
-        const auto j = nlohmann::json::parse(slurp(file));
+        const auto j = nlohmann::json::parse(read_text_file(file));
         f.push_back(j["fitness"].get<double>());
         dev.push_back(j["terms"]["deviation"].get<double>());
         tv.push_back(j["terms"]["chattering"].get<double>());
@@ -185,7 +179,7 @@ void fronts_section(std::ostream& md, const std::string& dir) {
   }
   // problem -> budget -> per-seed hypervolume
   std::map<std::string, std::map<long, std::map<std::string, double>>> hv;
-  std::istringstream in(slurp(file));
+  std::istringstream in(read_text_file(file));
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
@@ -227,7 +221,7 @@ void all_fronts_section(std::ostream& md, const std::string& dir) {
        << "benchmarks/fronts/all_controllers.py --ismc ismc --out " << dir << "` makes them.)\n\n";
     return;
   }
-  const auto j = nlohmann::json::parse(slurp(file));
+  const auto j = nlohmann::json::parse(read_text_file(file));
   const auto& c = j["controllers"];
   md << "The task-space ISMC, the hybrid ISMC, simple SMC and PID, each designed by NSGA-II ("
      << j["budget"].get<int>() << " evaluations, " << j["seeds"].size()
