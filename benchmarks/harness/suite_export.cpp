@@ -12,6 +12,7 @@
 #include "benchmarks/harness/run_history.hpp"
 #include "core/design/bound_diagnostics.hpp"
 #include "core/util/errors.hpp"
+#include "core/util/messages.hpp"
 #include "core/util/text_file.hpp"
 
 namespace ismc::bench {
@@ -37,9 +38,8 @@ std::string csv_field(const std::string& s) {
 long export_suite(const std::string& dir, std::ostream& csv) {
   const fs::path runs = fs::path(dir) / "runs";
   if (!fs::is_directory(runs))
-    throw InputError("argument SUITE_DIR has value '" + dir +
-                     "', which has no runs/ folder; allowed: the --out folder of `ismc bench "
-                     "suite`");
+    throw InputError(bad_value("argument SUITE_DIR", "", dir,
+                               "the --out folder of `ismc bench suite`", "it has no runs/ folder"));
   std::vector<Row> rows;
   std::set<std::string> terms, variables;
   std::vector<fs::path> files;

@@ -15,6 +15,7 @@
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
 #include "core/util/format.hpp"
+#include "core/util/messages.hpp"
 
 namespace ismc::bench {
 namespace fs = std::filesystem;
@@ -94,8 +95,7 @@ std::vector<HeldOutInstance> held_out_instances(const YAML::Node& node, const Sc
   if (!node.IsDefined() || node.IsNull()) return out;
   const std::string key = at + ".held_out";
   if (!node.IsSequence() || node.size() == 0)
-    throw InputError(suite_file + ": key '" + key + "' has value '" + to_yaml(node) +
-                     "'; allowed: a non-empty list of {name, set}");
+    throw InputError(bad_value(suite_file, key, to_yaml(node), "a non-empty list of {name, set}"));
   const DesignSpace space = design_space_from(training.design, training.controller, "");
   const std::string trained = to_yaml(resolved_yaml(training));
   for (std::size_t i = 0; i < node.size(); ++i) {

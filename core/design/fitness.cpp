@@ -7,6 +7,7 @@
 
 #include "core/control/controller_registry.hpp"
 #include "core/design/batch.hpp"
+#include "core/util/messages.hpp"
 
 namespace ismc {
 namespace {
@@ -81,8 +82,8 @@ FitnessConfig fitness_config_from(const Scenario& s) {
   c.objectives = objectives_from(objectives, f, "fitness.objectives");
   if (pert.IsDefined() && !pert.IsNull()) {
     if (!pert.IsSequence() || pert.size() == 0)
-      throw InputError(f + ": key 'fitness.perturbations' has value '" + to_yaml(pert) +
-                       "'; allowed: a non-empty list of perturbation mappings");
+      throw InputError(bad_value(f, "fitness.perturbations", to_yaml(pert),
+                                 "a non-empty list of perturbation mappings"));
     for (std::size_t i = 0; i < pert.size(); ++i) {
       Perturbation p = s.perturbation;
       const std::string at = "fitness.perturbations[" + std::to_string(i) + "].";

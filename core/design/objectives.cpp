@@ -6,6 +6,7 @@
 #include "core/design/fitness.hpp"
 #include "core/util/errors.hpp"
 #include "core/util/format.hpp"
+#include "core/util/messages.hpp"
 
 namespace ismc {
 
@@ -42,8 +43,7 @@ std::string choices_list() {
 
 [[noreturn]] void refuse(const std::string& file, const std::string& key, const YAML::Node& value,
                          const std::string& allowed) {
-  throw InputError(file + ": key '" + key + "' has value '" + to_yaml(value) +
-                   "'; allowed: " + allowed);
+  throw InputError(bad_value(file, key, to_yaml(value), allowed));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/design/fitness.hpp"
 #include "core/util/errors.hpp"
+#include "core/util/messages.hpp"
 #include "core/util/schema.hpp"
 
 namespace ismc {
@@ -11,8 +12,8 @@ FitnessReference fitness_reference_from(const YAML::Node& node, const std::strin
   FitnessReference r;
   if (!node.IsDefined() || node.IsNull()) return r;
   if (!node.IsMap())
-    throw InputError(file + ": key 'fitness.reference' has value '" + to_yaml(node) +
-                     "'; allowed: a mapping {controller: NAME, parameters: {...}}");
+    throw InputError(bad_value(file, "fitness.reference", to_yaml(node),
+                               "a mapping {controller: NAME, parameters: {...}}"));
   SchemaReader reader(node, file, "fitness.reference.");
   const ControllerRegistry& reg = ControllerRegistry::instance();
   const auto names = reg.names();

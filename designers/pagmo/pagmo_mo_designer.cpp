@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "core/design/designer_registry.hpp"
+#include "core/util/messages.hpp"
 #include "designers/common/objective_values.hpp"
 #include "designers/pagmo/pagmo_mo_bridge.hpp"
 
@@ -218,8 +219,7 @@ class PagmoMoDesigner : public Designer {
     // pagmo's own checks of the population, made here so that none fails after evaluations
     const auto refuse = [&](const std::string& key, const std::string& value,
                             const std::string& allowed) {
-      throw InputError(file_ + ": key '" + path_ + key + "' has value '" + value +
-                       "'; allowed: " + allowed);
+      throw InputError(bad_value(file_, path_ + key, value, allowed));
     };
     if (algorithm_ == "nsga2" && (o_.population < 8 || o_.population % 4 != 0))
       refuse("population", std::to_string(o_.population),

@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "core/design/designer_registry.hpp"
+#include "core/util/messages.hpp"
 
 namespace ismc {
 namespace {
@@ -146,8 +147,8 @@ class ScalarisedDesigner : public Designer {
   void check_options() const {
     if (!o_.options.IsDefined() || o_.options.IsNull()) return;
     if (!o_.options.IsMap())
-      throw InputError(file_ + ": key '" + path_ + "options' has value '" + to_yaml(o_.options) +
-                       "'; allowed: a mapping of designer families to their options");
+      throw InputError(bad_value(file_, path_ + "options", to_yaml(o_.options),
+                                 "a mapping of designer families to their options"));
     for (const auto& kv : o_.options) {
       const std::string family = kv.first.as<std::string>();
       const std::optional<DesignerInfo> d = family_info(family);

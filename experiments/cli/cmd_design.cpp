@@ -185,9 +185,10 @@ int print_options(const std::string& name) {
     if (rows.empty()) std::cout << "  (none)\n";
     return 0;
   }
-  throw InputError(
-      "option '--options' has value '" + name + "'; allowed: a designer family, one of " +
-      DesignerRegistry::instance().names_list() + " (a plugin's: load it with --plugin)");
+  throw InputError(bad_value("option '--options'", "", name,
+                             "a designer family, one of " +
+                                 DesignerRegistry::instance().names_list() +
+                                 " (a plugin's: load it with --plugin)"));
 }
 
 int run_designers(const std::vector<std::string>& plugins, const std::string& options) {

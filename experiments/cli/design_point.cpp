@@ -48,9 +48,10 @@ DesignPoint read_front_point(const std::string& dir, long index) {
   std::ifstream in(file);
   if (d.objectives.empty() || !in)
     throw InputError(
-        "--pick has value '" + std::to_string(index) + "': " + dir +
-        " is not a multi-objective design (no objectives in its result.json or no "
-        "front.csv); allowed: --pick with the folder of a design of fitness.objectives");
+        bad_value("--pick", "", std::to_string(index),
+                  "--pick with the folder of a design of fitness.objectives",
+                  dir + " is not a multi-objective design (no objectives in its result.json or "
+                        "no front.csv)"));
   std::stringstream ss;
   ss << in.rdbuf();
   std::string indices;
@@ -62,9 +63,10 @@ DesignPoint read_front_point(const std::string& dir, long index) {
     }
     indices += (indices.empty() ? "" : ", ") + std::to_string(r.index);
   }
-  throw InputError("--pick has value '" + std::to_string(index) + "': no design of " + file +
-                   " has that evaluation index; allowed: one of " +
-                   (indices.empty() ? std::string("(the front is empty)") : indices));
+  throw InputError(
+      bad_value("--pick", "", std::to_string(index),
+                "one of " + (indices.empty() ? std::string("(the front is empty)") : indices),
+                "no design of " + file + " has that evaluation index"));
 }
 
 }  // namespace ismc::cli

@@ -10,6 +10,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/control/gains.hpp"
 #include "core/design/batch.hpp"
+#include "core/util/messages.hpp"
 
 namespace ismc::repro {
 namespace {
@@ -60,8 +61,8 @@ std::vector<SeedDesign> read_seed_designs(const std::string& dir, const DesignSp
     sd.fitness = j.value("fitness", 0.0);
     for (const auto& v : space.variables) {
       if (!j["best"].contains(v.name))
-        throw InputError("option '--seed-designs' has value '" + dir + "': " + file.string() +
-                         " has no variable '" + v.name + "'; allowed: designs of the paper box");
+        throw InputError(bad_value("option '--seed-designs'", "", dir, "designs of the paper box",
+                                   file.string() + " has no variable '" + v.name + "'"));
       sd.x.push_back(j["best"][v.name].get<double>());
     }
     out.push_back(sd);
