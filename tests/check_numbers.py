@@ -91,7 +91,8 @@ def source_pool(root, folders=None, runs=False):
 # the results each README summarises (a results/ README: its own folder)
 HEADLINE_SOURCES = ["paper", "scaling", "suites/default", "suites/interior", "suites/interior-13",
                     "suites/controllers", "suites/actuators", "fronts/controllers",
-                    "suites/python", "suites/fronts"]
+                    "suites/python", "suites/fronts", "fronts/all-controllers",
+                    "suites/task-designs"]
 
 
 def own_suite(folders):

@@ -2,11 +2,17 @@
 // tables parse, every figure is a valid non-empty PNG.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
+#include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "core/design/pareto.hpp"
 #include "core/sim/plant_engine.hpp"
+#include "core/util/format.hpp"
 #include "tests/cli_support.hpp"
 
 namespace ismc {
@@ -197,6 +203,67 @@ TEST(Reproduce, QuickReportSaysWhatLiesBeyondThePaper) {
   EXPECT_NE(md.find("(No committed fronts suite in `" + dir.file("no-fronts")), std::string::npos);
   EXPECT_NE(md.find("(No committed fronts of the four controllers in `" + dir.file("no-all")),
             std::string::npos);
+}
+
+// The (deviation, tv_tau) points of a front.csv.
+std::vector<ObjectiveVector> front_points(const std::string& file) {
+  std::istringstream in(test::slurp(file));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> head =
+      cells("|" + std::regex_replace(line, std::regex(","), "|") + "|");
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const std::size_t dev = col("deviation"), tv = col("tv_tau");
+  EXPECT_LT(tv, head.size()) << file;
+  std::vector<ObjectiveVector> out;
+  while (std::getline(in, line)) {
+    const auto c = cells("|" + std::regex_replace(line, std::regex(","), "|") + "|");
+    out.push_back({std::stod(c.at(dev)), std::stod(c.at(tv))});
+  }
+  return out;
+}
+
+// The four controllers' committed fronts (results/fronts/all-controllers, issue 24 item 5): the
+// hypervolumes benchmarks/fronts/all_controllers.py (Python) wrote in summary.json are those
+// ismc's own hypervolume (core/design/pareto.hpp) gives the front.csv files, per seed (the
+// median) and pooled over the seeds, and the report's section shows them.
+TEST(Reproduce, TheFourControllersFrontsSummaryIsTheHypervolumeOfItsFrontFiles) {
+  const std::string dir = test::repo_file("results/fronts/all-controllers");
+  const auto j = nlohmann::json::parse(test::slurp(dir + "/summary.json"));
+  const ObjectiveVector ref = {j["reference"][0].get<double>(), j["reference"][1].get<double>()};
+  const double box = ref[0] * ref[1];
+  ASSERT_EQ(j["controllers"].size(), 4u);
+  for (const auto& [controller, v] : j["controllers"].items()) {
+    std::vector<ObjectiveVector> pooled;
+    std::vector<double> per_seed;
+    for (const auto& seed : j["seeds"]) {
+      const auto pts = front_points(dir + "/" + controller + "/seed-" +
+                                    std::to_string(seed.get<int>()) + "/front.csv");
+      per_seed.push_back(hypervolume(pts, ref) / box);
+      for (const auto& p : pts)
+        if (p[0] < ref[0] && p[1] < ref[1]) pooled.push_back(p);
+    }
+    std::sort(per_seed.begin(), per_seed.end());
+    const std::size_t n = per_seed.size();
+    const double median = n % 2 ? per_seed[n / 2] : 0.5 * (per_seed[n / 2 - 1] + per_seed[n / 2]);
+    EXPECT_NEAR(median, v["hypervolume_median"].get<double>(), 1e-12) << controller;
+    EXPECT_NEAR(hypervolume(pooled, ref) / box, v["pooled_hypervolume"].get<double>(), 1e-12)
+        << controller;
+    EXPECT_EQ(static_cast<int>(non_dominated(pooled).size()), v["pooled_points"].get<int>())
+        << controller;
+  }
+  test::TempDir tmp;
+  const auto r = test::run_cli("reproduce --quick --quiet --no-plots --out " + tmp.file("paper"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto t = tables(test::slurp(tmp.file("paper/REPORT.md")));
+  const auto& four = t.at("Four controllers, front against front").at(0);
+  ASSERT_EQ(four.rows.size(), 4u);
+  for (const auto& row : four.rows)
+    EXPECT_EQ(row[1],
+              format_number(j["controllers"][row[0]]["hypervolume_median"].get<double>(), 4))
+        << row[0];
 }
 
 }  // namespace

@@ -120,6 +120,22 @@ def evaluate(ismc, controller, extra, points):
             if not out["reason"][i] else (float("inf"), float("inf")) for i in range(len(points))]
 
 
+def cached_held_out(out, fronts):
+    """(instance, controller) -> re-evaluated objectives, from OUT/held_out.csv where its rows are
+    exactly the pooled front's designs (same task objectives, same order)."""
+    path = os.path.join(out, "held_out.csv")
+    if not os.path.exists(path):
+        return {}
+    rows = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            rows.setdefault((r["instance"], r["controller"]), []).append(
+                ((float(r["deviation_task"]), float(r["tv_tau_task"])),
+                 (float(r["deviation"]), float(r["tv_tau"]))))
+    return {k: [o for _, o in v] for k, v in rows.items()
+            if k[1] in fronts and [t for t, _ in v] == [o for o, _ in fronts[k[1]]]}
+
+
 def mann_whitney(a, b):
     from scipy.stats import mannwhitneyu
     u = sum((x > y) + 0.5 * (x == y) for x in a for y in b)
@@ -164,9 +180,11 @@ def main():
     joint = non_dominated([o for c in fronts for o, _ in fronts[c]])
     owner = {o: c for c in fronts for o, _ in fronts[c]}
 
-    # held-out: each pooled front re-evaluated, point by point, on every instance
-    held = {inst: {c: evaluate(ismc, c, extra, [x for _, x in fronts[c]]) for c in fronts}
-            for inst, extra in HELD_OUT.items()}
+    # held-out: each pooled front re-evaluated, point by point, on every instance (kept from an
+    # earlier held_out.csv of the same pooled fronts)
+    cached = cached_held_out(a.out, fronts)
+    held = {inst: {c: cached.get((inst, c)) or evaluate(ismc, c, extra, [x for _, x in fronts[c]])
+                   for c in fronts} for inst, extra in HELD_OUT.items()}
     with open(os.path.join(a.out, "held_out.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["instance", "controller", "design", "deviation_task", "tv_tau_task",
@@ -232,6 +250,21 @@ def main():
                                      "deviation": [run[0][0], run[-1][0]], "points": len(run)})
             f.write(f"| {c} | {run[0][1]:.4g} | {run[-1][1]:.4g} | {run[0][0]:.4g} | "
                     f"{run[-1][0]:.4g} | {len(run)} |\n")
+        f.write("\nHow much of each controller's pooled front (rows) the pooled front of another "
+                "(columns) dominates: the share of the row's points that some point of the column's "
+                "front dominates.\n\n| dominated \\ by |" + "".join(f" {c} |" for c in fronts) +
+                "\n|---|" + "---|" * len(fronts) + "\n")
+        summary["dominated_share"] = {}
+        for row in fronts:
+            pts = [q for q, _ in fronts[row]]
+            f.write(f"| {row} |")
+            summary["dominated_share"][row] = {}
+            for col in fronts:
+                other = [q for q, _ in fronts[col]]
+                share = sum(dom(p, other) for p in pts) / len(pts) if row != col else 0.0
+                summary["dominated_share"][row][col] = share
+                f.write(" - |" if row == col else f" {share:.3g} |")
+            f.write("\n")
         f.write("\n## Held out\n\nEach pooled front re-evaluated on instances no designer saw "
                 "(`held_out.csv`); per instance, the hypervolume of the re-evaluated points, how "
                 "many stay non-dominated among their own controller's, how many fail, and the "

@@ -252,6 +252,20 @@ void all_fronts_section(std::ostream& md, const std::string& dir) {
     md << "| " << r["controller"].get<std::string>() << " | " << g(r["tv_tau"][0].get<double>())
        << " to " << g(r["tv_tau"][1].get<double>()) << " | " << g(r["deviation"][0].get<double>())
        << " to " << g(r["deviation"][1].get<double>()) << " | " << r["points"].get<int>() << " |\n";
+  if (j.contains("dominated_share")) {
+    md << "\nThe share of each controller's pooled front (rows) that another's pooled front "
+          "(columns) dominates:\n\n| dominated \\ by |";
+    for (const auto& [name, v] : c.items()) md << " " << name << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < c.size(); ++i) md << "---|";
+    md << "\n";
+    for (const auto& [row, shares] : j["dominated_share"].items()) {
+      md << "| " << row << " |";
+      for (const auto& [col, v] : c.items())
+        md << " " << (row == col ? std::string("-") : g(shares[col].get<double>(), 3)) << " |";
+      md << "\n";
+    }
+  }
   md << "\nHeld out: each pooled front re-evaluated on instances no designer saw; normalised "
         "hypervolume, and the joint front's share:\n\n| instance |";
   for (const auto& [name, v] : c.items()) md << " " << name << " |";
