@@ -38,7 +38,8 @@ if(ISMC_HAVE_LOCKSTEP)
   target_compile_definitions(ismc_sim PRIVATE ISMC_HAVE_LOCKSTEP)
   target_include_directories(ismc_sim PRIVATE ${ISMC_XSIMD_INCLUDE})
 endif()
-ismc_add_layer(design SOURCES design/design_space.cpp design/fitness.cpp design/batch.cpp
+ismc_add_layer(design SOURCES design/design_space.cpp design/fitness.cpp design/fitness_config.cpp
+  design/batch.cpp
   design/designer.cpp design/designer_registry.cpp design/design_run.cpp
   design/design_log.cpp design/design_section.cpp design/design_history.cpp design/design_replay.cpp
   design/bound_diagnostics.cpp design/landscape.cpp design/termination.cpp
