@@ -32,13 +32,13 @@ It resumes: a design whose result.json exists is kept. Writes OUT/<controller>/s
 hypervolume.csv, result.json, history.csv.gz), OUT/fronts.md, OUT/held_out.csv, OUT/fronts.png
 and OUT/held_out.png.
 """
-import argparse
 import csv
 import itertools
 import json
 import os
 
-from controllers_fronts import design, hypervolume_2d, last_hypervolume, non_dominated
+from controllers_fronts import (arguments, design, hypervolume_2d, last_hypervolume,
+                                non_dominated)
 
 OBJECTIVES = ("deviation", "tv_tau")
 # beyond the PID at Kp = 4000 (deviation 0.082 m s) and the SMC at K = 50000 (tv_tau 6.2e7 N)
@@ -152,13 +152,7 @@ def holm(ps):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--ismc", required=True)
-    p.add_argument("--out", required=True)
-    p.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
-    p.add_argument("--budget", type=int, default=420)
-    p.add_argument("--threads", type=int, default=2)
-    a = p.parse_args()
+    a = arguments(__doc__).parse_args()
     import ismc
 
     per_seed, fronts = {}, {}

@@ -96,13 +96,19 @@ def hypervolume_2d(points, ref):
     return hv
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def arguments(doc):
+    """The options every front study takes: the program, the output folder, seeds, budget."""
+    p = argparse.ArgumentParser(description=doc.split("\n\n")[0])
     p.add_argument("--ismc", required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
     p.add_argument("--budget", type=int, default=420)
     p.add_argument("--threads", type=int, default=2)
+    return p
+
+
+def main():
+    p = arguments(__doc__)
     p.add_argument("--weighted", default="results/suites/controllers/runs")
     a = p.parse_args()
     ref = (REFERENCE["deviation"], REFERENCE["chattering"])
