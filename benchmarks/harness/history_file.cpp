@@ -28,7 +28,7 @@ std::string read_run_history(const std::string& dir) {
   int n = 0;
   while ((n = gzread(f, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
   int err = Z_OK;
-  const char* why = gzerror(f, &err);
+  const std::string why = gzerror(f, &err);  // a copy: the text lives in f, freed by gzclose
   gzclose(f);
   if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
     throw InputError(packed + ": damaged gzip file (" + why + ")");
