@@ -237,8 +237,9 @@ class NloptDesigner : public Designer {
                   std::to_string(static_cast<int>(r)) + ") after " + std::to_string(ctx.used()) +
                   " evaluations";
     if (state.stopped)
-      ctx.message += state.why == Termination::wall_time ? "; wall-time budget spent"
-                                                         : "; evaluation budget spent";
+      ctx.message += state.why == Termination::wall_time     ? "; wall-time budget spent"
+                     : state.why == Termination::interrupted ? "; interrupted (SIGINT or SIGTERM)"
+                                                             : "; evaluation budget spent";
     if (!thrown.empty() && r != nlopt::FORCED_STOP) ctx.message += " (" + thrown + ")";
   }
 
