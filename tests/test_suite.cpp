@@ -230,14 +230,9 @@ TEST(Suite, SigintKeepsTheLoggedEvaluationsWritesThePartialSummaryAndSaysHowToRe
   const auto resumed =
       test::run_cli("bench suite --quiet --no-plots --suite " + suite + " --out " + part);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  auto without_wall_times = [](const std::string& path) {
-    std::vector<std::string> out;
-    std::istringstream in(test::slurp(path));
-    for (std::string line; std::getline(in, line);) out.push_back(line.substr(0, line.rfind(',')));
-    return out;
-  };
-  EXPECT_EQ(without_wall_times(run + "/history.csv"),
-            without_wall_times(dir.file("full/runs/quick/random/seed-1/history.csv")));
+  EXPECT_EQ(without_column(test::slurp(run + "/history.csv"), "wall_time"),
+            without_column(test::slurp(dir.file("full/runs/quick/random/seed-1/history.csv")),
+                           "wall_time"));
   for (const char* f : {"fixed_budget.csv", "ranksum.csv", "ecdf.csv", "convergence.csv"})
     EXPECT_EQ(test::slurp(dir.file(std::string("full/") + f)), test::slurp(part + "/" + f)) << f;
 }

@@ -36,7 +36,10 @@ import csv
 import itertools
 import json
 import os
+import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "suites"))
+from fronts_compare import a12, holm  # noqa: E402  the suites' Holm and A12
 from controllers_fronts import (arguments, design, hypervolume_2d, last_hypervolume,
                                 non_dominated)
 
@@ -139,16 +142,7 @@ def cached_held_out(out, fronts):
 def mann_whitney(a, b):
     from scipy.stats import mannwhitneyu
     u = sum((x > y) + 0.5 * (x == y) for x in a for y in b)
-    return u, mannwhitneyu(a, b, alternative="two-sided", method="exact").pvalue, u / (len(a) * len(b))
-
-
-def holm(ps):
-    order = sorted(range(len(ps)), key=lambda i: ps[i])
-    adj, running = [0.0] * len(ps), 0.0
-    for rank, i in enumerate(order):
-        running = max(running, min(1.0, (len(ps) - rank) * ps[i]))
-        adj[i] = running
-    return adj
+    return u, mannwhitneyu(a, b, alternative="two-sided", method="exact").pvalue, a12(a, b)
 
 
 def main():

@@ -21,6 +21,16 @@ def a12(a, b):
     return sum((x > y) + 0.5 * (x == y) for x in a for y in b) / (len(a) * len(b))
 
 
+def holm(ps):
+    """Holm's step-down adjustment of the p-values `ps`, in their order."""
+    order = sorted(range(len(ps)), key=lambda i: ps[i])
+    adj, running = [0.0] * len(ps), 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (len(ps) - rank) * ps[i]))
+        adj[i] = running
+    return adj
+
+
 def main(suite, first, second):
     hv = defaultdict(lambda: defaultdict(list))  # budget -> problem -> values
     with open(os.path.join(suite, "hypervolume.csv"), newline="") as f:
@@ -34,12 +44,7 @@ def main(suite, first, second):
         p = mannwhitneyu(a, b, alternative="two-sided", method="exact").pvalue
         rows.append((budget, a, b, p, a12(a, b)))
         ps.append(p)
-    # Holm over the budgets
-    order = sorted(range(len(ps)), key=lambda i: ps[i])
-    holm, running = [0.0] * len(ps), 0.0
-    for rank, i in enumerate(order):
-        running = max(running, min(1.0, (len(ps) - rank) * ps[i]))
-        holm[i] = running
+    adjusted = holm(ps)  # over the budgets
     med = lambda v: (v[(len(v) - 1) // 2] + v[len(v) // 2]) / 2  # noqa: E731
     out = [f"# `{first}` against `{second}`: normalised hypervolume of each run's front\n",
            f"From `{suite}/hypervolume.csv` (each run at each fixed budget; one fixed ideal and "
@@ -47,7 +52,7 @@ def main(suite, first, second):
            "per budget, Holm-corrected over the budgets; A12 = P(first > second) + P(=)/2.\n",
            f"| evaluations | runs | {first} median [min, max] | runs | {second} median [min, max] "
            "| p | p_Holm | A12 |", "|---|---|---|---|---|---|---|---|"]
-    for (budget, a, b, p, e), ph in zip(rows, holm):
+    for (budget, a, b, p, e), ph in zip(rows, adjusted):
         out.append(f"| {budget} | {len(a)} | {med(a):.6g} [{a[0]:.6g}, {a[-1]:.6g}] | {len(b)} | "
                    f"{med(b):.6g} [{b[0]:.6g}, {b[-1]:.6g}] | {p:.3g} | {ph:.3g} | {e:.3g} |")
     os.makedirs(os.path.join(suite, "compare"), exist_ok=True)
