@@ -97,8 +97,7 @@ struct CandidateSetup {
 
 void BM_CandidateToControllerTyped(benchmark::State& st) {
   CandidateSetup c;
-  const auto proto =
-      c.entry.prototype(c.s.controllers["task-ismc"], c.s.source, "controllers.task-ismc.");
+  const auto proto = c.s.controllers.share("task-ismc");
   std::vector<int> bound;
   for (const auto& v : c.space.variables)
     for (std::size_t k = 0; k < proto->slots().size(); ++k)
@@ -110,12 +109,13 @@ BENCHMARK(BM_CandidateToControllerTyped)->Unit(benchmark::kNanosecond);
 
 void BM_CandidateToControllerYamlRoundTrip(benchmark::State& st) {
   CandidateSetup c;
-  const std::string text =
-      to_yaml(c.entry.resolve(c.s.controllers["task-ismc"], c.s.source, "controllers.task-ismc."));
+  const std::string text = to_yaml(c.s.controllers.at("task-ismc").yaml());
   for (auto _ : st) {
     YAML::Node params = YAML::Load(text);
     c.space.apply(c.x, params);
-    benchmark::DoNotOptimize(c.entry.make(params, "design candidate", c.nominal, c.ctx));
+    benchmark::DoNotOptimize(
+        c.entry.prototype(params, "design candidate", "controllers.task-ismc.")
+            ->make(c.nominal, c.ctx));
   }
 }
 BENCHMARK(BM_CandidateToControllerYamlRoundTrip)->Unit(benchmark::kNanosecond);

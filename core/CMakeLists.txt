@@ -21,7 +21,7 @@ ismc_add_layer(util SOURCES util/schema.cpp util/messages.cpp
 ismc_add_layer(model SOURCES model/kinematics.cpp model/stewart_model.cpp model/trajectory.cpp
   model/plant.cpp model/actuator.cpp
   DEPS ismc_util)
-ismc_add_layer(control SOURCES control/measurement.cpp control/controller_registry.cpp
+ismc_add_layer(control SOURCES control/measurement.cpp control/controller_registry.cpp control/controller_set.cpp
   control/pid.cpp control/ctc.cpp control/smc.cpp control/task_ismc.cpp control/hybrid_ismc.cpp
   DEPS ismc_model)
 ismc_add_layer(sim SOURCES sim/scenario.cpp sim/failure.cpp sim/metrics.cpp sim/simulation.cpp sim/outputs.cpp

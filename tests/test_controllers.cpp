@@ -79,7 +79,7 @@ TEST(Controllers, UnknownControllerSectionRefused) {
 }
 TEST(Controllers, ScalarGainBroadcastsToAllAxes) {
   const Scenario s = load_scenario("experiments/scenarios/quick.yaml", {"controllers.smc.K=500"});
-  const YAML::Node r = validate_controllers(s);
+  const YAML::Node r = s.controllers.yaml();
   for (int i = 0; i < 6; ++i) EXPECT_EQ(r["smc"]["K"][i].as<double>(), 500.0);
 }
 

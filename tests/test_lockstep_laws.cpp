@@ -207,8 +207,7 @@ TEST(LockstepLaws, EveryParameterOfEveryLawChangesTheKernelsResult) {
     s.measurement.length_noise = 3e-7;
     s.measurement.rate_noise = 2e-5;
     s.fitness = YAML::Load("{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9}");
-    const ControllerEntry& entry = ControllerRegistry::instance().get(controller);
-    const auto proto = entry.prototype(s.controllers[controller], s.source, controller + ".");
+    const auto proto = s.controllers.share(controller);
     for (const ParameterSlot& slot : proto->slots()) {
       SCOPED_TRACE(controller + "." + slot.name);
       s.design = YAML::Load("{space: [{name: " + slot.name + ", lower: 0, upper: 1.0e9}]}");

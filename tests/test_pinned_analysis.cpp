@@ -73,7 +73,7 @@ TEST(PinnedAnalysis, EachPhiStudyRowIsItsOwnControllerAndBoundaryLayer) {
       gains["K"].push_back(paper_K()[k]);
     }
     gains["phi"] = phis[i % 2];
-    own.controllers[controller[i]] = gains;
+    own.controllers.parse(controller[i], gains, s.source);
     const ClosedLoop loop(own);
     const SimulationResult r = loop.run(*make_controller(own, loop.nominal(), controller[i]));
     EXPECT_EQ(rows[i].ok, r.ok) << i;

@@ -57,7 +57,7 @@ TEST(ReferenceWeights, ParametersOverrideTheScenarioEntryAndBadInputIsRefused) {
   s.fitness = YAML::Load("{reference: {controller: task-ismc, parameters: {phi: 0.5}}}");
   const FitnessEvaluator with_phi(s, paper_box("hybrid-ismc"));
   Scenario t = load_scenario("experiments/scenarios/quick.yaml");
-  t.controllers["task-ismc"]["phi"] = 0.5;
+  t.controllers.merge("task-ismc", YAML::Load("{phi: 0.5}"), t.source);
   const FitnessEvaluator own(t, paper_box("task-ismc"));
   EXPECT_EQ(with_phi.weights(), own.weights());
   // written back in the resolved scenario (and only when given)

@@ -16,14 +16,9 @@ namespace ismc {
 struct ControllerEntry {
   std::string name;
   std::string description;
-  // parse + validate `params` (messages name file and path); returns the resolved parameters
-  std::function<YAML::Node(const YAML::Node& params, const std::string& file,
-                           const std::string& path)>
-      resolve;
-  std::function<std::unique_ptr<Controller>(const YAML::Node& params, const std::string& file,
-                                            const StewartModel& nominal, const ControlContext& ctx)>
-      make;
-  // parse `params` once into the typed struct, for design variables bound to its doubles
+  // parse and validate `params` once into the typed struct (messages name file and path): the
+  // scenario's parameters of this controller (core/control/controller_set.hpp), with design
+  // variables bound to its doubles
   std::function<std::unique_ptr<ControllerPrototype>(
       const YAML::Node& params, const std::string& file, const std::string& path)>
       prototype;
@@ -55,17 +50,6 @@ ControllerEntry controller_entry(std::string name, std::string description) {
     visit(r, p);
     r.finish();
     return p;
-  };
-  e.resolve = [parse](const YAML::Node& params, const std::string& file, const std::string& path) {
-    P p = parse(params, file, path);
-    SchemaWriter w;
-    visit(w, p);
-    return w.node();
-  };
-  e.make = [parse, n = e.name](const YAML::Node& params, const std::string& file,
-                               const StewartModel& nominal, const ControlContext& ctx) {
-    return std::unique_ptr<Controller>(
-        std::make_unique<C>(parse(params, file, "controllers." + n + "."), nominal, ctx));
   };
   e.prototype = [parse](const YAML::Node& params, const std::string& file,
                         const std::string& path) -> std::unique_ptr<ControllerPrototype> {

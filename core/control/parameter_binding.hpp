@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
+#include "core/util/errors.hpp"
 #include "core/util/format.hpp"
 #include "core/util/messages.hpp"
 #include "core/util/schema.hpp"
@@ -68,6 +69,20 @@ class ControllerPrototype {
   // struct's type, or (with `error` set) if a value is outside its parameter's range.
   virtual bool parameters(const std::vector<int>& bound, const double* values,
                           const std::type_info& type, void* out, std::string* error) const = 0;
+  // The same parameters with `overrides` (a mapping of some of its keys) read over them:
+  // InputError naming `file` and the keys under `path` for a bad key or value.
+  virtual std::unique_ptr<ControllerPrototype> merged(const YAML::Node& overrides,
+                                                      const std::string& file,
+                                                      const std::string& path) const = 0;
+  // The same parameters with slot `bound[i]` set to `values[i]` (InputError if out of range).
+  virtual std::unique_ptr<ControllerPrototype> with_values(const std::vector<int>& bound,
+                                                           const double* values) const = 0;
+  // Every parameter with its value, as the controller's schema reads it back.
+  virtual YAML::Node yaml() const = 0;
+  // The controller at these parameters.
+  std::unique_ptr<Controller> make(const StewartModel& nominal, const ControlContext& ctx) const {
+    return make({}, nullptr, nominal, ctx, nullptr);
+  }
 };
 
 template <class P>
@@ -95,6 +110,29 @@ class TypedPrototype final : public ControllerPrototype {
   bool parameters(const std::vector<int>& bound, const double* values, const std::type_info& type,
                   void* out, std::string* error) const override {
     return type == typeid(P) && fill(bound, values, *static_cast<P*>(out), error);
+  }
+  std::unique_ptr<ControllerPrototype> merged(const YAML::Node& overrides, const std::string& file,
+                                              const std::string& path) const override {
+    P p = base_;
+    SchemaReader r(
+        overrides.IsDefined() && !overrides.IsNull() ? overrides : YAML::Node(YAML::NodeType::Map),
+        file, path);
+    visit(r, p);  // reads the keys present, keeps the others
+    r.finish();
+    return std::make_unique<TypedPrototype>(std::move(p), path_);
+  }
+  std::unique_ptr<ControllerPrototype> with_values(const std::vector<int>& bound,
+                                                   const double* values) const override {
+    P p;
+    std::string error;
+    if (!fill(bound, values, p, &error)) throw InputError(error);
+    return std::make_unique<TypedPrototype>(std::move(p), path_);
+  }
+  YAML::Node yaml() const override {
+    P p = base_;
+    SchemaWriter w;
+    visit(w, p);
+    return w.node();
   }
 
  private:

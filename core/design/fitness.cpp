@@ -33,9 +33,7 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space, SimdSet
   // the controller under design and its base parameters
   ControllerRegistry::instance().get(space_.controller);
   // resolved: every parameter present with its value, so a design variable replaces one element
-  const YAML::Node given = s.controllers[space_.controller];
-  const ControllerEntry& entry = ControllerRegistry::instance().get(space_.controller);
-  prototype_ = entry.prototype(given, s.source, "controllers." + space_.controller + ".");
+  prototype_ = s.controllers.share(space_.controller);
   // every variable binds to a double of that controller's parameters, once, here: a name that
   // binds to none is refused with the names that exist
   const auto& slots = prototype_->slots();

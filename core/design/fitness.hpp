@@ -95,7 +95,7 @@ class FitnessEvaluator {
   SimdSet simd_ = SimdSet::none;
   std::string scalar_why_;
   // the controller's parsed parameters, with each design variable bound to one of its doubles
-  std::unique_ptr<ControllerPrototype> prototype_;
+  std::shared_ptr<const ControllerPrototype> prototype_;
   std::vector<int> bound_;  // slot of variable i
   std::vector<int> factor_index_;
   std::vector<double> weights_;

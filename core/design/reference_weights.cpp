@@ -27,7 +27,7 @@ FitnessReference fitness_reference_from(const YAML::Node& node, const std::strin
       reader.fail("parameters", to_yaml(params),
                   "a mapping of parameters of controller '" + r.controller + "'");
     // validated here, with the key's own path, by the controller's schema
-    reg.get(r.controller).resolve(params, file, "fitness.reference.parameters.");
+    reg.get(r.controller).prototype(params, file, "fitness.reference.parameters.");
     r.parameters = YAML::Clone(params);
   }
   return r;
@@ -47,12 +47,8 @@ std::vector<double> reference_terms_of(const Scenario& s, const FitnessReference
   Scenario ref = s;
   ref.fitness.remove("reference");
   ref.fitness.remove("weights");
-  const YAML::Node given = s.controllers[r.controller];
-  YAML::Node entry =
-      given.IsDefined() && given.IsMap() ? YAML::Clone(given) : YAML::Node(YAML::NodeType::Map);
   if (r.parameters.IsDefined() && r.parameters.IsMap())
-    for (const auto& kv : r.parameters) entry[kv.first.as<std::string>()] = YAML::Clone(kv.second);
-  ref.controllers[r.controller] = entry;
+    ref.controllers.merge(r.controller, r.parameters, s.source);
   ref.controller = r.controller;
   DesignSpace space;
   space.controller = r.controller;

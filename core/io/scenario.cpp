@@ -14,8 +14,9 @@
 namespace ismc {
 namespace {
 
+// `controllers` is the section as YAML: read raw, then parsed by each controller's schema.
 template <class V>
-void visit_scenario(V& v, Scenario& s) {
+void visit_scenario(V& v, Scenario& s, YAML::Node& controllers) {
   v.field("name", s.name, {});
   v.section("model", s.model);
   v.field("perturbed_plant", s.perturbed_plant);
@@ -26,7 +27,7 @@ void visit_scenario(V& v, Scenario& s) {
   v.section("measurement", s.measurement);
   v.section("forward_kinematics", s.fk);
   v.field("controller", s.controller, {});
-  v.raw("controllers", s.controllers);
+  v.raw("controllers", controllers);
   v.raw("fitness", s.fitness);
   v.raw("design", s.design);
 }
@@ -39,18 +40,18 @@ Scenario parse_scenario(YAML::Node root, const std::string& file) {
   if (root.IsNull() || !root.IsDefined()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw InputError(file + ": a scenario must be a mapping of keys");
   SchemaReader reader(root, file, "");
-  visit_scenario(reader, s);
+  YAML::Node controllers{YAML::NodeType::Map};
+  visit_scenario(reader, s, controllers);
   reader.finish();
-  for (const char* section : {"controllers", "fitness", "design"}) {
-    const YAML::Node n = section == std::string("controllers") ? s.controllers
-                         : section == std::string("fitness")   ? s.fitness
-                                                               : s.design;
-    if (!n.IsMap()) throw InputError(bad_value(file, section, to_yaml(n), "a mapping of keys"));
-  }
+  const std::pair<const char*, const YAML::Node*> sections[] = {
+      {"controllers", &controllers}, {"fitness", &s.fitness}, {"design", &s.design}};
+  for (const auto& [section, n] : sections)
+    if (!n->IsMap()) throw InputError(bad_value(file, section, to_yaml(*n), "a mapping of keys"));
   check_scenario(s);
   // an engine that was not built is bad input here, before anything is written
   PlantEngineRegistry::instance().require(s.plant.engine, file + ": key 'plant.engine'");
-  validate_controllers(s);
+  check_controller(s);
+  s.controllers = controller_set_from(controllers, file);
   return s;
 }
 
@@ -125,10 +126,10 @@ Scenario default_scenario(const std::vector<std::string>& overrides) {
 
 YAML::Node resolved_yaml(const Scenario& s) {
   Scenario copy = s;
+  YAML::Node controllers = s.controllers.yaml();  // every controller's resolved parameters
   SchemaWriter w;
-  visit_scenario(w, copy);
+  visit_scenario(w, copy, controllers);
   YAML::Node out = w.node();
-  out["controllers"] = validate_controllers(s);           // every controller's resolved parameters
   out["fitness"] = fitness_yaml(fitness_config_from(s));  // every fitness key and its value
   // plant.engine is written only when it is not the default closed-form plant: the resolved
   // scenario (and so every fingerprint and committed result) of a closed-form run is the same as
@@ -149,25 +150,11 @@ YAML::Node resolved_yaml(const Scenario& s) {
   return out;
 }
 
-YAML::Node validate_controllers(const Scenario& s) {
+void check_controller(const Scenario& s) {
   const ControllerRegistry& reg = ControllerRegistry::instance();
   const auto names = reg.names();
   if (std::find(names.begin(), names.end(), s.controller) == names.end())
     throw InputError(bad_value(s.source, "controller", s.controller, "one of " + reg.names_list()));
-  YAML::Node out(YAML::NodeType::Map);
-  for (const auto& kv : s.controllers) {
-    const std::string n = kv.first.as<std::string>();
-    if (std::find(names.begin(), names.end(), n) == names.end())
-      throw InputError(s.source + ": unknown key 'controllers." + n + "' (value '" +
-                       to_yaml(kv.second) +
-                       "'); allowed keys in 'controllers': " + reg.names_list());
-    if (!kv.second.IsMap() && !kv.second.IsNull())
-      throw InputError(
-          bad_value(s.source, "controllers." + n, to_yaml(kv.second), "a mapping of parameters"));
-  }
-  for (const auto& n : names)
-    out[n] = reg.get(n).resolve(s.controllers[n], s.source, "controllers." + n + ".");
-  return out;
 }
 
 }  // namespace ismc

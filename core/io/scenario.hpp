@@ -21,7 +21,7 @@ Scenario default_scenario(const std::vector<std::string>& overrides = {});
 Scenario parse_scenario(YAML::Node root, const std::string& file);
 // The fully resolved scenario as YAML.
 YAML::Node resolved_yaml(const Scenario& s);
-// Validate `controller` and every `controllers.<name>` section; returns resolved sections.
-YAML::Node validate_controllers(const Scenario& s);
+// Refuse a `controller` that is not a registered controller's name.
+void check_controller(const Scenario& s);
 
 }  // namespace ismc

@@ -1,7 +1,5 @@
 #include "core/sim/scenario.hpp"
 
-#include "core/control/controller_registry.hpp"
-
 namespace ismc {
 
 Scenario::Scenario(const Scenario& o)
@@ -14,7 +12,7 @@ Scenario::Scenario(const Scenario& o)
       measurement(o.measurement),
       fk(o.fk),
       controller(o.controller),
-      controllers(YAML::Clone(o.controllers)),
+      controllers(o.controllers),
       fitness(YAML::Clone(o.fitness)),
       design(YAML::Clone(o.design)),
       perturbed_plant(o.perturbed_plant),
@@ -33,8 +31,8 @@ Scenario& Scenario::operator=(const Scenario& o) {
   controller = o.controller;
   perturbed_plant = o.perturbed_plant;
   plant = o.plant;
+  controllers = o.controllers;
   // reset() rebinds the handle; operator= would overwrite the node other copies still share
-  controllers.reset(YAML::Clone(o.controllers));
   fitness.reset(YAML::Clone(o.fitness));
   design.reset(YAML::Clone(o.design));
   return *this;
@@ -51,8 +49,7 @@ ControlContext control_context(const Scenario& s) {
 std::unique_ptr<Controller> make_controller(const Scenario& s, const StewartModel& nominal,
                                             const std::string& name) {
   const std::string n = name.empty() ? s.controller : name;
-  const ControllerEntry& e = ControllerRegistry::instance().get(n);
-  return e.make(s.controllers[n], s.source, nominal, control_context(s));
+  return s.controllers.at(n).make(nominal, control_context(s));
 }
 
 }  // namespace ismc

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/control/controller.hpp"
+#include "core/control/controller_set.hpp"
 #include "core/control/measurement_params.hpp"
 #include "core/model/model_schema.hpp"
 #include "core/model/stewart_model.hpp"
@@ -31,9 +32,9 @@ struct Scenario {
   MeasurementParams measurement;
   FkSolverParams fk;
   std::string controller = "task-ismc";
-  YAML::Node controllers{YAML::NodeType::Map};  // per-controller parameters, validated by each
-  YAML::Node fitness{YAML::NodeType::Map};      // validated by the fitness evaluator
-  YAML::Node design{YAML::NodeType::Map};       // validated by the design problem / designers
+  ControllerSet controllers;                // every controller's parsed parameters
+  YAML::Node fitness{YAML::NodeType::Map};  // validated by the fitness evaluator
+  YAML::Node design{YAML::NodeType::Map};   // validated by the design problem / designers
 
   bool perturbed_plant = true;  // false: the plant is the nominal model
   PlantParams plant;            // the plant's engine

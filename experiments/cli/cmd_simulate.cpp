@@ -114,11 +114,8 @@ int run(const SimulateArgs& a) {
     design_objectives(d, fitness, e, design_fitness);
     // the controller with the design's gains
     s.controller = d.space.controller;
-    YAML::Node section = s.controllers[s.controller];
-    if (!section.IsMap()) section = YAML::Node(YAML::NodeType::Map);
-    d.space.apply(d.x, section);
-    s.controllers[s.controller] = section;
-    validate_controllers(s);
+    // bound as the evaluator binds them: the same parameters, the same slots
+    s.controllers.set_values(s.controller, d.space.names(), d.x);
   } else if (!a.gains.empty()) {
     // a gains file is a mapping of the controller's parameters
     YAML::Node g;
@@ -128,14 +125,7 @@ int run(const SimulateArgs& a) {
       throw InputError(a.gains + ": cannot read gains file: " + e.what());
     }
     if (!g.IsMap()) throw InputError(a.gains + ": a gains file must be a mapping of parameters");
-    YAML::Node section = s.controllers[s.controller];
-    if (!section.IsMap()) section = YAML::Node(YAML::NodeType::Map);
-    for (const auto& kv : g) section[kv.first.as<std::string>()] = kv.second;
-    s.controllers[s.controller] = section;
-    const std::string file = s.source;
-    s.source = a.gains;
-    validate_controllers(s);
-    s.source = file;
+    s.controllers.merge(s.controller, g, a.gains);
   }
   s.trajectory.duration = duration;
   const YAML::Node resolved = resolved_yaml(s);

@@ -35,7 +35,7 @@ std::vector<PhiRow> phi_study(const Scenario& s, const std::vector<double>& phis
     for (double phi : phis) rows.push_back({c, phi, true, "", {}});
   std::vector<Scenario> per(rows.size(), s);  // prepared before the parallel region
   for (std::size_t i = 0; i < rows.size(); ++i)
-    per[i].controllers[rows[i].controller] = paper_gains(rows[i].phi);
+    per[i].controllers.parse(rows[i].controller, paper_gains(rows[i].phi), s.source);
   parallel_for(static_cast<int>(rows.size()), threads, [&](int i) {
     const ClosedLoop loop(per[i]);
     auto ctrl = make_controller(per[i], loop.nominal(), rows[i].controller);
@@ -54,8 +54,8 @@ StepTiming time_control_steps(const Scenario& s, long samples, int repeats) {
   const ClosedLoop loop(s);
   const PaperTrajectory traj(s.trajectory);
   Scenario sp = s;
-  sp.controllers["task-ismc"] = paper_gains(1.0);
-  sp.controllers["hybrid-ismc"] = paper_gains(1.0);
+  sp.controllers.parse("task-ismc", paper_gains(1.0), s.source);
+  sp.controllers.parse("hybrid-ismc", paper_gains(1.0), s.source);
   auto task = make_controller(sp, loop.nominal(), "task-ismc");
   auto hybrid = make_controller(sp, loop.nominal(), "hybrid-ismc");
   // the measurements along the exact trajectory, prepared first (the same for both laws)

@@ -51,10 +51,7 @@ Beyond beyond_the_paper(const Scenario& s, int threads) {
   est.fitness["factors"] = YAML::Load("[c_s, unmatched]");
   tru.fitness["factors"] = YAML::Load("[c_s, unmatched_true]");
   const FitnessEvaluator fe(est, space), ft(tru, space);
-  const YAML::Node gains =
-      ControllerRegistry::instance()
-          .get("task-ismc")
-          .resolve(s.controllers["task-ismc"], s.source, "controllers.task-ismc.");
+  const YAML::Node gains = s.controllers.at("task-ismc").yaml();
   const double paper_c1 = gains["C1"][0].as<double>();
   for (const auto& [label, c1] : std::vector<std::pair<std::string, double>>{
            {"paper gains", paper_c1}, {"C1 at the lower bound", 100.0}}) {

@@ -17,10 +17,7 @@ namespace {
 
 YAML::Node gains_node(const Point& x, const DesignSpace& space, const std::string& controller,
                       const Scenario& s) {
-  YAML::Node params =
-      ControllerRegistry::instance()
-          .get(controller)
-          .resolve(s.controllers[controller], s.source, "controllers." + controller + ".");
+  YAML::Node params = s.controllers.at(controller).yaml();
   space.apply(x, params);
   return params;
 }
@@ -145,7 +142,7 @@ Reproduction run(const Options& o) {
   // scenarios are prepared before the parallel region (yaml-cpp is not shared across threads)
   std::vector<Scenario> per_run(r.runs.size(), logged);
   for (std::size_t i = 0; i < r.runs.size(); ++i)
-    per_run[i].controllers[r.runs[i].controller] = YAML::Clone(r.runs[i].params);
+    per_run[i].controllers.parse(r.runs[i].controller, r.runs[i].params, s.source);
   parallel_for(static_cast<int>(r.runs.size()), o.threads, [&](int i) {
     ControllerRun& c = r.runs[i];
     const Scenario& sc = per_run[i];
@@ -163,7 +160,8 @@ Reproduction run(const Options& o) {
       say(o, std::to_string(r.ga_seeds.size()) + " GA designs of other seeds");
     std::vector<Scenario> per_seed(r.ga_seeds.size(), s);
     for (std::size_t i = 0; i < r.ga_seeds.size(); ++i)
-      per_seed[i].controllers["task-ismc"] = gains_node(r.ga_seeds[i].x, space, "task-ismc", s);
+      per_seed[i].controllers.parse("task-ismc", gains_node(r.ga_seeds[i].x, space, "task-ismc", s),
+                                    s.source);
     parallel_for(static_cast<int>(r.ga_seeds.size()), o.threads, [&](int i) {
       const ClosedLoop loop(per_seed[i]);
       auto ctrl = make_controller(per_seed[i], loop.nominal(), "task-ismc");
