@@ -88,6 +88,7 @@ target_link_libraries(test_stats PRIVATE ismc_bench_harness)
 target_link_libraries(test_suite_fronts PRIVATE ismc_bench_harness)
 target_link_libraries(test_interior_problems PRIVATE ismc_bench_harness)
 target_link_libraries(test_run_folders PRIVATE ismc_bench_harness)
+target_link_libraries(test_typed_configuration PRIVATE ismc_bench_harness)
 target_link_libraries(test_suite_weights PRIVATE ismc_bench_harness)
 target_link_libraries(test_held_out PRIVATE ismc_bench_harness)
 # the claims and their verdict rules are part of the ismc program, not of a library
@@ -119,3 +120,12 @@ if(ISMC_HAVE_PYTHON)
   set_tests_properties(python.module PROPERTIES LABELS cli
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISMC_BIN=$<TARGET_FILE:ismc>")
 endif()
+
+# One typed configuration (docs/architecture.md): no struct or class in core/ holds YAML after a
+# scenario is loaded, and the checker's self-test (YAML members in a synthetic tree are reported).
+add_test(NAME typed_config.no_yaml_member_in_core
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_typed_config.py ${PROJECT_SOURCE_DIR})
+add_test(NAME typed_config.checker_self_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_typed_config.py --self-test)
+set_tests_properties(typed_config.no_yaml_member_in_core typed_config.checker_self_test
+                     PROPERTIES LABELS unit)

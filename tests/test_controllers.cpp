@@ -6,8 +6,8 @@
 #include "core/control/controller_registry.hpp"
 #include "core/control/gains.hpp"
 #include "core/control/sliding_surface.hpp"
+#include "core/design/scenario.hpp"
 #include "core/io/scenario.hpp"
-#include "core/sim/scenario.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/message_checks.hpp"
 

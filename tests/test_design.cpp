@@ -6,9 +6,9 @@
 #include "core/design/batch.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
+#include "core/design/scenario.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/lockstep.hpp"
-#include "core/sim/scenario.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/message_checks.hpp"
 #include "tests/registry_support.hpp"
@@ -118,7 +118,7 @@ TEST_F(QuickFitness, TermsAreTheRunsSlidingVariableSumAndUnmatchedTermWeightedAs
                 .reason.find("out of bounds: C1_3 = 87 outside [100, 400]"),
             std::string::npos);
 
-  s.fitness = YAML::Load("{weights: [0.02, 0.6]}");
+  s.fitness = fitness_config_from(YAML::Load("{weights: [0.02, 0.6]}"), s);
   const Evaluation w = FitnessEvaluator(s, extended_box("task-ismc")).evaluate(paper_point());
   const double nll = std::pow(c_s / 0.02, 2) + std::pow(u_m / 0.6, 2);
   EXPECT_NEAR(w.neg_log_fitness(), nll, 1e-12 * nll);
@@ -126,10 +126,10 @@ TEST_F(QuickFitness, TermsAreTheRunsSlidingVariableSumAndUnmatchedTermWeightedAs
 }
 
 TEST_F(QuickFitness, BadCandidatesScoreZeroWithReasonAndTheBatchGoesOn) {
-  s.design = YAML::Load(
-      "{space: [{name: Kp_1, lower: 1, upper: 1.0e12}, "
-      "{name: Kd_1, lower: -10, upper: 1000}]}");
-  const FitnessEvaluator f(s, design_space_from(s.design, "task-ismc", s.source));
+  s.design = design_section_from(YAML::Load("{space: [{name: Kp_1, lower: 1, upper: 1.0e12}, "
+                                            "{name: Kd_1, lower: -10, upper: 1000}]}"),
+                                 s.source);
+  const FitnessEvaluator f(s, design_space_of(s.design, "task-ismc"));
   const BatchEvaluator batch(f, 2);
   const std::vector<Point> pts{{4e4, 400},   // fine
                                {4e4, 2000},  // out of bounds
@@ -153,8 +153,9 @@ TEST_F(QuickFitness, BadCandidatesScoreZeroWithReasonAndTheBatchGoesOn) {
 TEST_F(QuickFitness, ReachingSurfaceOffsetIsPenalised) {
   // smc starts off its surface when the plant starts off the trajectory: |s(0)| > limit
   s.simulation.initial_offset << 0.001, 0, 0, 0, 0, 0;
-  s.design = YAML::Load("{controller: smc, space: [{name: Lambda_1, lower: 50, upper: 200}]}");
-  const FitnessEvaluator f(s, design_space_from(s.design, "task-ismc", s.source));
+  s.design = design_section_from(
+      YAML::Load("{controller: smc, space: [{name: Lambda_1, lower: 50, upper: 200}]}"), s.source);
+  const FitnessEvaluator f(s, design_space_of(s.design, "task-ismc"));
   const Evaluation e = f.evaluate({117});
   EXPECT_EQ(e.fitness, 0.0);
   EXPECT_NE(e.reason.find("|s(0)|"), std::string::npos) << e.reason;
@@ -165,8 +166,10 @@ TEST_F(QuickFitness, ReachingSurfaceOffsetIsPenalised) {
 TEST_F(QuickFitness, PerturbationListChangesTheTermsMeanAndWorstAggregateThem) {
   const Point x = paper_point();
   auto terms = [&](const std::string& perturbations, const std::string& aggregate) {
-    s.fitness = YAML::Load("{perturbations: " + perturbations + ", aggregate: " + aggregate +
-                           ", weights: [0.02, 0.6]}");
+    s.fitness =
+        fitness_config_from(YAML::Load("{perturbations: " + perturbations +
+                                       ", aggregate: " + aggregate + ", weights: [0.02, 0.6]}"),
+                            s);
     const Evaluation e = FitnessEvaluator(s, extended_box("task-ismc")).evaluate(x);
     EXPECT_TRUE(e.ok()) << perturbations << ": " << e.reason;
     return e.terms;
@@ -193,7 +196,8 @@ TEST_F(QuickFitness, PerturbationListChangesTheTermsMeanAndWorstAggregateThem) {
 TEST_F(QuickFitness, PerturbationEntryMeasurementReplacesTheScenariosChain) {
   const Point x = paper_point();
   auto terms = [&](const std::string& perturbations) {
-    s.fitness = YAML::Load("{perturbations: " + perturbations + ", weights: [0.02, 0.6]}");
+    s.fitness = fitness_config_from(
+        YAML::Load("{perturbations: " + perturbations + ", weights: [0.02, 0.6]}"), s);
     const Evaluation e = FitnessEvaluator(s, extended_box("task-ismc")).evaluate(x);
     EXPECT_TRUE(e.ok()) << perturbations << ": " << e.reason;
     return e.terms;
@@ -206,9 +210,10 @@ TEST_F(QuickFitness, PerturbationEntryMeasurementReplacesTheScenariosChain) {
   EXPECT_EQ(fine, same);
   // chattering (TV of u1) grows with the quantisation step
   EXPECT_GT(coarse[2], 2.0 * fine[2]);
-  s.fitness = YAML::Load("{perturbations: [{measurement: {length_quantisation: 1.0e-5}}]}");
   try {
-    FitnessEvaluator(s, extended_box("task-ismc"));
+    // refused when the section is parsed (at load), before any evaluator exists
+    fitness_config_from(
+        YAML::Load("{perturbations: [{measurement: {length_quantisation: 1.0e-5}}]}"), s);
     ADD_FAILURE() << "an unknown measurement key was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(
@@ -243,18 +248,19 @@ TEST(DesignCli, NonPositiveThreadsRefused) {
 }
 TEST(DesignCli, EmptyBoxRefused) {
   expect_exit2("design --scenario experiments/scenarios/quick.yaml --set 'design.space=[]'",
-               {"quick.yaml", "design.space", "non-empty list"});
+               {"--set 'design.space=[]'", "design.space", "non-empty list"});
 }
 TEST(DesignCli, InvertedBoxRefused) {
   expect_exit2(
       "design --scenario experiments/scenarios/quick.yaml "
       "--set 'design.space=[{name: K_1, lower: 9000, upper: 5000}]'",
-      {"quick.yaml", "design.space[0].lower", "9000", "<= design.space[0].upper"});
+      {"--set 'design.space=[{name: K_1", "design.space[0].lower", "9000",
+       "<= design.space[0].upper"});
 }
 TEST(DesignCli, UnknownDesignSectionKeyRefused) {
   const std::string err = expect_exit2(
       "design --scenario experiments/scenarios/quick.yaml --set design.gaa.population=3",
-      {"quick.yaml", "design.gaa", "allowed keys in 'design'"});
+      {"--set 'design.gaa.population=3'", "design.gaa", "allowed keys in 'design'"});
   // the value and the known section `ga` named by themselves, not only inside the key
   const std::string rest = test::without(err, "design.gaa");
   EXPECT_TRUE(test::contains_token(rest, "population: 3")) << err;

@@ -50,13 +50,13 @@ TEST(HeldOut, DesignsNeverSeeTheHeldOutInstancesWhichAreReportedPerDesigner) {
 
   const SuiteProblem& p = spec.problems[0];
   const Scenario training = load_scenario(p.scenario_file, p.sets);
-  const FitnessEvaluator train(training, design_space_from(training.design, "task-ismc", ""));
+  const FitnessEvaluator train(training, design_space_of(training.design, "task-ismc"));
   HeldOutSet held(p);
   std::vector<std::unique_ptr<FitnessEvaluator>> instances;
   for (std::size_t i = 0; i < p.held_out.size(); ++i) {
     const Scenario sc = held.scenario(i);
-    instances.push_back(std::make_unique<FitnessEvaluator>(
-        sc, design_space_from(sc.design, sc.controller, sc.source)));
+    instances.push_back(
+        std::make_unique<FitnessEvaluator>(sc, design_space_of(sc.design, sc.controller)));
   }
   std::ifstream csv(out + "/held_out.csv");
   std::string header;

@@ -30,8 +30,9 @@ struct LockstepBatch : ::testing::Test {
       space += "{name: C1_" + std::to_string(i) + ", lower: 0, upper: 3000}, ";
     for (int i = 1; i <= 6; ++i)
       space += "{name: K_" + std::to_string(i) + ", lower: 0, upper: 3.0e6}, ";
-    s.design = YAML::Load(space + "{name: phi, lower: 0, upper: 2}]}");
-    f = std::make_unique<FitnessEvaluator>(s, design_space_from(s.design, "task-ismc", s.source));
+    s.design =
+        design_section_from(YAML::Load(space + "{name: phi, lower: 0, upper: 2}]}"), s.source);
+    f = std::make_unique<FitnessEvaluator>(s, design_space_of(s.design, "task-ismc"));
     std::mt19937_64 rng(20261214);
     for (int c = 0; c < 64; ++c) {
       Point x;
@@ -91,10 +92,11 @@ TEST_F(LockstepBatch, ACandidatesResultDependsOnNeitherItsBatchNorItsLaneNorTheT
 // Several plants (fitness.perturbations, one with its own measurement chain) and the worst case
 // over them: a lane that fails on the first plant ends there, as on the scalar path.
 TEST_F(LockstepBatch, AgreesOnASetOfPlantsWithTheirOwnMeasurementChainsAndTheWorstCase) {
-  s.fitness = YAML::Load(
-      "{aggregate: worst, perturbations: [{platform_mass_factor: 1.4}, "
-      "{platform_mass_factor: 0.8, measurement: {length_quantization: 1.0e-5}}]}");
-  const FitnessEvaluator plants(s, design_space_from(s.design, "task-ismc", s.source));
+  s.fitness = fitness_config_from(
+      YAML::Load("{aggregate: worst, perturbations: [{platform_mass_factor: 1.4}, "
+                 "{platform_mass_factor: 0.8, measurement: {length_quantization: 1.0e-5}}]}"),
+      s);
+  const FitnessEvaluator plants(s, design_space_of(s.design, "task-ismc"));
   ASSERT_EQ(plants.evaluator().rfind("lock-step", 0), 0u) << plants.evaluator();
   const std::vector<Point> some(xs.begin(), xs.begin() + 20);
   const std::vector<Evaluation> fast = plants.evaluate_batch(some, 2);
@@ -114,7 +116,7 @@ TEST_F(LockstepBatch, AgreesWithControlHeldOverSeveralStepsWithAndWithoutHoldCom
   for (bool hold : {true, false}) {
     s.simulation.control_every = 4;
     s.simulation.hold_compensation = hold;
-    const FitnessEvaluator held(s, design_space_from(s.design, "task-ismc", s.source));
+    const FitnessEvaluator held(s, design_space_of(s.design, "task-ismc"));
     // gains of the paper box's size, which the slower sampling still stabilises
     std::vector<Point> some;
     std::mt19937_64 rng(11);
@@ -184,11 +186,12 @@ TEST(Lockstep, ServesEveryControllerWithNoiseOnTheClosedFormPlantAndSaysWhyNotOt
   s.measurement.exact = true;
   EXPECT_NE(lockstep_unsupported(s, "pid").find("measurement.exact"), std::string::npos);
   s = load_scenario("experiments/scenarios/quick.yaml");
-  s.design = YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}");
-  const FitnessEvaluator hybrid(s, design_space_from(s.design, "hybrid-ismc", s.source));
+  s.design =
+      design_section_from(YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}"), s.source);
+  const FitnessEvaluator hybrid(s, design_space_of(s.design, "hybrid-ismc"));
   EXPECT_EQ(hybrid.evaluator().rfind("lock-step", 0), 0u) << hybrid.evaluator();
-  s.fitness = YAML::Load("{factors: [unmatched_true]}");
-  const FitnessEvaluator truth(s, design_space_from(s.design, "hybrid-ismc", s.source));
+  s.fitness = fitness_config_from(YAML::Load("{factors: [unmatched_true]}"), s);
+  const FitnessEvaluator truth(s, design_space_of(s.design, "hybrid-ismc"));
   EXPECT_EQ(truth.evaluator().rfind("scalar (lock-step not used: it does not compute", 0), 0u)
       << truth.evaluator();
 }

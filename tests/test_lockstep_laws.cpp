@@ -82,12 +82,13 @@ Scenario scenario_of(const Config& c, const std::string& controller) {
   }
   // weights given: no reference run at the scenario's own gains
   // and no |s(0)| limit (smc starts off its surface)
-  s.fitness = YAML::Load("{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9}");
+  s.fitness = fitness_config_from(YAML::Load("{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9}"), s);
   if (c.plants)
-    s.fitness = YAML::Load(
-        "{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9, aggregate: worst, perturbations: "
-        "[{platform_mass_factor: 1.3}, {platform_mass_factor: 0.8, measurement: "
-        "{length_noise: 6.0e-7, rate_noise: 1.0e-5, seed: 5}}]}");
+    s.fitness = fitness_config_from(
+        YAML::Load("{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9, aggregate: worst, perturbations: "
+                   "[{platform_mass_factor: 1.3}, {platform_mass_factor: 0.8, measurement: "
+                   "{length_noise: 6.0e-7, rate_noise: 1.0e-5, seed: 5}}]}"),
+        s);
   if (c.actuator) {
     ActuatorParams& a = s.plant.actuator;
     a.model = ActuatorModel::first_order;
@@ -97,7 +98,7 @@ Scenario scenario_of(const Config& c, const std::string& controller) {
   }
   s.simulation.control_every = c.control_every;
   s.simulation.hold_compensation = c.hold;
-  s.design = YAML::Load(box_of(controller));
+  s.design = design_section_from(YAML::Load(box_of(controller)), s.source);
   return s;
 }
 
@@ -123,7 +124,7 @@ TEST_P(LockstepLaws, EveryTermOfEveryCandidateIsTheScalarLoopsBitsAtEveryLaneCou
   for (const Config& c : kConfigs) {
     SCOPED_TRACE(controller + ", " + c.name);
     const Scenario s = scenario_of(c, controller);
-    const DesignSpace space = design_space_from(s.design, controller, s.source);
+    const DesignSpace space = design_space_of(s.design, controller);
     const FitnessEvaluator widest(s, space);
     ASSERT_EQ(widest.evaluator().rfind("lock-step", 0), 0u) << widest.evaluator();
     const std::vector<Point> xs = candidates(widest, 20261216);
@@ -206,12 +207,13 @@ TEST(LockstepLaws, EveryParameterOfEveryLawChangesTheKernelsResult) {
     s.trajectory.duration = 0.05;
     s.measurement.length_noise = 3e-7;
     s.measurement.rate_noise = 2e-5;
-    s.fitness = YAML::Load("{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9}");
+    s.fitness = fitness_config_from(YAML::Load("{weights: [1.0e-3, 1.0e5], s0_limit: 1.0e9}"), s);
     const auto proto = s.controllers.share(controller);
     for (const ParameterSlot& slot : proto->slots()) {
       SCOPED_TRACE(controller + "." + slot.name);
-      s.design = YAML::Load("{space: [{name: " + slot.name + ", lower: 0, upper: 1.0e9}]}");
-      const FitnessEvaluator f(s, design_space_from(s.design, controller, s.source));
+      s.design = design_section_from(
+          YAML::Load("{space: [{name: " + slot.name + ", lower: 0, upper: 1.0e9}]}"), s.source);
+      const FitnessEvaluator f(s, design_space_of(s.design, controller));
       const double v0 = value_of(*proto, controller, slot);
       const double v1 = v0 > 0 ? 1.2 * v0 : 0.5;
       const std::vector<Evaluation> moved = f.evaluate_batch({{v0}, {v1}}, 1);

@@ -21,13 +21,13 @@ namespace {
 
 Scenario quick_with(const std::string& objectives) {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
-  s.fitness["objectives"] = YAML::Load(objectives);
+  s.fitness = fitness_config_from(YAML::Load("{objectives: " + objectives + "}"), s);
   return s;
 }
 
 TEST(Objectives, U1RmsIsTheRmsOfTheRunsOwnSwitchingPartOverLegsAndTime) {
   const Scenario s = quick_with("[u1_rms, deviation, rmse_x]");
-  const FitnessEvaluator fitness(s, design_space_from(s.design, s.controller, s.source));
+  const FitnessEvaluator fitness(s, design_space_of(s.design, s.controller));
   const ObjectiveSet set(fitness.config().objectives, s);
   const Evaluation e = fitness.evaluate_reference();
   ASSERT_TRUE(e.ok()) << e.reason;
@@ -80,7 +80,7 @@ class Counting : public Objective {
 
 TEST(Objectives, TheObjectivesComeFromTheSameEvaluationAsTheScalarFitness) {
   const Scenario s = quick_with("[deviation, {name: chattering, reference: 5.0e+4}]");
-  const FitnessEvaluator fitness(s, design_space_from(s.design, s.controller, s.source));
+  const FitnessEvaluator fitness(s, design_space_of(s.design, s.controller));
   const BatchEvaluator batch(fitness, 2);
   const Counting counting(batch);
   const MultiObjectiveProblem multi(fitness, s.source);
@@ -113,7 +113,7 @@ TEST(Objectives, TheObjectivesComeFromTheSameEvaluationAsTheScalarFitness) {
 
 TEST(Objectives, ASingleObjectiveProblemHasNone) {
   const Scenario s = load_scenario("experiments/scenarios/quick.yaml");
-  const FitnessEvaluator fitness(s, design_space_from(s.design, s.controller, s.source));
+  const FitnessEvaluator fitness(s, design_space_of(s.design, s.controller));
   const MultiObjectiveProblem multi(fitness, s.source);
   EXPECT_TRUE(multi.set.empty());
   EXPECT_TRUE(multi.reference.empty());
@@ -160,8 +160,10 @@ TEST(Objectives, EveryMultiObjectiveDesignerResumesFromAPartialLogToTheSameFront
     req.designer = d;
     req.budget = {40, 0};
     req.seed = 2;
-    s.design = YAML::Load(d.rfind("pagmo_mo:", 0) == 0 ? "{pagmo_mo: {population: 8}}"
-                                                       : "{scalarised: {divisions: 3}}");
+    s.design = design_section_from(
+        YAML::Load(d.rfind("pagmo_mo:", 0) == 0 ? "{pagmo_mo: {population: 8}}"
+                                                : "{scalarised: {divisions: 3}}"),
+        s.source);
     const DesignOutcome full = run_design(s, req);
     ASSERT_EQ(full.history.size(), 40u);
     ASSERT_FALSE(full.front_csv.empty());

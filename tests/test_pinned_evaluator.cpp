@@ -75,25 +75,26 @@ TEST_F(PinnedEvaluator, SensorNoiseOfAnySizeOnLengthsOrRatesStaysLockStep) {
 // Every plant of fitness.perturbations is asked: the second one's exact measurement puts the
 // whole problem on the scalar path; without it, both plants are lock-step.
 TEST_F(PinnedEvaluator, EveryPlantOfThePerturbationListDecidesNotOnlyTheFirst) {
-  s.fitness =
-      YAML::Load("{perturbations: [{platform_mass_factor: 1.4}, {platform_mass_factor: 0.8}]}");
+  s.fitness = fitness_config_from(
+      YAML::Load("{perturbations: [{platform_mass_factor: 1.4}, {platform_mass_factor: 0.8}]}"), s);
   EXPECT_EQ(path(), "lock-step (sse2, 2 lanes)");
-  s.fitness = YAML::Load(
-      "{perturbations: [{platform_mass_factor: 1.4}, "
-      "{platform_mass_factor: 0.8, measurement: {exact: true}}]}");
+  s.fitness =
+      fitness_config_from(YAML::Load("{perturbations: [{platform_mass_factor: 1.4}, "
+                                     "{platform_mass_factor: 0.8, measurement: {exact: true}}]}"),
+                          s);
   EXPECT_EQ(path().rfind(std::string(kScalar) + "it needs the measurement chain", 0), 0u) << path();
 }
 
 // Every controller is lock-step; a factor that needs the true perturbation is scalar, naming it.
 TEST_F(PinnedEvaluator, EveryControllerIsLockStepAndUnmatchedTrueIsScalarNamingIt) {
-  s.design = YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}");
+  s.design =
+      design_section_from(YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}"), s.source);
   for (const char* c : {"task-ismc", "smc", "hybrid-ismc"}) {
-    const FitnessEvaluator f(s, design_space_from(s.design, c, s.source), SimdSet::sse2);
+    const FitnessEvaluator f(s, design_space_of(s.design, c), SimdSet::sse2);
     EXPECT_EQ(f.evaluator(), "lock-step (sse2, 2 lanes)") << c;
   }
-  s.fitness = YAML::Load("{factors: [c_s, unmatched_true]}");
-  const FitnessEvaluator truth(s, design_space_from(s.design, "hybrid-ismc", s.source),
-                               SimdSet::sse2);
+  s.fitness = fitness_config_from(YAML::Load("{factors: [c_s, unmatched_true]}"), s);
+  const FitnessEvaluator truth(s, design_space_of(s.design, "hybrid-ismc"), SimdSet::sse2);
   EXPECT_EQ(truth.evaluator(),
             std::string(kScalar) + "it does not compute unmatched_true (a fitness factor))");
 }
@@ -102,9 +103,10 @@ TEST_F(PinnedEvaluator, EveryControllerIsLockStepAndUnmatchedTrueIsScalarNamingI
 // (its reason names the variable), the other 3 fill one full pack and one half pack, and each is
 // the scalar evaluation of its own point, in input order.
 TEST_F(PinnedEvaluator, AnOddNumberOfRunnableCandidatesFillsALastPartialPackInInputOrder) {
-  s.design = YAML::Load(
-      "{space: [{name: C1_1, lower: 100, upper: 400}, {name: K_1, lower: 5000, upper: 15000}]}");
-  const FitnessEvaluator f(s, design_space_from(s.design, "task-ismc", s.source), SimdSet::sse2);
+  s.design = design_section_from(YAML::Load("{space: [{name: C1_1, lower: 100, upper: 400}, {name: "
+                                            "K_1, lower: 5000, upper: 15000}]}"),
+                                 s.source);
+  const FitnessEvaluator f(s, design_space_of(s.design, "task-ismc"), SimdSet::sse2);
   const Point a{100, 15000}, out{99, 15000}, b{150, 15000}, c{400, 5000};  // 99 < C1_1's 100
   const std::vector<Evaluation> ev = f.evaluate_batch({a, out, b, c}, 1);
   ASSERT_EQ(ev.size(), 4u);

@@ -85,7 +85,7 @@ TEST(PinnedLandscape, AFitNeedsMoreRowsThanFeaturesAndNoReciprocalOfAVariableTha
 // factors [unmatched, rmse_z, c_s] and term k = k + 0.5, they are terms 1, 8 and 0.
 TEST(PinnedLandscape, FactorTermsAreTheTermsOfTheFactorNamesInFactorOrder) {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
-  s.fitness = YAML::Load("{factors: [unmatched, rmse_z, c_s]}");
+  s.fitness = fitness_config_from(YAML::Load("{factors: [unmatched, rmse_z, c_s]}"), s);
   const FitnessEvaluator f(s, paper_box("task-ismc"));
   ASSERT_EQ(fitness_term_names()[8], "rmse_z");
   Evaluation e;
@@ -99,8 +99,8 @@ struct PinnedLandscapeOnQuick : ::testing::Test {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
   std::unique_ptr<FitnessEvaluator> f;
   void use(const std::string& space) {
-    s.design = YAML::Load(space);
-    f = std::make_unique<FitnessEvaluator>(s, design_space_from(s.design, "task-ismc", s.source));
+    s.design = design_section_from(YAML::Load(space), s.source);
+    f = std::make_unique<FitnessEvaluator>(s, design_space_of(s.design, "task-ismc"));
   }
 };
 

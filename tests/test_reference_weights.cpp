@@ -28,7 +28,7 @@ TEST(ReferenceWeights, TwoControllersOnOneProblemAreScoredAgainstTheSameReferenc
   // by default each controller is normalised at its own gains: the weights differ
   EXPECT_NE(own_task.weights(), own_hybrid.weights());
 
-  s.fitness = YAML::Load("{reference: {controller: task-ismc}}");
+  s.fitness = fitness_config_from(YAML::Load("{reference: {controller: task-ismc}}"), s);
   const FitnessEvaluator task(s, paper_box("task-ismc"));
   const FitnessEvaluator hybrid(s, hybrid_box("hybrid-ismc"));
   EXPECT_EQ(task.reference_terms(), hybrid.reference_terms());
@@ -54,21 +54,21 @@ TEST(ReferenceWeights, TwoControllersOnOneProblemAreScoredAgainstTheSameReferenc
 
 TEST(ReferenceWeights, ParametersOverrideTheScenarioEntryAndBadInputIsRefused) {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
-  s.fitness = YAML::Load("{reference: {controller: task-ismc, parameters: {phi: 0.5}}}");
+  s.fitness = fitness_config_from(
+      YAML::Load("{reference: {controller: task-ismc, parameters: {phi: 0.5}}}"), s);
   const FitnessEvaluator with_phi(s, paper_box("hybrid-ismc"));
   Scenario t = load_scenario("experiments/scenarios/quick.yaml");
   t.controllers.merge("task-ismc", YAML::Load("{phi: 0.5}"), t.source);
   const FitnessEvaluator own(t, paper_box("task-ismc"));
   EXPECT_EQ(with_phi.weights(), own.weights());
   // written back in the resolved scenario (and only when given)
-  EXPECT_EQ(fitness_yaml(fitness_config_from(s))["reference"]["controller"].as<std::string>(),
-            "task-ismc");
-  EXPECT_FALSE(fitness_yaml(fitness_config_from(t))["reference"].IsDefined());
+  EXPECT_EQ(fitness_yaml(s.fitness)["reference"]["controller"].as<std::string>(), "task-ismc");
+  EXPECT_EQ(fitness_yaml(s.fitness)["reference"]["parameters"]["phi"].as<double>(), 0.5);
+  EXPECT_FALSE(fitness_yaml(t.fitness)["reference"].IsDefined());
 
   const auto refused = [&](const std::string& yaml, const std::string& key) {
-    s.fitness = YAML::Load(yaml);
     try {
-      fitness_config_from(s);
+      fitness_config_from(YAML::Load(yaml), s);
       ADD_FAILURE() << yaml << " was accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
@@ -87,19 +87,21 @@ TEST(ReferenceWeights, ParametersOverrideTheScenarioEntryAndBadInputIsRefused) {
 // design.controller says otherwise; a short design beats the hybrid's reference gains (the
 // eq. 43-44 gains reused, phi = 1), on the hybrid's own scale and on the task-space ISMC's.
 TEST(HybridDesign, TheHybridsSpaceIsDesignedAndItsBestBeatsItsReferenceGains) {
-  const DesignSpace space = design_space_from(YAML::Load("{space: hybrid}"), "task-ismc", "f");
+  const DesignSpace space =
+      design_space_of(design_section_from(YAML::Load("{space: hybrid}"), "f"), "task-ismc");
   EXPECT_EQ(space.controller, "hybrid-ismc");
   ASSERT_EQ(space.dimension(), 13);
   EXPECT_EQ(space.variables[12].name, "phi");
   EXPECT_EQ(space.variables[6].lower, 500.0);
-  EXPECT_EQ(
-      design_space_from(YAML::Load("{space: hybrid, controller: task-ismc}"), "x", "f").controller,
-      "task-ismc");
+  EXPECT_EQ(design_space_of(
+                design_section_from(YAML::Load("{space: hybrid, controller: task-ismc}"), "f"), "x")
+                .controller,
+            "task-ismc");
 
   for (const std::string fitness : {"{}", "{reference: {controller: task-ismc}}"}) {
     Scenario s = load_scenario("experiments/scenarios/quick.yaml");
-    s.design = YAML::Load("{space: hybrid}");
-    s.fitness = YAML::Load(fitness);
+    s.design = design_section_from(YAML::Load("{space: hybrid}"), s.source);
+    s.fitness = fitness_config_from(YAML::Load(fitness), s);
     DesignRequest req;
     req.designer = "nlopt:LN_SBPLX";
     req.budget = {60, 0};

@@ -25,7 +25,7 @@ bool uses_seed(const std::string& name) {
 std::vector<std::vector<double>> evaluations(const std::string& name, std::uint64_t seed,
                                              const std::string& design_section = "{}") {
   Scenario sc = load_scenario("experiments/scenarios/quick.yaml");
-  sc.design = YAML::Load(design_section);
+  sc.design = design_section_from(YAML::Load(design_section), sc.source);
   DesignRequest req;
   req.designer = name;
   req.budget = {40, 0};
@@ -95,8 +95,9 @@ TEST(SeedIndependence, RandomStartMakesLocalDesignersSeedDependent) {
   }
   EXPECT_GE(checked, 1);  // compass at least, with ipopt, ceres, nlopt:LN_* if built
   Scenario sc = load_scenario("experiments/scenarios/quick.yaml");
-  sc.design =
-      YAML::Load("{compass: {random_start: true}, nlopt: {random_start: true, start: [1]}}");
+  sc.design = design_section_from(
+      YAML::Load("{compass: {random_start: true}, nlopt: {random_start: true, start: [1]}}"),
+      sc.source);
   DesignRequest req;
   req.designer = "nlopt:LN_COBYLA";
   req.budget = {10, 0};

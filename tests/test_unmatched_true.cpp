@@ -113,7 +113,8 @@ TEST(UnmatchedTrue, AsAFactorTheEvaluatorUsesTheScalarPathAndSaysWhy) {
   const auto& names = fitness_term_names();
   const std::size_t k = std::find(names.begin(), names.end(), "unmatched_true") - names.begin();
   ASSERT_LT(k, names.size());
-  s.fitness = YAML::Load("{factors: [c_s, unmatched_true], weights: [0, 1]}");
+  s.fitness =
+      fitness_config_from(YAML::Load("{factors: [c_s, unmatched_true], weights: [0, 1]}"), s);
   const FitnessEvaluator f(s, paper_box("task-ismc"));
   EXPECT_NE(f.evaluator().find("scalar"), std::string::npos) << f.evaluator();
   EXPECT_NE(f.evaluator().find("unmatched_true"), std::string::npos) << f.evaluator();
@@ -127,7 +128,7 @@ TEST(UnmatchedTrue, AsAFactorTheEvaluatorUsesTheScalarPathAndSaysWhy) {
   // the unit weight makes the factor exp(-(1e-12)^2) = 1: the fitness is c_s's alone
   EXPECT_NEAR(e.fitness, std::exp(-std::pow(e.terms[0] / f.weights()[0], 2)), 1e-15);
 
-  s.fitness = YAML::Load("{factors: [c_s, unmatched]}");
+  s.fitness = fitness_config_from(YAML::Load("{factors: [c_s, unmatched]}"), s);
   const Evaluation plain = FitnessEvaluator(s, paper_box("task-ismc")).evaluate(x);
   EXPECT_EQ(plain.terms[k], 0.0);
 }

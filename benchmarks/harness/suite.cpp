@@ -55,7 +55,7 @@ bool has_own_run(const SuiteSpec& spec, const SuiteProblem& p, std::size_t desig
 // The evaluations an interrupted run logged, the file rewritten to exactly them (an unfinished
 // last line dropped) so that the resumed run appends after them.
 std::vector<EvaluationRecord> logged_evaluations(const Scenario& s, const std::string& history) {
-  const DesignSpace space = design_space_from(s.design, s.controller, s.source);
+  const DesignSpace space = design_space_of(s.design, s.controller);
   auto log =
       parse_history_csv(read_text_file(history), history, space.names(), fitness_term_names());
   write_file_atomic(history, history_csv(log, space.names(), fitness_term_names()));

@@ -163,17 +163,12 @@ SuiteSpec load_suite(const std::string& path) {
         throw InputError(p.scenario_file +
                          ": no such scenario file (scenario paths are relative "
                          "to the suite file)");
-      const Scenario sc = load_scenario(p.scenario_file, p.sets);
-      validate_design_section(sc);
-      fitness_config_from(sc);
-      design_space_from(sc.design, sc.controller, sc.source);
+      const Scenario sc = load_scenario(p.scenario_file, p.sets);  // every section validated
       // with the problem's options, which decide whether it uses the seed (random_start)
       p.uses_seed.clear();
       for (const auto& d : s.designers) {
-        const std::string family = d.substr(0, d.find(':'));
         try {
-          p.uses_seed.push_back(
-              DesignerRegistry::instance().make(d, sc.design[family], sc.source)->uses_seed());
+          p.uses_seed.push_back(make_designer(sc.design, d, sc.source)->uses_seed());
         } catch (const InputError& e) {
           throw InputError("designer '" + d + "': " + e.what());
         }
@@ -182,8 +177,7 @@ SuiteSpec load_suite(const std::string& path) {
       if (!front.IsDefined() || front.IsNull())
         p.full_task = full_task_instances(sc.trajectory.duration);
       if (front.IsDefined() && !front.IsNull())
-        p.front = front_normalisation(front, fitness_config_from(sc).objectives.size(), path,
-                                      at + ".front.");
+        p.front = front_normalisation(front, sc.fitness.objectives.size(), path, at + ".front.");
     } catch (const InputError& e) {
       throw InputError(path + ": " + at + " (problem '" + p.name + "', scenario '" + p.scenario +
                        "'): " + e.what());

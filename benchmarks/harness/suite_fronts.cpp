@@ -120,8 +120,8 @@ void write_fronts(const SuiteSpec& spec, const SuiteProblem& p, const std::strin
   t.runs << std::setprecision(17);  // every digit: the hypervolumes are checked and re-read
   t.attainment << std::setprecision(17);
   const Scenario sc = load_scenario(p.scenario_file, p.sets);
-  const ObjectiveSet objectives(fitness_config_from(sc).objectives, sc);
-  const auto vars = design_space_from(sc.design, sc.controller, sc.source).names();
+  const ObjectiveSet objectives(sc.fitness.objectives, sc);
+  const auto vars = design_space_of(sc.design, sc.controller).names();
   const auto& terms = fitness_term_names();
 
   // every finished run's objectives, per designer

@@ -96,7 +96,7 @@ std::vector<HeldOutInstance> held_out_instances(const YAML::Node& node, const Sc
   const std::string key = at + ".held_out";
   if (!node.IsSequence() || node.size() == 0)
     throw InputError(bad_value(suite_file, key, to_yaml(node), "a non-empty list of {name, set}"));
-  const DesignSpace space = design_space_from(training.design, training.controller, "");
+  const DesignSpace space = design_space_of(training.design, training.controller);
   const std::string trained = to_yaml(resolved_yaml(training));
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string ik = key + "[" + std::to_string(i) + "]";
@@ -129,11 +129,10 @@ std::vector<HeldOutInstance> held_out_instances(const YAML::Node& node, const Sc
     Scenario sc;
     try {
       sc = load_scenario(scenario_file, joined(sets, h.sets));
-      fitness_config_from(sc);
     } catch (const InputError& e) {
       throw InputError(suite_file + ": key '" + ik + "' (instance '" + h.name + "'): " + e.what());
     }
-    const DesignSpace hs = design_space_from(sc.design, sc.controller, sc.source);
+    const DesignSpace hs = design_space_of(sc.design, sc.controller);
     if (hs.names() != space.names() || hs.lower() != space.lower() || hs.upper() != space.upper() ||
         hs.controller != space.controller)
       r.fail("set", to_yaml(set),
@@ -155,8 +154,7 @@ void HeldOutSet::build() {
   if (!evaluators_.empty()) return;
   for (std::size_t i = 0; i < p_.held_out.size(); ++i) {
     const Scenario sc = scenario(i);
-    auto f = std::make_unique<FitnessEvaluator>(
-        sc, design_space_from(sc.design, sc.controller, sc.source));
+    auto f = std::make_unique<FitnessEvaluator>(sc, design_space_of(sc.design, sc.controller));
     reference_.push_back(f->evaluate_reference().fitness);
     evaluators_.push_back(std::move(f));
   }

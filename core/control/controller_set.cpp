@@ -33,6 +33,11 @@ void ControllerSet::parse(const std::string& name, const YAML::Node& params,
       path_of(name));
 }
 
+void ControllerSet::set(const std::string& name, std::shared_ptr<const ControllerPrototype> p) {
+  ControllerRegistry::instance().get(name);  // a known controller
+  by_name_[name] = std::move(p);
+}
+
 void ControllerSet::merge(const std::string& name, const YAML::Node& overrides,
                           const std::string& file) {
   by_name_[name] = at(name).merged(overrides, file, path_of(name));

@@ -23,6 +23,8 @@ class ControllerSet {
   // Controller `name`'s parameters become `params` (a mapping, or null for the defaults), read
   // by its schema; messages name `file` and `controllers.NAME.KEY`.
   void parse(const std::string& name, const YAML::Node& params, const std::string& file);
+  // Controller `name`'s parameters become `p`.
+  void set(const std::string& name, std::shared_ptr<const ControllerPrototype> p);
   // `overrides` read over controller `name`'s current parameters; messages name `file`.
   void merge(const std::string& name, const YAML::Node& overrides, const std::string& file);
   // Design variables `names` of controller `name` set to `values` (InputError for a name that

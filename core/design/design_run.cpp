@@ -43,16 +43,12 @@ std::string zero_fitness_warning(const DesignOutcome& o) {
 }
 
 DesignProblem::DesignProblem(const Scenario& s, int threads)
-    : space(design_space_from(s.design, s.controller, s.source)),
-      fitness(s, space),
-      batch(fitness, threads) {}
+    : space(design_space_of(s.design, s.controller)), fitness(s, space), batch(fitness, threads) {}
 
 std::unique_ptr<Designer> check_design_request(const Scenario& s, const DesignRequest& req) {
-  validate_design_section(s);
   std::string why;
   if (!req.is_valid(&why)) throw InputError(why);
-  const std::string family = req.designer.substr(0, req.designer.find(':'));
-  return DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
+  return make_designer(s.design, req.designer, s.source);
 }
 
 DesignOutcome run_design(const Scenario& s, const DesignRequest& req) {

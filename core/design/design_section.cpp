@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iterator>
 
+#include "core/control/controller_registry.hpp"
+#include "core/design/design_request.hpp"
 #include "core/design/design_space.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/util/format.hpp"
@@ -13,68 +15,121 @@ namespace ismc {
 
 namespace {
 
-// The DesignerRegistry name used to check a family's options when that family is not the one
-// run: a sub-algorithm is needed to build it, the options do not depend on which.
-std::string family_probe(const DesignerInfo& d) {
-  return d.takes_algorithm && !d.algorithms.empty() ? d.name + ":" + d.algorithms.front() : d.name;
+// The sub-algorithm used to check a family's options when that family is not the one run: one
+// is needed to build it, the options do not depend on which.
+std::string probe_algorithm(const DesignerInfo& d) {
+  return d.takes_algorithm && !d.algorithms.empty() ? d.algorithms.front() : "";
 }
 
 const char* const kRunKeys[] = {"designer", "budget", "seed", "wall_time"};
 
 }  // namespace
 
-void validate_design_section(const Scenario& s) {
-  if (!s.design.IsMap()) return;
+const DesignerOptions* DesignSection::options(const std::string& family) const {
+  for (const auto& [name, o] : families)
+    if (name == family) return o.get();
+  return nullptr;
+}
+
+DesignSection design_section_from(const YAML::Node& given, const std::string& file) {
+  DesignSection d;
+  if (!given.IsDefined() || given.IsNull()) return d;
+  if (!given.IsMap())
+    throw InputError(bad_value(file, "design", to_yaml(given), "a mapping of keys"));
+  d.given = given.size() > 0;
   const auto& registry = DesignerRegistry::instance();
-  for (const auto& kv : s.design) {
+  for (const auto& kv : given) {
     const std::string k = kv.first.as<std::string>();
     if (k == "controller" || k == "space") continue;
     if (std::find(std::begin(kRunKeys), std::end(kRunKeys), k) != std::end(kRunKeys)) continue;
     bool known = false;
-    for (const auto& d : registry.list())
-      if (d.name == k) {
+    for (const auto& info : registry.list())
+      if (info.name == k) {
         known = true;
-        registry.make(family_probe(d), kv.second, s.source);  // its options, selected or not
+        auto options = registry.options(k, kv.second, file);
+        options->make(probe_algorithm(info));
+        d.families.emplace_back(k, std::move(options));  // its options, selected or not
       }
-    for (const auto& u : registry.unavailable()) known = known || k == u.family;
+    for (const auto& u : registry.unavailable())
+      if (!known && k == u.family) {
+        known = true;
+        d.families.emplace_back(k, registry.options(k, kv.second, file));  // kept as given
+      }
     if (!known)
-      throw InputError(s.source + ": unknown key 'design." + k + "' (value '" + to_yaml(kv.second) +
+      throw InputError(file + ": unknown key 'design." + k + "' (value '" + to_yaml(kv.second) +
                        "'); allowed keys in 'design': controller, space, "
                        "designer, budget, seed, wall_time, " +
                        registry.names_list() + " (the options of a plugin's designer 'design." + k +
                        "': load its library with --plugin FILE, or list it under `plugins:` in "
                        "a suite file; docs/plugins.md)");
   }
-  const DesignRequest req = design_request_from(s);  // checks designer, budget, seed, wall_time
-  const std::string family = req.designer.substr(0, req.designer.find(':'));
-  try {
-    registry.make(req.designer, s.design[family], s.source);
-  } catch (const InputError& e) {
-    if (!s.design["designer"].IsDefined()) throw;
-    throw InputError(s.source + ": key 'design.designer' has value '" + req.designer +
-                     "': " + e.what());
-  }
-}
-
-DesignRequest design_request_from(const Scenario& s) {
-  DesignRequest req;
-  if (!s.design.IsMap()) return req;
-  SchemaReader r(s.design, s.source, "design.");
-  double budget = static_cast<double>(req.budget.evaluations);
-  r.field("designer", req.designer, {});
+  SchemaReader r(given, file, "design.");
+  double budget = static_cast<double>(d.budget.evaluations);
+  r.field("controller", d.controller, {});
+  r.field("designer", d.designer, {});
   r.field("budget", budget, at_least(1));
-  r.field("seed", req.seed);
-  r.field("wall_time", req.budget.wall_seconds, nonnegative());
-  // (the other keys of `design` are checked by validate_design_section; no finish() here)
+  r.field("seed", d.seed);
+  r.field("wall_time", d.budget.wall_seconds, nonnegative());
+  // (the family keys were checked above; no finish() here)
   if (budget != std::floor(budget) || budget > 1e15)
     r.fail("budget", format_number(budget), "an integer >= 1");
-  req.budget.evaluations = static_cast<long>(budget);
+  d.budget.evaluations = static_cast<long>(budget);
+  d.designer_given = given["designer"].IsDefined();
+  if (!d.controller.empty()) {
+    const auto names = ControllerRegistry::instance().names();
+    if (std::find(names.begin(), names.end(), d.controller) == names.end())
+      r.fail("controller", d.controller, "one of " + ControllerRegistry::instance().names_list());
+  }
+  // the space: its bounds checked now; a named box is resolved for the controller when used
+  const YAML::Node space = given["space"];
+  if (space && !space.IsNull()) {
+    const DesignSpace parsed = design_space_from(given, d.controller, file);
+    if (space.IsScalar())
+      d.space_name = space.Scalar();
+    else
+      d.variables = parsed.variables;
+  }
+  try {
+    make_designer(d, d.designer, file);
+  } catch (const InputError& e) {
+    if (!d.designer_given) throw;
+    throw InputError(file + ": key 'design.designer' has value '" + d.designer + "': " + e.what());
+  }
+  return d;
+}
+
+DesignSpace design_space_of(const DesignSection& d, const std::string& scenario_controller) {
+  const std::string c = d.controller.empty() ? scenario_controller : d.controller;
+  if (!d.variables.empty()) {
+    DesignSpace s;
+    s.controller = c;
+    s.variables = d.variables;
+    return s;
+  }
+  if (d.space_name == "extended") return extended_box(c);
+  // the hybrid's own space designs the hybrid unless design.controller names another
+  if (d.space_name == "hybrid") return hybrid_box(d.controller.empty() ? "hybrid-ismc" : c);
+  return paper_box(c);
+}
+
+DesignRequest design_request_of(const DesignSection& d) {
+  DesignRequest req;
+  req.designer = d.designer;
+  req.budget = d.budget;
+  req.seed = d.seed;
   return req;
 }
 
-YAML::Node resolved_design_yaml(const Scenario& s, const DesignRequest& req) {
-  const YAML::Node given = s.design.IsMap() ? s.design : YAML::Node(YAML::NodeType::Map);
-  const DesignSpace space = design_space_from(given, s.controller, s.source);
+std::unique_ptr<Designer> make_designer(const DesignSection& d, const std::string& designer,
+                                        const std::string& file) {
+  const auto& registry = DesignerRegistry::instance();
+  const DesignerOptions* o = d.options(designer.substr(0, designer.find(':')));
+  return o ? registry.make(designer, o) : registry.make(designer, YAML::Node(), file);
+}
+
+YAML::Node resolved_design_yaml(const DesignSection& d, const std::string& scenario_controller,
+                                const DesignRequest& req) {
+  const DesignSpace space = design_space_of(d, scenario_controller);
   YAML::Node out(YAML::NodeType::Map);
   out["controller"] = space.controller;
   YAML::Node vars(YAML::NodeType::Sequence);
@@ -91,15 +146,10 @@ YAML::Node resolved_design_yaml(const Scenario& s, const DesignRequest& req) {
   out["budget"] = req.budget.evaluations;
   out["seed"] = req.seed;
   out["wall_time"] = req.budget.wall_seconds;
-  const auto& registry = DesignerRegistry::instance();
   const std::string family = req.designer.substr(0, req.designer.find(':'));
-  for (const auto& kv : given) {
-    const std::string k = kv.first.as<std::string>();
-    if (k == "controller" || k == "space") continue;
-    if (std::find(std::begin(kRunKeys), std::end(kRunKeys), k) != std::end(kRunKeys)) continue;
-    out[k] = registry.resolve(k, kv.second, s.source);
-  }
-  if (!out[family]) out[family] = registry.resolve(family, YAML::Node(), s.source);
+  for (const auto& [k, o] : d.families) out[k] = o->yaml();
+  if (!out[family])
+    out[family] = DesignerRegistry::instance().options(family, YAML::Node(), "<defaults>")->yaml();
   return out;
 }
 

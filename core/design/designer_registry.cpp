@@ -1,9 +1,40 @@
 #include "core/design/designer_registry.hpp"
 
+#include <optional>
+
 #include "core/util/errors.hpp"
 #include "core/util/messages.hpp"
 
 namespace ismc {
+namespace {
+
+// A section kept as given: a family without an option schema (a Python designer builds from it
+// as it is) or one not built here (written back unchanged, never built).
+class SectionAsGiven final : public DesignerOptions {
+ public:
+  SectionAsGiven(const YAML::Node& section, std::optional<DesignerInfo> info, std::string file,
+                 std::string path)
+      : text_(section.IsDefined() && !section.IsNull() ? to_yaml(section) : "{}"),
+        info_(std::move(info)),
+        file_(std::move(file)),
+        path_(std::move(path)) {}
+  YAML::Node yaml() const override {
+    const YAML::Node n = YAML::Load(text_);
+    return info_ && info_->resolve ? info_->resolve(n, file_, path_) : n;
+  }
+  std::unique_ptr<Designer> make(const std::string& algorithm) const override {
+    if (!info_ || !info_->make)
+      throw InputError(file_ + ": the designer family of '" + path_ + "' is not built here");
+    return info_->make(algorithm, YAML::Load(text_), file_, path_);
+  }
+
+ private:
+  std::string text_;
+  std::optional<DesignerInfo> info_;
+  std::string file_, path_;
+};
+
+}  // namespace
 
 DesignerRegistry& DesignerRegistry::instance() {
   static DesignerRegistry r;
@@ -45,8 +76,27 @@ YAML::Node DesignerRegistry::resolve(const std::string& family, const YAML::Node
   return it->second.resolve(options, file, "design." + family + ".");
 }
 
+std::shared_ptr<const DesignerOptions> DesignerRegistry::options(const std::string& family,
+                                                                 const YAML::Node& section,
+                                                                 const std::string& file) const {
+  const std::string path = "design." + family + ".";
+  const auto it = designers_.find(family);
+  if (it == designers_.end())
+    return std::make_shared<SectionAsGiven>(section, std::nullopt, file, path);
+  if (it->second.parse) return it->second.parse(section, file, path);
+  return std::make_shared<SectionAsGiven>(section, it->second, file, path);
+}
+
 std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name, const YAML::Node& options,
                                                  const std::string& file) const {
+  const std::string family = name.substr(0, name.find(':'));
+  const auto it = designers_.find(family);
+  if (it == designers_.end()) return make(name, nullptr);  // its error
+  return make(name, this->options(family, options, file).get());
+}
+
+std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name,
+                                                 const DesignerOptions* options) const {
   check();
   const auto colon = name.find(':');
   const std::string family = name.substr(0, colon);
@@ -69,7 +119,8 @@ std::unique_ptr<Designer> DesignerRegistry::make(const std::string& name, const 
     throw InputError("designer '" + name + "' needs an algorithm, as " + family +
                      ":ALG with ALG one of " + join(info.algorithms));
   }
-  return info.make(algorithm, options, file, "design." + family + ".");
+  if (options) return options->make(algorithm);
+  return info.make(algorithm, YAML::Node(), "<defaults>", "design." + family + ".");
 }
 
 }  // namespace ismc

@@ -15,6 +15,17 @@
 
 namespace ismc {
 
+// One designer family's section (`design.<family>`), parsed once by the family's option schema:
+// what a scenario holds instead of the YAML, and what builds the designer.
+class DesignerOptions {
+ public:
+  virtual ~DesignerOptions() = default;
+  // every option with its value, as the schema reads it back (resolved scenario.yaml)
+  virtual YAML::Node yaml() const = 0;
+  // the family's designer with these options; `algorithm` is the ALG of `family:ALG` or empty
+  virtual std::unique_ptr<Designer> make(const std::string& algorithm) const = 0;
+};
+
 struct DesignerInfo {
   std::string name;                     // family name (`ga`, `nlopt`)
   std::string description;              // one line
@@ -33,6 +44,11 @@ struct DesignerInfo {
       resolve;
   // Every option with its default and what it allows (`ismc designers --options NAME`).
   std::function<std::vector<OptionDoc>()> describe;
+  // The option section parsed into the family's typed options (set by designer_entry; a family
+  // without it, such as a Python designer, keeps its section as given and builds through make).
+  std::function<std::shared_ptr<const DesignerOptions>(
+      const YAML::Node& options, const std::string& file, const std::string& path)>
+      parse;
 };
 
 struct UnavailableFamily {
@@ -50,6 +66,12 @@ class DesignerRegistry {
   // Build `name` (e.g. "ga", "nlopt:LN_BOBYQA") with options; InputError if unknown.
   std::unique_ptr<Designer> make(const std::string& name, const YAML::Node& options,
                                  const std::string& file) const;
+  // The same from parsed options (null: the family's defaults).
+  std::unique_ptr<Designer> make(const std::string& name, const DesignerOptions* options) const;
+  // Parse `family`'s section (design.<family>); an unbuilt family's section is kept as given.
+  std::shared_ptr<const DesignerOptions> options(const std::string& family,
+                                                 const YAML::Node& section,
+                                                 const std::string& file) const;
   std::vector<DesignerInfo> list() const;
   // The option section of `family` with every option and its value; an unbuilt or unknown family's
   // section is returned as given.
@@ -87,6 +109,30 @@ struct DesignerArgs {
   std::string path;       // the options' key prefix, e.g. "design.ga."
 };
 
+// A family's options struct O, parsed, and how its designer D is built from it.
+template <class D, class O>
+class TypedDesignerOptions final : public DesignerOptions {
+ public:
+  TypedDesignerOptions(O o, std::string file, std::string path)
+      : o_(std::move(o)), file_(std::move(file)), path_(std::move(path)) {}
+  YAML::Node yaml() const override {
+    O o = o_;
+    SchemaWriter w;
+    visit(w, o);
+    return w.node();
+  }
+  std::unique_ptr<Designer> make(const std::string& algorithm) const override {
+    if constexpr (std::is_constructible_v<D, const O&, const DesignerArgs&>)
+      return std::make_unique<D>(o_, DesignerArgs{algorithm, file_, path_});
+    else
+      return std::make_unique<D>(o_);
+  }
+
+ private:
+  O o_;
+  std::string file_, path_;
+};
+
 // The one way to describe a designer family: its options struct O (with visit(V&, O&), parsed
 // and checked for unknown keys) and its class D, built as D(const O&) or, when it needs them,
 // D(const O&, const DesignerArgs&). Cross-field checks belong in D's constructor (InputError).
@@ -99,20 +145,18 @@ DesignerInfo designer_entry(std::string name, std::string description,
   info.description = std::move(description);
   info.takes_algorithm = !algorithms.empty();
   info.algorithms = std::move(algorithms);
-  info.make = [](const std::string& algorithm, const YAML::Node& options, const std::string& file,
-                 const std::string& path) -> std::unique_ptr<Designer> {
-    const O o = parse_options<O>(options, file, path);
-    if constexpr (std::is_constructible_v<D, const O&, const DesignerArgs&>)
-      return std::make_unique<D>(o, DesignerArgs{algorithm, file, path});
-    else
-      return std::make_unique<D>(o);
+  info.parse = [](const YAML::Node& options, const std::string& file,
+                  const std::string& path) -> std::shared_ptr<const DesignerOptions> {
+    return std::make_shared<TypedDesignerOptions<D, O>>(parse_options<O>(options, file, path), file,
+                                                        path);
   };
-  info.resolve = [](const YAML::Node& options, const std::string& file,
-                    const std::string& path) -> YAML::Node {
-    O o = parse_options<O>(options, file, path);
-    SchemaWriter w;
-    visit(w, o);
-    return w.node();
+  info.make = [parse = info.parse](const std::string& algorithm, const YAML::Node& options,
+                                   const std::string& file, const std::string& path) {
+    return parse(options, file, path)->make(algorithm);
+  };
+  info.resolve = [parse = info.parse](const YAML::Node& options, const std::string& file,
+                                      const std::string& path) {
+    return parse(options, file, path)->yaml();
   };
   info.describe = [] {
     O o;

@@ -29,7 +29,7 @@ std::vector<double> terms_of(const Metrics& m) {
 double Evaluation::neg_log_fitness() const { return fitness > 0 ? -std::log(fitness) : INFINITY; }
 
 FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space, SimdSet simd)
-    : scenario_(s), space_(std::move(space)), config_(fitness_config_from(s)) {
+    : scenario_(s), space_(std::move(space)), config_(s.fitness) {
   // the controller under design and its base parameters
   ControllerRegistry::instance().get(space_.controller);
   // resolved: every parameter present with its value, so a design variable replaces one element

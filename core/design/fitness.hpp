@@ -12,45 +12,12 @@
 #include "core/control/parameter_binding.hpp"
 #include "core/design/design_space.hpp"
 #include "core/design/evaluation.hpp"
-#include "core/design/objectives.hpp"
-#include "core/design/reference_weights.hpp"
+#include "core/design/fitness_config.hpp"
+#include "core/design/scenario.hpp"
 #include "core/sim/lockstep.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace ismc {
-
-// How the terms of several plants (fitness.perturbations) combine into one evaluation's.
-enum class Aggregate { mean, worst };
-inline const Choices<Aggregate>& aggregate_choices() {
-  static const Choices<Aggregate> c{{Aggregate::mean, "mean"}, {Aggregate::worst, "worst"}};
-  return c;
-}
-
-struct FitnessConfig {
-  std::vector<std::string> factors{"c_s", "unmatched"};
-  std::vector<double> weights;  // per factor; empty or 0 entries: normalised at the paper's gains
-  Aggregate aggregate = Aggregate::mean;    // over perturbations
-  double s0_limit = 1e-6;                   // |s(0)| above this is penalised (f = 0)
-  std::vector<Perturbation> perturbations;  // empty: the scenario's perturbation
-  // one per perturbation: that plant's measurement chain (the scenario's unless the entry has a
-  // `measurement` mapping), so a set of plants can differ in quantisation as well
-  std::vector<MeasurementParams> measurements;
-  // whose terms the weights are normalised at (core/design/reference_weights.hpp); not given:
-  // the controller under design at the scenario's own gains
-  FitnessReference reference;
-  // a multi-objective problem's objectives (core/design/objectives.hpp); empty: one objective
-  std::vector<ObjectiveSpec> objectives;
-};
-// Whether a factor needs the true perturbation (unmatched_true), which only the scalar path has.
-bool uses_true_perturbation(const FitnessConfig& c);
-
-// Names of every term an evaluation reports, in order.
-const std::vector<std::string>& fitness_term_names();
-// Parse and validate the scenario's `fitness` section.
-FitnessConfig fitness_config_from(const Scenario& s);
-// The section with every key and its value, as fitness_config_from reads it back (resolved
-// scenario.yaml, docs/outputs.md).
-YAML::Node fitness_yaml(const FitnessConfig& c);
 
 class FitnessEvaluator {
  public:

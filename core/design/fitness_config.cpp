@@ -2,7 +2,9 @@
 // (docs/fitness.md). The evaluator that scores designs with it is fitness.cpp.
 #include <algorithm>
 
-#include "core/design/fitness.hpp"
+#include "core/design/fitness_config.hpp"
+
+#include "core/design/scenario.hpp"
 #include "core/util/format.hpp"
 #include "core/util/messages.hpp"
 
@@ -20,13 +22,21 @@ bool uses_true_perturbation(const FitnessConfig& c) {
   return std::find(c.factors.begin(), c.factors.end(), "unmatched_true") != c.factors.end();
 }
 
-FitnessConfig fitness_config_from(const Scenario& s) {
+FitnessConfig fitness_config_from(const YAML::Node& section, const LoopScenario& s) {
+  return fitness_config_from(section, s, s.source);
+}
+
+FitnessConfig fitness_config_from(const YAML::Node& given, const LoopScenario& s,
+                                  const std::string& f) {
   FitnessConfig c;
-  const std::string& f = s.source;
-  SchemaReader r(s.fitness, f, "fitness.");
+  const YAML::Node section =
+      given.IsDefined() && !given.IsNull() ? given : YAML::Node(YAML::NodeType::Map);
+  if (!section.IsMap())
+    throw InputError(bad_value(f, "fitness", to_yaml(section), "a mapping of keys"));
+  SchemaReader r(section, f, "fitness.");
   // factors: a list of term names
-  if (s.fitness["factors"]) {
-    const YAML::Node n = s.fitness["factors"];
+  if (section["factors"]) {
+    const YAML::Node n = section["factors"];
     if (!n.IsSequence() || n.size() == 0)
       r.fail("factors", to_yaml(n), "a non-empty list of term names");
     c.factors.clear();
@@ -41,12 +51,11 @@ FitnessConfig fitness_config_from(const Scenario& s) {
       c.factors.push_back(t);
     }
   }
-  std::string dummy;
   YAML::Node factors_node;
   r.raw("factors", factors_node);
   r.vector_field("weights", c.weights, -1, nonnegative());
   if (!c.weights.empty() && c.weights.size() != c.factors.size())
-    r.fail("weights", to_yaml(s.fitness["weights"]),
+    r.fail("weights", to_yaml(section["weights"]),
            "a list of " + std::to_string(c.factors.size()) + " numbers (one per factor)");
   r.field("aggregate", c.aggregate, aggregate_choices());
   r.field("s0_limit", c.s0_limit, positive());
@@ -55,7 +64,7 @@ FitnessConfig fitness_config_from(const Scenario& s) {
   r.raw("reference", reference);
   r.raw("objectives", objectives);
   r.finish();
-  c.reference = fitness_reference_from(reference, f);
+  c.reference = fitness_reference_from(reference, s.controllers, f);
   c.objectives = objectives_from(objectives, f, "fitness.objectives");
   if (pert.IsDefined() && !pert.IsNull()) {
     if (!pert.IsSequence() || pert.size() == 0)

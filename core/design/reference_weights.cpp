@@ -8,7 +8,8 @@
 
 namespace ismc {
 
-FitnessReference fitness_reference_from(const YAML::Node& node, const std::string& file) {
+FitnessReference fitness_reference_from(const YAML::Node& node, const ControllerSet& controllers,
+                                        const std::string& file) {
   FitnessReference r;
   if (!node.IsDefined() || node.IsNull()) return r;
   if (!node.IsMap())
@@ -27,8 +28,9 @@ FitnessReference fitness_reference_from(const YAML::Node& node, const std::strin
       reader.fail("parameters", to_yaml(params),
                   "a mapping of parameters of controller '" + r.controller + "'");
     // validated here, with the key's own path, by the controller's schema
-    reg.get(r.controller).prototype(params, file, "fitness.reference.parameters.");
-    r.parameters = YAML::Clone(params);
+    r.parameters =
+        controllers.at(r.controller).merged(params, file, "fitness.reference.parameters.");
+    for (const auto& kv : params) r.parameter_keys.push_back(kv.first.as<std::string>());
   }
   return r;
 }
@@ -36,8 +38,12 @@ FitnessReference fitness_reference_from(const YAML::Node& node, const std::strin
 YAML::Node fitness_reference_yaml(const FitnessReference& r) {
   YAML::Node out(YAML::NodeType::Map);
   out["controller"] = r.controller;
-  if (r.parameters.IsDefined() && !r.parameters.IsNull())
-    out["parameters"] = YAML::Clone(r.parameters);
+  if (r.parameters) {
+    const YAML::Node all = r.parameters->yaml();
+    YAML::Node given(YAML::NodeType::Map);
+    for (const auto& k : r.parameter_keys) given[k] = all[k];
+    out["parameters"] = given;
+  }
   return out;
 }
 
@@ -45,10 +51,9 @@ std::vector<double> reference_terms_of(const Scenario& s, const FitnessReference
   // the same problem with the reference controller under "design" and no variables: its
   // evaluator's own reference run is the run we want, on the same plants and aggregate
   Scenario ref = s;
-  ref.fitness.remove("reference");
-  ref.fitness.remove("weights");
-  if (r.parameters.IsDefined() && r.parameters.IsMap())
-    ref.controllers.merge(r.controller, r.parameters, s.source);
+  ref.fitness.reference = {};
+  ref.fitness.weights.clear();
+  if (r.parameters) ref.controllers.set(r.controller, r.parameters);
   ref.controller = r.controller;
   DesignSpace space;
   space.controller = r.controller;

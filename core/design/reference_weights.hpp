@@ -6,8 +6,11 @@
 // compare (by default each controller is normalised at its own gains, and they do not).
 #include <yaml-cpp/yaml.h>
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "core/control/controller_set.hpp"
 
 namespace ismc {
 
@@ -15,13 +18,18 @@ struct Scenario;
 
 struct FitnessReference {
   std::string controller;  // empty: the controller under design, at the scenario's own gains
-  YAML::Node parameters;   // overrides of the scenario's `controllers.<controller>` entry
+  // the scenario's `controllers.<controller>` entry with `parameters` read over it; null when
+  // no parameters are given (the scenario's entry as it is)
+  std::shared_ptr<const ControllerPrototype> parameters;
+  std::vector<std::string> parameter_keys;  // the keys `parameters` gave, written back
   bool given() const { return !controller.empty(); }
 };
 
-// Parse and validate `fitness.reference` (a mapping {controller, parameters}); `node` undefined
-// or null: not given. Errors name the file, the key and what is allowed.
-FitnessReference fitness_reference_from(const YAML::Node& node, const std::string& file);
+// Parse and validate `fitness.reference` (a mapping {controller, parameters}) over the
+// scenario's `controllers`; `node` undefined or null: not given. Errors name the file, the key
+// and what is allowed.
+FitnessReference fitness_reference_from(const YAML::Node& node, const ControllerSet& controllers,
+                                        const std::string& file);
 // The section as fitness_reference_from reads it back.
 YAML::Node fitness_reference_yaml(const FitnessReference& r);
 // The terms (fitness_term_names order) of the reference controller on the scenario's fitness

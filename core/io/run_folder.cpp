@@ -16,6 +16,18 @@ namespace ismc {
 namespace fs = std::filesystem;
 namespace {
 
+void flatten(const YAML::Node& n, const std::string& path, std::map<std::string, std::string>& out);
+
+}  // namespace
+
+std::map<std::string, std::string> flatten_yaml(const YAML::Node& n, const std::string& path) {
+  std::map<std::string, std::string> out;
+  flatten(n, path, out);
+  return out;
+}
+
+namespace {
+
 void flatten(const YAML::Node& n, const std::string& path,
              std::map<std::string, std::string>& out) {
   if (n.IsMap()) {
@@ -57,34 +69,45 @@ std::string shown(const std::string& v) {
 
 YAML::Node design_scenario_yaml(const Scenario& s, const DesignRequest& req) {
   YAML::Node out = resolved_yaml(s);
-  out["design"] = resolved_design_yaml(s, req);
+  out["design"] = resolved_design_yaml(s.design, s.controller, req);
   return out;
 }
 
 namespace {
-// What design_scenario_yaml wrote before the fitness and design sections were resolved.
-YAML::Node legacy_yaml(const Scenario& s, YAML::Node resolved) {
-  resolved["fitness"] = YAML::Clone(s.fitness);
-  return resolved;
+// `values` with the `section` entries replaced by `given` (a section as the file gave it).
+void replace_section(std::map<std::string, std::string>& values, const std::string& section,
+                     const std::map<std::string, std::string>& given) {
+  for (auto it = values.begin(); it != values.end();)
+    if (it->first == section || it->first.rfind(section + ".", 0) == 0 ||
+        it->first.rfind(section + "[", 0) == 0)
+      it = values.erase(it);
+    else
+      ++it;
+  values.insert(given.begin(), given.end());
 }
 }  // namespace
 
+// What design_scenario_yaml wrote before the fitness and design sections were resolved: both as
+// given, the design section with the request's designer, budget, seed and wall_time.
 Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req) {
   Fingerprint f = from_yaml("design", design_scenario_yaml(s, req));
-  YAML::Node old = legacy_yaml(s, resolved_yaml(s));
-  YAML::Node design = YAML::Clone(s.design.IsMap() ? s.design : YAML::Node(YAML::NodeType::Map));
-  design["designer"] = req.designer;
-  design["budget"] = req.budget.evaluations;
-  design["seed"] = req.seed;
-  design["wall_time"] = req.budget.wall_seconds;
-  old["design"] = design;
-  f.legacy = from_yaml("design", old).values;
+  f.legacy = from_yaml("design", resolved_yaml(s)).values;
+  replace_section(f.legacy, "fitness", s.given_fitness);
+  std::map<std::string, std::string> design = s.given_design;
+  design.erase("design");  // "{}" of an empty section, which the request's keys now fill
+  const YAML::Node budget(req.budget.evaluations), seed(req.seed), wall(req.budget.wall_seconds);
+  design["design.designer"] = req.designer;
+  design["design.budget"] = budget.Scalar();
+  design["design.seed"] = seed.Scalar();
+  design["design.wall_time"] = wall.Scalar();
+  replace_section(f.legacy, "design", design);
   return f;
 }
 
 Fingerprint simulate_fingerprint(const Scenario& s, const YAML::Node& resolved) {
   Fingerprint f = from_yaml("simulate", resolved);
-  f.legacy = from_yaml("simulate", legacy_yaml(s, YAML::Clone(resolved))).values;
+  f.legacy = f.values;
+  replace_section(f.legacy, "fitness", s.given_fitness);
   return f;
 }
 

@@ -33,6 +33,10 @@ Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req);
 // A simulation: its resolved scenario (controller, gains and duration included).
 Fingerprint simulate_fingerprint(const Scenario& s, const YAML::Node& resolved);
 
+// A YAML tree as fingerprint values: key path (`design.space[0].name`) -> scalar text; an empty
+// mapping or list is one entry, "{}" or "[]".
+std::map<std::string, std::string> flatten_yaml(const YAML::Node& n, const std::string& path);
+
 // The differences of `now` against the fingerprint of a run folder, as
 // "key: A in the run, B now; ..." (at most `max_items`; the labels can be named); empty if
 // they are equal.

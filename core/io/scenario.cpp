@@ -1,11 +1,13 @@
 #include "core/io/scenario.hpp"
 
-#include "core/design/fitness.hpp"
+#include "core/design/design_section.hpp"
+#include "core/design/fitness_config.hpp"
 
 #include <fstream>
 #include <sstream>
 
 #include "core/control/controller_registry.hpp"
+#include "core/io/run_folder.hpp"
 #include "core/io/scenario_checks.hpp"
 #include "core/sim/plant_engine.hpp"
 #include "core/util/format.hpp"
@@ -14,9 +16,12 @@
 namespace ismc {
 namespace {
 
-// `controllers` is the section as YAML: read raw, then parsed by each controller's schema.
+// `controllers`, `fitness` and `design` are read raw here and then parsed by their owners'
+// schemas (each controller's, the fitness section's, the design section's with every designer
+// family's options); written, they are the typed sections' YAML.
 template <class V>
-void visit_scenario(V& v, Scenario& s, YAML::Node& controllers) {
+void visit_scenario(V& v, Scenario& s, YAML::Node& controllers, YAML::Node& fitness,
+                    YAML::Node& design) {
   v.field("name", s.name, {});
   v.section("model", s.model);
   v.field("perturbed_plant", s.perturbed_plant);
@@ -28,8 +33,8 @@ void visit_scenario(V& v, Scenario& s, YAML::Node& controllers) {
   v.section("forward_kinematics", s.fk);
   v.field("controller", s.controller, {});
   v.raw("controllers", controllers);
-  v.raw("fitness", s.fitness);
-  v.raw("design", s.design);
+  v.raw("fitness", fitness);
+  v.raw("design", design);
 }
 
 }  // namespace
@@ -40,11 +45,12 @@ Scenario parse_scenario(YAML::Node root, const std::string& file) {
   if (root.IsNull() || !root.IsDefined()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw InputError(file + ": a scenario must be a mapping of keys");
   SchemaReader reader(root, file, "");
-  YAML::Node controllers{YAML::NodeType::Map};
-  visit_scenario(reader, s, controllers);
+  YAML::Node controllers(YAML::NodeType::Map), fitness(YAML::NodeType::Map),
+      design(YAML::NodeType::Map);
+  visit_scenario(reader, s, controllers, fitness, design);
   reader.finish();
   const std::pair<const char*, const YAML::Node*> sections[] = {
-      {"controllers", &controllers}, {"fitness", &s.fitness}, {"design", &s.design}};
+      {"controllers", &controllers}, {"fitness", &fitness}, {"design", &design}};
   for (const auto& [section, n] : sections)
     if (!n->IsMap()) throw InputError(bad_value(file, section, to_yaml(*n), "a mapping of keys"));
   check_scenario(s);
@@ -52,6 +58,10 @@ Scenario parse_scenario(YAML::Node root, const std::string& file) {
   PlantEngineRegistry::instance().require(s.plant.engine, file + ": key 'plant.engine'");
   check_controller(s);
   s.controllers = controller_set_from(controllers, file);
+  s.fitness = fitness_config_from(fitness, s, file);
+  s.design = design_section_from(design, file);
+  s.given_fitness = flatten_yaml(fitness, "fitness");
+  s.given_design = flatten_yaml(design, "design");
   return s;
 }
 
@@ -127,10 +137,14 @@ Scenario default_scenario(const std::vector<std::string>& overrides) {
 YAML::Node resolved_yaml(const Scenario& s) {
   Scenario copy = s;
   YAML::Node controllers = s.controllers.yaml();  // every controller's resolved parameters
+  YAML::Node fitness = fitness_yaml(s.fitness);   // every fitness key and its value
+  // a design section given is written resolved (it reads back the same); none stays none
+  YAML::Node design(YAML::NodeType::Map);
+  if (s.design.given)
+    design = resolved_design_yaml(s.design, s.controller, design_request_of(s.design));
   SchemaWriter w;
-  visit_scenario(w, copy, controllers);
+  visit_scenario(w, copy, controllers, fitness, design);
   YAML::Node out = w.node();
-  out["fitness"] = fitness_yaml(fitness_config_from(s));  // every fitness key and its value
   // plant.engine is written only when it is not the default closed-form plant: the resolved
   // scenario (and so every fingerprint and committed result) of a closed-form run is the same as
   // before the key existed, and still reads back to the same scenario

@@ -206,7 +206,7 @@ SimdSet simd_set() {
       bad_value("environment variable ISMC_SIMD", "", env, "none, sse2, avx2, avx512"));
 }
 
-std::string lockstep_unsupported(const Scenario& s, const std::string& controller) {
+std::string lockstep_unsupported(const LoopScenario& s, const std::string& controller) {
 #ifndef ISMC_HAVE_LOCKSTEP
   return "this ismc was built without the lock-step evaluator (install the Debian package "
          "libxsimd-dev and configure with -DISMC_WITH_LOCKSTEP=ON)";
@@ -223,7 +223,7 @@ std::string lockstep_unsupported(const Scenario& s, const std::string& controlle
 
 LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller)
     : nominal_(loop.nominal()), context_(control_context(loop.scenario())) {
-  const Scenario& s = loop.scenario();
+  const LoopScenario& s = loop.scenario();
   const SimulationParams& sp = s.simulation;
   const double h = sp.step;
   const long steps = std::lround(s.trajectory.duration / h);

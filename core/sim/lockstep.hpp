@@ -26,7 +26,7 @@ int lanes_of(SimdSet s);
 SimdSet simd_set();
 
 // Why the lock-step path cannot run this scenario's loop for `controller`; empty if it can.
-std::string lockstep_unsupported(const Scenario& s, const std::string& controller);
+std::string lockstep_unsupported(const LoopScenario& s, const std::string& controller);
 
 // The kernel's model functions (mass matrix, bias, forward dynamics, one RK4 step of length h)
 // on `states`, in packs of the set's width: for tests against StewartModel.

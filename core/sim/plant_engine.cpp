@@ -35,8 +35,9 @@ std::unique_ptr<PlantRun> ClosedFormPlant::start(const PlantState& x0) const {
 PlantEngineRegistry& PlantEngineRegistry::instance() {
   static PlantEngineRegistry r;
   static const bool closed_form = [] {
-    r.add("closed-form",
-          [](const Scenario& s) { return std::make_unique<ClosedFormPlant>(s.plant_params()); });
+    r.add("closed-form", [](const LoopScenario& s) {
+      return std::make_unique<ClosedFormPlant>(s.plant_params());
+    });
     return true;
   }();
   (void)closed_form;
@@ -62,12 +63,12 @@ void PlantEngineRegistry::require(const std::string& name, const std::string& wh
   throw InputError(bad_value(where, "", name, join(names())));
 }
 
-std::unique_ptr<PlantEngine> PlantEngineRegistry::make(const Scenario& s) const {
+std::unique_ptr<PlantEngine> PlantEngineRegistry::make(const LoopScenario& s) const {
   require(s.plant.engine, s.source + ": key 'plant.engine'");
   return factories_.at(s.plant.engine)(s);
 }
 
-std::unique_ptr<PlantEngine> make_plant_engine(const Scenario& s) {
+std::unique_ptr<PlantEngine> make_plant_engine(const LoopScenario& s) {
   return PlantEngineRegistry::instance().make(s);
 }
 

@@ -14,7 +14,7 @@
 
 namespace ismc {
 
-struct Scenario;
+struct LoopScenario;
 
 class PlantRun {
  public:
@@ -56,7 +56,7 @@ class ClosedFormPlant : public PlantEngine {
 // built is registered as unavailable with the Debian package and CMake option that enable it.
 class PlantEngineRegistry {
  public:
-  using Factory = std::function<std::unique_ptr<PlantEngine>(const Scenario&)>;
+  using Factory = std::function<std::unique_ptr<PlantEngine>(const LoopScenario&)>;
   struct Unavailable {
     std::string package, option;
   };
@@ -68,13 +68,13 @@ class PlantEngineRegistry {
   bool built(const std::string& name) const;
   // Throws InputError naming `where` (file and key) if the engine is not built.
   void require(const std::string& name, const std::string& where) const;
-  std::unique_ptr<PlantEngine> make(const Scenario& s) const;
+  std::unique_ptr<PlantEngine> make(const LoopScenario& s) const;
 
  private:
   std::map<std::string, Factory> factories_;
   std::map<std::string, Unavailable> unavailable_;
 };
 
-std::unique_ptr<PlantEngine> make_plant_engine(const Scenario& s);
+std::unique_ptr<PlantEngine> make_plant_engine(const LoopScenario& s);
 
 }  // namespace ismc

@@ -1,9 +1,8 @@
 #pragma once
-// A scenario: everything one closed-loop experiment needs (docs/conventions.md). Its typed
-// sections are the components' own parameter structs; `controllers`, `fitness` and `design` are
-// validated by the layers that own them. Reading and writing scenario files is core/io's job.
-#include <yaml-cpp/yaml.h>
-
+// A closed-loop scenario: everything one closed-loop experiment needs (docs/conventions.md), each
+// section typed as its component's own parameter struct. The design layer's Scenario
+// (core/design/scenario.hpp) adds what a design needs; reading and writing scenario files is
+// core/io's job.
 #include <memory>
 #include <string>
 
@@ -16,13 +15,7 @@
 
 namespace ismc {
 
-// Copies are deep: yaml-cpp nodes are references, so the copy constructor and assignment clone
-// the raw sections instead of aliasing them (a change to one copy never shows in another).
-struct Scenario {
-  Scenario() = default;
-  Scenario(const Scenario& o);
-  Scenario& operator=(const Scenario& o);
-
+struct LoopScenario {
   std::string name = "paper";
   std::string source = "<defaults>";  // file it was read from
   ModelParams model;                  // nominal model (what the controller knows)
@@ -32,9 +25,7 @@ struct Scenario {
   MeasurementParams measurement;
   FkSolverParams fk;
   std::string controller = "task-ismc";
-  ControllerSet controllers;                // every controller's parsed parameters
-  YAML::Node fitness{YAML::NodeType::Map};  // validated by the fitness evaluator
-  YAML::Node design{YAML::NodeType::Map};   // validated by the design problem / designers
+  ControllerSet controllers;  // every controller's parsed parameters
 
   bool perturbed_plant = true;  // false: the plant is the nominal model
   PlantParams plant;            // the plant's engine
@@ -44,9 +35,9 @@ struct Scenario {
 };
 
 // What a controller needs to know of the loop it runs in.
-ControlContext control_context(const Scenario& s);
+ControlContext control_context(const LoopScenario& s);
 // The controller named by the scenario (or `name`), with its parameters from the scenario.
-std::unique_ptr<Controller> make_controller(const Scenario& s, const StewartModel& nominal,
+std::unique_ptr<Controller> make_controller(const LoopScenario& s, const StewartModel& nominal,
                                             const std::string& name = "");
 
 }  // namespace ismc

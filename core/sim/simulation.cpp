@@ -34,7 +34,7 @@ void TimeSeries::reserve(std::size_t n) {
   for (auto* v : {&Xd, &X, &X_hat, &q, &tau, &s, &u1}) v->reserve(n);
 }
 
-ClosedLoop::ClosedLoop(const Scenario& s)
+ClosedLoop::ClosedLoop(const LoopScenario& s)
     : s_(s),
       nominal_(s.model),
       plant_(s.plant_params()),

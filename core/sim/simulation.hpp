@@ -48,8 +48,8 @@ struct RunOptions {
 
 class ClosedLoop {
  public:
-  explicit ClosedLoop(const Scenario& s);
-  const Scenario& scenario() const { return s_; }
+  explicit ClosedLoop(const LoopScenario& s);
+  const LoopScenario& scenario() const { return s_; }
   const StewartModel& nominal() const { return nominal_; }
   // The plant's parameters as a closed-form model (geometry, kinematics of the true pose).
   const StewartModel& plant() const { return plant_; }
@@ -60,7 +60,7 @@ class ClosedLoop {
   SimulationResult run(Controller& controller, const RunOptions& opt = {}) const;
 
  private:
-  Scenario s_;
+  LoopScenario s_;
   StewartModel nominal_;
   StewartModel plant_;
   PaperTrajectory trajectory_;

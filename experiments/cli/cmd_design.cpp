@@ -95,8 +95,8 @@ int run_design_cmd(const DesignArgs& a) {
     throw InputError(bad_value("--budget", "", std::to_string(a.budget), "an integer >= 1"));
   const double wall = number_in(a.wall, nonnegative(), "--wall-time");
   const Scenario s = load_scenario(a.scenario, a.sets, "--scenario");
-  validate_design_section(s);
-  DesignRequest req = design_request_from(s);  // the scenario's, unless given on the command line
+  DesignRequest req =
+      design_request_of(s.design);  // the scenario's, unless given on the command line
   if (a.has_designer) req.designer = a.designer;
   if (a.has_budget) req.budget.evaluations = a.budget;
   if (a.has_seed) req.seed = static_cast<std::uint64_t>(a.seed);
@@ -105,8 +105,7 @@ int run_design_cmd(const DesignArgs& a) {
   req.progress = !a.quiet;
   req.diagnose_bounds = a.diagnose_bounds;
   // validate the designer and its options before any work
-  const std::string family = req.designer.substr(0, req.designer.find(':'));
-  DesignerRegistry::instance().make(req.designer, s.design[family], s.source);
+  make_designer(s.design, req.designer, s.source);
   const bool writer = world().rank == 0;  // under MPI, rank 0 alone touches the folder
   const bool fresh = !fs::exists(a.out);
   if (writer) {
@@ -132,8 +131,7 @@ int resume_design_cmd(const DesignArgs& a) {
                                "not a design folder (no fingerprint.json and scenario.yaml)"));
   load_recorded_plugins(dir);
   const Scenario s = load_scenario(dir + "/scenario.yaml", {}, "--resume");
-  validate_design_section(s);
-  DesignRequest req = design_request_from(s);
+  DesignRequest req = design_request_of(s.design);
   req.threads = a.threads;
   req.progress = !a.quiet;
   const std::string why = run_folder_conflict(dir, design_fingerprint(s, req));
@@ -151,7 +149,7 @@ int resume_design_cmd(const DesignArgs& a) {
       return 0;
     }
   }
-  const DesignSpace space = design_space_from(s.design, s.controller, s.source);
+  const DesignSpace space = design_space_of(s.design, s.controller);
   req.replay = parse_history_csv(fs::exists(dir + "/history.csv")
                                      ? read_text_file(dir + "/history.csv")
                                      : history_csv_header(space.names(), fitness_term_names()),

@@ -48,8 +48,8 @@ Beyond beyond_the_paper(const Scenario& s, int threads) {
   // the paper's fitness, and the same with the true unmatched perturbation in place of u_m
   const DesignSpace space = paper_box("task-ismc");
   Scenario est = s, tru = s;
-  est.fitness["factors"] = YAML::Load("[c_s, unmatched]");
-  tru.fitness["factors"] = YAML::Load("[c_s, unmatched_true]");
+  est.fitness.factors = {"c_s", "unmatched"};
+  tru.fitness.factors = {"c_s", "unmatched_true"};
   const FitnessEvaluator fe(est, space), ft(tru, space);
   const YAML::Node gains = s.controllers.at("task-ismc").yaml();
   const double paper_c1 = gains["C1"][0].as<double>();

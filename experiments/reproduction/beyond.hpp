@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sim/scenario.hpp"
+#include "core/design/scenario.hpp"
 
 namespace ismc::repro {
 

@@ -105,15 +105,20 @@ Reproduction run(const Options& o) {
   Scenario ds = s;
   ds.plant.engine = o.plant;
   PlantEngineRegistry::instance().require(o.plant, "option '--plant'");
-  ds.design["controller"] = "task-ismc";
-  ds.design["space"] = "paper";
+  ds.design.controller = "task-ismc";
+  ds.design.space_name = "paper";
+  ds.design.variables.clear();
   r.design = run_design(ds, req);
   // the other reading of "mutation rate 0.01": MATLAB's default for bounded problems
   say(o, "GA design with adaptive-feasible mutation");
   {
     Scenario da = ds;
-    da.design = YAML::Clone(ds.design);  // a Node is a handle: do not change ds
-    da.design["ga"]["mutation"] = "adaptive_feasible";
+    std::vector<std::string> adaptive = sets;  // the scenario's design section, and the mutation
+    adaptive.push_back("design.ga.mutation=adaptive_feasible");
+    da.design = load_scenario(file, adaptive).design;
+    da.design.controller = ds.design.controller;
+    da.design.space_name = ds.design.space_name;
+    da.design.variables = ds.design.variables;
     DesignRequest ra = req;
     ra.progress = false;
     r.design_adaptive = run_design(da, ra);
@@ -193,7 +198,7 @@ Reproduction run(const Options& o) {
                                " s of the trajectory";
   for (const char* um : {"unmatched", "chattering", "effort", "deviation"}) {
     Scenario su = st;
-    su.fitness["factors"] = YAML::Load(std::string("[c_s, ") + um + "]");
+    su.fitness.factors = {"c_s", um};
     DesignRequest rq = req;
     rq.progress_label = std::string("reproduce: u_m study, factors c_s and ") + um;
     const DesignOutcome d = run_design(su, rq);

@@ -39,7 +39,7 @@ std::string inertial(const LegBodyParams& b, double sign, bool massless) {
 
 }  // namespace
 
-LegFrames leg_frames(const Scenario& s) {
+LegFrames leg_frames(const LoopScenario& s) {
   const StewartModel model(s.plant_params());
   LegFrames f;
   f.home_pose << 0, 0, s.trajectory.h0, 0, 0, 0;
@@ -64,7 +64,7 @@ int substeps(double step) {
   return std::max(1, static_cast<int>(std::ceil(step / kMaxMujocoStep - 1e-9)));
 }
 
-std::string mjcf(const Scenario& s, const MjcfOptions& o) {
+std::string mjcf(const LoopScenario& s, const MjcfOptions& o) {
   const ModelParams P = s.plant_params();
   const StewartModel model(P);
   const LegFrames f = leg_frames(s);

@@ -27,7 +27,7 @@ struct LegFrames {
   Vec6 home_pose = Vec6::Zero();
 };
 
-LegFrames leg_frames(const Scenario& s);
+LegFrames leg_frames(const LoopScenario& s);
 
 // MuJoCo steps the plant at most this long: the platform joints' drift grows with the square of
 // the step (2.6e-7 m at 1e-4 s, 2.6e-5 m at 1e-3 s over 1 s of closed loop), and only up to
@@ -36,6 +36,6 @@ LegFrames leg_frames(const Scenario& s);
 inline constexpr double kMaxMujocoStep = 1e-4;
 int substeps(double step);
 // MJCF text for the scenario's plant (perturbed if the scenario says so).
-std::string mjcf(const Scenario& s, const MjcfOptions& o = {});
+std::string mjcf(const LoopScenario& s, const MjcfOptions& o = {});
 
 }  // namespace ismc::mujoco

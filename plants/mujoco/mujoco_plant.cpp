@@ -48,7 +48,7 @@ Vec3 euler_of(const Mat3& R, const Vec3& previous) {
 
 }  // namespace
 
-MujocoPlant::MujocoPlant(const Scenario& s, const MjcfOptions& o)
+MujocoPlant::MujocoPlant(const LoopScenario& s, const MjcfOptions& o)
     : closed_form_(s.plant_params()),
       frames_(leg_frames(s)),
       xml_(mjcf(s, o)),

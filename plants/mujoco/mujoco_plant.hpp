@@ -43,7 +43,7 @@ class MujocoRun : public PlantRun {
 
 class MujocoPlant : public PlantEngine {
  public:
-  explicit MujocoPlant(const Scenario& s, const MjcfOptions& o = {});
+  explicit MujocoPlant(const LoopScenario& s, const MjcfOptions& o = {});
   std::string name() const override { return "mujoco"; }
   std::unique_ptr<PlantRun> start(const PlantState& x0) const override;
   std::unique_ptr<MujocoRun> start_mujoco(const PlantState& x0) const;

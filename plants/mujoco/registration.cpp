@@ -8,7 +8,7 @@ namespace {
 
 const bool registered = [] {
   PlantEngineRegistry::instance().add(
-      "mujoco", [](const Scenario& s) { return std::make_unique<MujocoPlant>(s); });
+      "mujoco", [](const LoopScenario& s) { return std::make_unique<MujocoPlant>(s); });
   return true;
 }();
 
