@@ -3,6 +3,7 @@
 // what was wrong; an exception inside a parallel loop never terminates the process.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -139,6 +140,12 @@ std::vector<BadInputCase> bad_input_table() {
        "landscape --design {dir}/design --columns phi",
        {"--columns has value 'phi'", "one of C1, K"},
        {}},
+      // a designer that cannot serve the problem says so before it runs (issue 22 item 2)
+      {"MultiObjectiveDesignerOnASingleObjectiveProblem",
+       "design --scenario " + kQuick + " --designer scalarised:random --budget 10",
+       {"designer 'scalarised:random' is multi-objective and the problem has 0 objectives",
+        "allowed: a problem with fitness.objectives (at least 2)"},
+       {}},
       // more plugin cases in tests/test_plugin_abi.cpp
       {"PluginBuiltForAnotherAbi",
        std::string("designers --plugin ") + ISMC_TEST_PLUGIN_OTHER_ABI,
@@ -187,6 +194,34 @@ TEST_P(BadInputTable, Exits2NamingSourceKeyValueAndWhatIsAllowedAndWritesNothing
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadInputTable, ::testing::ValuesIn(bad_input_table()),
                          [](const auto& info) { return info.param.name; });
+
+// MOEA/D on a grid of weight vectors that the population does not fill: pagmo refused it only
+// after evaluating the first population; the designer refuses it with exit 2 before any.
+TEST(BadInput, MoeadWithAPopulationOffItsWeightGridExits2NamingTheDesignerAndTheGrid) {
+  const auto designers = DesignerRegistry::instance().list();
+  if (std::none_of(designers.begin(), designers.end(),
+                   [](const DesignerInfo& d) { return d.name == "pagmo_mo"; }))
+    GTEST_SKIP() << "pagmo not built";
+  test::TempDir dir;
+  const std::string objectives = " --set 'fitness.objectives=[deviation, chattering, unmatched]'";
+  const auto r =
+      test::run_cli("design --scenario " + kQuick + objectives +
+                    " --designer pagmo_mo:moead --budget 30 --quiet --out " + dir.file("out"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  for (const char* w :
+       {"ismc: error: ", "key 'design.pagmo_mo.population' has value '20'",
+        "designer 'pagmo_mo:moead' with weight_generation 'grid' needs a population",
+        "for 3 objectives", "allowed: 15 or 21"})
+    EXPECT_NE(r.err.find(w), std::string::npos) << "lacks '" << w << "':\n" << r.err;
+  EXPECT_EQ(r.err.find("pagmo refused"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+  // 28 = C(6 + 2, 2), a grid size that the check of design.pagmo_mo (made as for nsga2) accepts
+  const auto fine = test::run_cli("design --scenario " + kQuick + objectives +
+                                  " --designer pagmo_mo:moead --set design.pagmo_mo.population=28 "
+                                  "--budget 30 --quiet --out " +
+                                  dir.file("fine"));
+  EXPECT_EQ(fine.code, 0) << fine.err;
+}
 
 TEST(BadInput, DesignVariableWithIndexOutOfRangeExits2NamingItAndTheAllowedNames) {
   test::TempDir dir;

@@ -1,6 +1,7 @@
 // The fitness evaluator, the designer wrapper and `ismc design` (issue 4 acceptance 1, 4, 5, 7).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/design/batch.hpp"
@@ -57,6 +58,11 @@ TEST(Design, NoDesignerExceedsItsBudgetAndEveryEvaluationIsLogged) {
     for (long budget : {1L, 37L, 100L}) {
       auto designer = DesignerRegistry::instance().make(d, YAML::Node(), "test");
       DesignLog log(false);
+      if (!designer->explain_unsupported(f).empty()) {  // analytic: no closed-loop fitness
+        EXPECT_THROW(designer->design(f, Budget{budget, 0}, 3, &log), InputError) << d;
+        EXPECT_TRUE(log.records.empty()) << d;
+        continue;
+      }
       const DesignResult r = designer->design(f, Budget{budget, 0}, 3, &log);
       EXPECT_LE(r.evaluations, budget) << d;
       EXPECT_EQ(static_cast<long>(log.records.size()), r.evaluations) << d;
@@ -68,6 +74,47 @@ TEST(Design, NoDesignerExceedsItsBudgetAndEveryEvaluationIsLogged) {
         }
       }
     }
+  }
+}
+
+// The sphere without residuals, for a least-squares designer to refuse.
+class NoResiduals : public ForwardingObjective {
+ public:
+  using ForwardingObjective::ForwardingObjective;
+  int residual_count() const override { return 0; }
+  std::vector<Evaluation> evaluate_batch(const std::vector<Point>& points) const override {
+    return inner_.evaluate_batch(points);
+  }
+};
+
+// A designer that cannot serve a problem says so before it runs (issue 22 item 2): design()
+// refuses the problem with an InputError naming the designer and the reason, evaluating nothing,
+// and the designer serves the problems it can (the quick scenario's design problem).
+TEST(Design, ADesignerRefusesAProblemItCannotServeBeforeAnyEvaluation) {
+  const auto sphere = test::shifted_sphere();
+  const NoResiduals bare(sphere);
+  const DesignProblem quick(load_scenario("experiments/scenarios/quick.yaml"), 1);
+  struct Case {
+    std::string designer;
+    const Objective* refused;
+    std::string reason;
+  };
+  std::vector<Case> cases{{"analytic", &sphere, "needs the closed-loop fitness"}};
+  const auto names = test::every_designer();
+  if (std::find(names.begin(), names.end(), "ceres") != names.end())
+    cases.push_back({"ceres", &bare, "needs residuals; the objective has none"});
+  for (const Case& c : cases) {
+    auto designer = DesignerRegistry::instance().make(c.designer, YAML::Node(), "test");
+    DesignLog log(false);
+    try {
+      designer->design(*c.refused, Budget{50, 0}, 1, &log);
+      ADD_FAILURE() << c.designer << " ran";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("designer '" + c.designer + "' " + c.reason, 0), 0u) << what;
+    }
+    EXPECT_TRUE(log.records.empty()) << c.designer << ": evaluated before refusing";
+    EXPECT_EQ(designer->explain_unsupported(quick.batch), "") << c.designer;
   }
 }
 

@@ -180,6 +180,53 @@ TEST(MultiObjective, AMultiObjectiveDesignerRefusesASingleObjectiveProblem) {
   }
 }
 
+// ZDT1 as a problem of three objectives (names only: nothing may evaluate it).
+class ThreeObjectiveNames : public ForwardingObjective {
+ public:
+  using ForwardingObjective::ForwardingObjective;
+  const std::vector<std::string>& objective_names() const override { return names_; }
+  std::vector<Evaluation> evaluate_batch(const std::vector<Point>&) const override {
+    ADD_FAILURE() << "evaluated";
+    return {};
+  }
+
+ private:
+  std::vector<std::string> names_{"f1", "f2", "f3"};
+};
+
+// MOEA/D gives each individual a weight vector; on the 'grid' it needs a population of
+// C(H + 2, 2) for 3 objectives (pagmo refused any other only after evaluating the population),
+// and with any weights at least one individual per objective. Refused before any evaluation,
+// naming the designer, the key and the grid sizes nearest the population.
+TEST(MultiObjective, MoeadRefusesAPopulationItsWeightsCannotHoldBeforeAnyEvaluation) {
+  if (!built("pagmo_mo")) GTEST_SKIP() << "pagmo not built";
+  const auto zdt = test::zdt1(4);
+  const ThreeObjectiveNames three(zdt);
+  const auto why = [&](const std::string& options, const Objective& f) {
+    return DesignerRegistry::instance()
+        .make("pagmo_mo:moead", YAML::Load(options), "s.yaml")
+        ->explain_unsupported(f);
+  };
+  const std::string grid = why("{population: 20}", three);
+  EXPECT_NE(grid.find("s.yaml: key 'design.pagmo_mo.population' has value '20'"), std::string::npos)
+      << grid;
+  EXPECT_NE(grid.find("designer 'pagmo_mo:moead'"), std::string::npos) << grid;
+  EXPECT_NE(grid.find("allowed: 15 or 21"), std::string::npos) << grid;
+  for (const char* fine : {"{population: 21}", "{population: 15}",
+                           "{population: 20, moead: {weight_generation: random}}"})
+    EXPECT_EQ(why(fine, three), "") << fine;
+  EXPECT_EQ(why("{population: 20}", zdt), "");  // two objectives: every population is a grid
+  const std::string few = why("{population: 2, moead: {weight_generation: random}}", three);
+  EXPECT_NE(few.find("allowed: at least the number of objectives (3)"), std::string::npos) << few;
+
+  DesignLog log(false);
+  EXPECT_THROW(DesignerRegistry::instance()
+                   .make("pagmo_mo:moead", YAML::Node(), "s.yaml")
+                   ->design(three, Budget{100, 0}, 1, &log),
+               InputError);
+  EXPECT_TRUE(log.records.empty());
+}
+
 TEST(MultiObjective, BadOptionsAreRefusedBeforeAnyEvaluation) {
   const auto refused = [](const std::string& name, const std::string& options,
                           const std::string& words) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "core/util/errors.hpp"
 #include "core/util/format.hpp"
@@ -17,6 +18,12 @@ std::string DesignResult::brief(const std::string& designer) const {
   if (!message.empty()) b += " (" + message + ")";
   if (best_x.empty()) b += "; no point was evaluated";
   return b;
+}
+
+DesignReport BudgetExhausted::report() const {
+  return {why, why == Termination::wall_time     ? "wall-time budget spent"
+               : why == Termination::interrupted ? "interrupted before the budget was spent"
+                                                 : "evaluation budget spent"};
 }
 
 DesignContext::DesignContext(const Objective& objective, Budget budget, std::uint64_t seed,
@@ -99,25 +106,23 @@ DesignResult Designer::design(const Objective& objective, Budget budget, std::ui
                        std::to_string(lo) + ", " + std::to_string(hi) +
                        "]; allowed: finite bounds with lower <= upper");
   }
+  if (const std::string why = explain_unsupported(objective); !why.empty()) throw InputError(why);
   DesignContext ctx(objective, budget, seed, observer);
+  DesignReport report;
   try {
-    run(ctx);
+    report = run(ctx);
   } catch (const BudgetExhausted& b) {
-    ctx.termination = b.why;
-    if (ctx.message.empty())
-      ctx.message = b.why == Termination::wall_time     ? "wall-time budget spent"
-                    : b.why == Termination::interrupted ? "interrupted before the budget was spent"
-                                                        : "evaluation budget spent";
+    report = b.report();
   }
   DesignResult r;
   r.best_x = ctx.best_x();
   r.best = ctx.best();
-  r.termination = ctx.termination;
-  r.message = ctx.message;
+  r.termination = report.termination;
+  r.message = std::move(report.message);
   r.evaluations = ctx.used();
   r.wall_time = ctx.elapsed();
   r.seed = seed;
-  r.details = ctx.details;
+  r.details = std::move(report.details);
   return r;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The designer interface (docs/design.md#designer-interface). `Designer::design` is the one public
-// entry: it validates the problem and the budget, seeds the designer's generator, counts every
-// evaluation, enforces the budget (evaluations and optional wall time), keeps the best point seen
-// and logs every evaluation to the observer. A plugin overrides only `run`, asking its
-// DesignContext for evaluations.
+// entry: it validates the problem and the budget, asks the designer whether it can serve the
+// problem, seeds the designer's generator, counts every evaluation, enforces the budget
+// (evaluations and optional wall time), keeps the best point seen and logs every evaluation to the
+// observer. A plugin overrides only `run`, asking its DesignContext for evaluations and returning
+// a DesignReport of how the run ended.
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
@@ -62,9 +63,20 @@ struct DesignResult {
   std::string brief(const std::string& designer) const;
 };
 
+// How a run ended, in the designer's words: the one thing Designer::run returns (nodiscard, so a
+// report computed and dropped is a warning). Designer::design copies it into the DesignResult.
+struct [[nodiscard]] DesignReport {
+  Termination termination = Termination::finished;
+  std::string message;
+  nlohmann::json details = nlohmann::json::object();  // designer-specific (e.g. solver report)
+};
+
 // Thrown by DesignContext::evaluate when the budget is spent; Designer::design catches it.
 struct BudgetExhausted {
   Termination why;  // budget, wall_time or interrupted
+  // The report of a run this ends: termination `why` and its standard message (what
+  // Designer::design records when the exception leaves run).
+  DesignReport report() const;
 };
 
 class DesignContext {
@@ -99,11 +111,6 @@ class DesignContext {
   const Evaluation& best() const { return best_; }
   bool has_best() const { return !best_x_.empty(); }
 
-  // set by the designer before returning
-  Termination termination = Termination::finished;
-  std::string message;
-  nlohmann::json details = nlohmann::json::object();
-
  private:
   const Objective& objective_;
   Budget budget_;
@@ -129,9 +136,16 @@ class Designer {
   // variables (a finite-difference gradient, a generation), or 0 if it has no such unit. A
   // budget below it ends the design before the designer's first step: run_design warns.
   virtual long evaluations_per_iteration(int /*dimension*/) const { return 0; }
+  // Why this designer cannot serve `objective` (as Drake's ExplainUnsatisfiedProgramAttributes):
+  // a sentence naming the designer and what the problem lacks, or "" if it can serve it. design()
+  // refuses such a problem with an InputError carrying the sentence, before any evaluation.
+  virtual std::string explain_unsupported(const Objective& /*objective*/) const { return ""; }
 
  private:
-  virtual void run(DesignContext& ctx) = 0;
+  // The algorithm: evaluations through `ctx`, then the report of how it ended. When the budget
+  // ends the run, ctx.evaluate throws BudgetExhausted; letting it leave run reports the budget's
+  // end (BudgetExhausted::report), catching it lets the designer report in its own words.
+  virtual DesignReport run(DesignContext& ctx) = 0;
 };
 
 }  // namespace ismc

@@ -11,7 +11,9 @@
 
 namespace ismc {
 
-inline constexpr int kPluginAbi = 2;  // 2: Designer::evaluations_per_iteration
+// 2: Designer::evaluations_per_iteration; 3: Designer::run returns a DesignReport (DesignContext
+// without termination, message and details), Designer::explain_unsupported
+inline constexpr int kPluginAbi = 3;
 
 class DesignerRegistry;
 

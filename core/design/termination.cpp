@@ -33,4 +33,10 @@ std::optional<Termination> termination_from_string(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<std::string> termination_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kNames) names.emplace_back(entry.second);
+  return names;
+}
+
 }  // namespace ismc

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ismc {
 
@@ -24,6 +25,8 @@ enum class Termination {
 const char* to_string(Termination t);
 // The enum of a name written by to_string; nullopt for any other text.
 std::optional<Termination> termination_from_string(std::string_view name);
+// Every name to_string writes, in the order of the enum (for messages listing what is allowed).
+std::vector<std::string> termination_names();
 inline std::ostream& operator<<(std::ostream& os, Termination t) { return os << to_string(t); }
 
 }  // namespace ismc

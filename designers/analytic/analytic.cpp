@@ -8,6 +8,7 @@
 // the box is evaluated and the message says so. One evaluation.
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "core/design/designer_registry.hpp"
 #include "core/design/fitness.hpp"
@@ -56,13 +57,15 @@ class AnalyticDesign : public Designer {
   bool uses_seed() const override { return false; }  // deterministic from its start point
 
  private:
-  void run(DesignContext& ctx) override {
-    const FitnessEvaluator* f = ctx.objective().fitness_evaluator();
-    if (!f) {
-      ctx.termination = Termination::unsupported;
-      ctx.message = "analytic needs the closed-loop fitness (its model and perturbation bounds)";
-      return;
-    }
+  std::string explain_unsupported(const Objective& objective) const override {
+    if (objective.fitness_evaluator()) return "";
+    return "designer 'analytic' needs the closed-loop fitness (its model and perturbation "
+           "bounds); this problem has none (a test function, or the scalarised objective of "
+           "scalarised:DESIGNER); allowed: a scenario's design problem";
+  }
+
+  DesignReport run(DesignContext& ctx) override {
+    const FitnessEvaluator* f = ctx.objective().fitness_evaluator();  // explain_unsupported: set
     const Vec6 K = o_.margin * switching_gain_bound(*f, o_.sample_step);
     Point x(ctx.dimension());
     std::ostringstream note;
@@ -78,13 +81,20 @@ class AnalyticDesign : public Designer {
       note << (i ? ", " : "") << v.name << " = " << x[i];
     }
     const Point proj = f->space().clip(x);
-    ctx.details["castanos_fridman_point"] = x;
-    ctx.details["margin"] = o_.margin;
-    ctx.evaluate_one(proj, 0);
+    DesignReport r;
+    r.details["castanos_fridman_point"] = x;
+    r.details["margin"] = o_.margin;
+    try {
+      ctx.evaluate_one(proj, 0);
+    } catch (const BudgetExhausted& b) {  // wall time or a stop before the one evaluation
+      DesignReport stopped = b.report();
+      stopped.details = std::move(r.details);
+      return stopped;
+    }
     ctx.end_iteration(0);
-    ctx.termination = Termination::finished;
-    ctx.message = "Castanos-Fridman point " + note.str() +
-                  (proj == x ? "" : "; it lies outside the box, so its projection was evaluated");
+    r.message = "Castanos-Fridman point " + note.str() +
+                (proj == x ? "" : "; it lies outside the box, so its projection was evaluated");
+    return r;
   }
   AnalyticOptions o_;
 };

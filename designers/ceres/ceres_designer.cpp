@@ -182,7 +182,13 @@ class CeresDesigner : public Designer {
   }
 
  private:
-  void run(DesignContext& ctx) override {
+  std::string explain_unsupported(const Objective& objective) const override {
+    return objective.residual_count() > 0
+               ? ""
+               : "designer 'ceres' needs residuals; the objective has none";
+  }
+
+  DesignReport run(DesignContext& ctx) override {
     const int n = ctx.dimension();
     Point x = designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
     SolveState state;
@@ -190,7 +196,6 @@ class CeresDesigner : public Designer {
     state.fd.scheme = o_.fd_scheme;
     state.fd.step = o_.fd_step;
     state.m = ctx.objective().residual_count();
-    if (state.m <= 0) throw InputError("designer 'ceres' needs residuals; the objective has none");
 
     ceres::Problem problem;
     problem.AddResidualBlock(new FiniteDifferenceResiduals(state), nullptr, x.data());
@@ -233,36 +238,38 @@ class CeresDesigner : public Designer {
     if (state.error) std::rethrow_exception(state.error);
 
     const std::string tname = termination_name(summary.termination_type);
-    ctx.details["ceres_report"] = summary.BriefReport();
-    ctx.details["ceres_termination"] = tname;
-    ctx.details["ceres_message"] = summary.message;
-    ctx.details["ceres_iterations"] = summary.iterations.size();
-    ctx.details["jacobian_evaluations"] = state.jacobians;
-    ctx.details["trust_region"] = o_.trust_region;
-    ctx.details["fd_scheme"] = o_.fd_scheme;
-    ctx.details["fd_step"] = o_.fd_step;
-    ctx.details["neg_log_fitness_cap"] = designers::kNegLogFitnessCap;
+    DesignReport r;
+    r.details["ceres_report"] = summary.BriefReport();
+    r.details["ceres_termination"] = tname;
+    r.details["ceres_message"] = summary.message;
+    r.details["ceres_iterations"] = summary.iterations.size();
+    r.details["jacobian_evaluations"] = state.jacobians;
+    r.details["trust_region"] = o_.trust_region;
+    r.details["fd_scheme"] = o_.fd_scheme;
+    r.details["fd_step"] = o_.fd_step;
+    r.details["neg_log_fitness_cap"] = designers::kNegLogFitnessCap;
     if (state.stopped) {
-      ctx.termination = state.why;
+      r.termination = state.why;
     } else {
       switch (summary.termination_type) {
         case ceres::CONVERGENCE:
-          ctx.termination = Termination::converged;
+          r.termination = Termination::converged;
           break;
         case ceres::NO_CONVERGENCE:
-          ctx.termination = Termination::max_iterations;
+          r.termination = Termination::max_iterations;
           break;
         default:
-          ctx.termination = Termination::failed;
+          r.termination = Termination::failed;
           break;
       }
     }
     const std::string counts = std::to_string(state.iteration) + " Ceres iterations and " +
                                std::to_string(ctx.used()) + " evaluations";
     const std::string status = tname + ": " + summary.message;
-    ctx.message = state.stopped ? designers::budget_stop_message(state.why, counts, "Ceres", status)
-                                : "Ceres " + o_.trust_region + " returned " + tname + " (" +
-                                      summary.message + ") after " + counts;
+    r.message = state.stopped ? designers::budget_stop_message(state.why, counts, "Ceres", status)
+                              : "Ceres " + o_.trust_region + " returned " + tname + " (" +
+                                    summary.message + ") after " + counts;
+    return r;
   }
   CeresOptions o_;
 };

@@ -26,7 +26,7 @@ class CompassSearch : public Designer {
   bool uses_seed() const override { return o_.random_start; }
 
  private:
-  void run(DesignContext& ctx) override {
+  DesignReport run(DesignContext& ctx) override {
     const int d = ctx.dimension();
     Point x(d);
     for (int i = 0; i < d; ++i) x[i] = 0.5 * (ctx.lower()[i] + ctx.upper()[i]);
@@ -55,8 +55,7 @@ class CompassSearch : public Designer {
       }
       ctx.end_iteration(it);
     }
-    ctx.termination = Termination::converged;
-    ctx.message = "step below min_step";
+    return {Termination::converged, "step below min_step"};
   }
   CompassOptions o_;
 };

@@ -94,7 +94,7 @@ class GeneticAlgorithm : public Designer {
   long evaluations_per_iteration(int) const override { return o_.population; }  // a generation
 
  private:
-  void run(DesignContext& ctx) override {
+  DesignReport run(DesignContext& ctx) override {
     const auto& lo = ctx.lower();
     const auto& hi = ctx.upper();
     const int n = o_.population;
@@ -105,7 +105,8 @@ class GeneticAlgorithm : public Designer {
     for (auto& x : pop) x = ctx.uniform_point();
     std::vector<double> fit = evaluate(ctx, pop, 0);
     ctx.end_iteration(0);
-    if (static_cast<int>(fit.size()) < n) return;  // budget ended mid-population
+    // the budget ended mid-population: `finished` with no message, as the GA has always said
+    if (static_cast<int>(fit.size()) < n) return {};
 
     const ga::GenerationPlan plan = ga::plan_generation(n, o_.elite, o_.crossover_fraction);
     std::vector<double> best_history{*std::max_element(fit.begin(), fit.end())};
@@ -124,7 +125,7 @@ class GeneticAlgorithm : public Designer {
         next.push_back(mutate(pop[parents[2 * plan.crossover + k]], g, step, lo, hi, rng));
 
       const std::vector<double> next_fit = evaluate(ctx, next, g);
-      if (static_cast<int>(next_fit.size()) < n) return;
+      if (static_cast<int>(next_fit.size()) < n) return {};
       const double prev_best = best_history.back();
       pop = std::move(next);
       fit = next_fit;
@@ -136,15 +137,14 @@ class GeneticAlgorithm : public Designer {
         const double now = best_history.back();
         const double then = best_history[best_history.size() - 1 - o_.stall_generations];
         if (std::abs(now - then) / std::max(1.0, std::abs(now)) <= o_.function_tolerance) {
-          ctx.termination = Termination::stalled;
-          ctx.message = "best fitness changed by less than function_tolerance over " +
-                        std::to_string(o_.stall_generations) + " generations";
-          return;
+          return {Termination::stalled,
+                  "best fitness changed by less than function_tolerance over " +
+                      std::to_string(o_.stall_generations) + " generations"};
         }
       }
     }
-    ctx.termination = Termination::max_generations;
-    ctx.message = "generation limit " + std::to_string(o_.generations) + " reached";
+    return {Termination::max_generations,
+            "generation limit " + std::to_string(o_.generations) + " reached"};
   }
 
   // Fitness of a population; shorter than the population if the budget ended inside it. With the

@@ -243,7 +243,7 @@ class IpoptDesigner : public Designer {
   }
 
  private:
-  void run(DesignContext& ctx) override {
+  DesignReport run(DesignContext& ctx) override {
     const Point x0 =
         designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
     Ipopt::SmartPtr<Nlp> nlp = new Nlp(ctx, o_, x0);
@@ -272,31 +272,32 @@ class IpoptDesigner : public Designer {
     if (nlp->error) std::rethrow_exception(nlp->error);
 
     const std::string sname = status_name(status);
-    ctx.details["ipopt_status"] = sname;
-    ctx.details["ipopt_status_code"] = static_cast<int>(status);
-    ctx.details["ipopt_iterations"] = nlp->iterations;
-    ctx.details["gradient_evaluations"] = nlp->gradients;
-    ctx.details["fd_scheme"] = o_.fd_scheme;
-    ctx.details["fd_step"] = o_.fd_step;
-    ctx.details["derivative_test"] = o_.derivative_test;
-    ctx.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
-    if (std::isfinite(nlp->final_objective)) ctx.details["ipopt_objective"] = nlp->final_objective;
+    DesignReport r;
+    r.details["ipopt_status"] = sname;
+    r.details["ipopt_status_code"] = static_cast<int>(status);
+    r.details["ipopt_iterations"] = nlp->iterations;
+    r.details["gradient_evaluations"] = nlp->gradients;
+    r.details["fd_scheme"] = o_.fd_scheme;
+    r.details["fd_step"] = o_.fd_step;
+    r.details["derivative_test"] = o_.derivative_test;
+    r.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
+    if (std::isfinite(nlp->final_objective)) r.details["ipopt_objective"] = nlp->final_objective;
     if (nlp->stopped) {
-      ctx.termination = nlp->why;
+      r.termination = nlp->why;
     } else {
       switch (status) {
         case Ipopt::Solve_Succeeded:
         case Ipopt::Solved_To_Acceptable_Level:
-          ctx.termination = Termination::converged;
+          r.termination = Termination::converged;
           break;
         case Ipopt::Maximum_Iterations_Exceeded:
-          ctx.termination = Termination::max_iterations;
+          r.termination = Termination::max_iterations;
           break;
         case Ipopt::Search_Direction_Becomes_Too_Small:
-          ctx.termination = Termination::stalled;
+          r.termination = Termination::stalled;
           break;
         default:
-          ctx.termination = Termination::failed;
+          r.termination = Termination::failed;
           break;
       }
     }
@@ -304,8 +305,9 @@ class IpoptDesigner : public Designer {
                                std::to_string(ctx.used()) + " evaluations";
     // a budget stop is not a solver failure: the status Ipopt gives when its callbacks refuse
     // to evaluate only says that it was cut off
-    ctx.message = nlp->stopped ? designers::budget_stop_message(nlp->why, counts, "Ipopt", sname)
-                               : "Ipopt returned " + sname + " after " + counts;
+    r.message = nlp->stopped ? designers::budget_stop_message(nlp->why, counts, "Ipopt", sname)
+                             : "Ipopt returned " + sname + " after " + counts;
+    return r;
   }
   IpoptOptions o_;
 };

@@ -152,7 +152,7 @@ class NloptDesigner : public Designer {
   bool uses_seed() const override { return a_.global ? a_.random : o_.random_start; }
 
  private:
-  void run(DesignContext& ctx) override {
+  DesignReport run(DesignContext& ctx) override {
     const int d = ctx.dimension();
     nlopt::srand(static_cast<unsigned long>(ctx.seed()));
     // local: the box centre or `start`; global: `start`, else a uniform point of the box (the
@@ -200,47 +200,50 @@ class NloptDesigner : public Designer {
 
     const nlopt::result r = opt.last_optimize_result();
     const std::string rname = result_name(r);
-    ctx.details["nlopt_algorithm"] = a_.name;
-    ctx.details["nlopt_result"] = rname;
-    ctx.details["nlopt_result_code"] = static_cast<int>(r);
-    ctx.details["nlopt_evaluations"] = opt.get_numevals();
-    ctx.details["nlopt_seed"] = ctx.seed();
-    ctx.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
-    if (a_.algorithm == nlopt::G_MLSL_LDS) ctx.details["local_algorithm"] = o_.local_algorithm;
-    if (state.clipped > 0) ctx.details["clipped_points"] = state.clipped;
+    DesignReport report;
+    report.details["nlopt_algorithm"] = a_.name;
+    report.details["nlopt_result"] = rname;
+    report.details["nlopt_result_code"] = static_cast<int>(r);
+    report.details["nlopt_evaluations"] = opt.get_numevals();
+    report.details["nlopt_seed"] = ctx.seed();
+    report.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
+    if (a_.algorithm == nlopt::G_MLSL_LDS) report.details["local_algorithm"] = o_.local_algorithm;
+    if (state.clipped > 0) report.details["clipped_points"] = state.clipped;
 
     if (state.stopped) {
-      ctx.termination = state.why;
+      report.termination = state.why;
     } else {
       switch (r) {
         case nlopt::SUCCESS:
         case nlopt::STOPVAL_REACHED:
         case nlopt::FTOL_REACHED:
         case nlopt::XTOL_REACHED:
-          ctx.termination = Termination::converged;
+          report.termination = Termination::converged;
           break;
         case nlopt::MAXEVAL_REACHED:
-          ctx.termination = Termination::budget;
+          report.termination = Termination::budget;
           break;
         case nlopt::MAXTIME_REACHED:
-          ctx.termination = Termination::wall_time;
+          report.termination = Termination::wall_time;
           break;
         case nlopt::ROUNDOFF_LIMITED:
-          ctx.termination = Termination::stalled;
+          report.termination = Termination::stalled;
           break;
         default:
-          ctx.termination = Termination::failed;
+          report.termination = Termination::failed;
           break;
       }
     }
-    ctx.message = std::string("NLopt ") + a_.name + " returned " + rname + " (" +
-                  std::to_string(static_cast<int>(r)) + ") after " + std::to_string(ctx.used()) +
-                  " evaluations";
+    report.message = std::string("NLopt ") + a_.name + " returned " + rname + " (" +
+                     std::to_string(static_cast<int>(r)) + ") after " + std::to_string(ctx.used()) +
+                     " evaluations";
     if (state.stopped)
-      ctx.message += state.why == Termination::wall_time     ? "; wall-time budget spent"
-                     : state.why == Termination::interrupted ? "; interrupted (SIGINT or SIGTERM)"
-                                                             : "; evaluation budget spent";
-    if (!thrown.empty() && r != nlopt::FORCED_STOP) ctx.message += " (" + thrown + ")";
+      report.message += state.why == Termination::wall_time ? "; wall-time budget spent"
+                        : state.why == Termination::interrupted
+                            ? "; interrupted (SIGINT or SIGTERM)"
+                            : "; evaluation budget spent";
+    if (!thrown.empty() && r != nlopt::FORCED_STOP) report.message += " (" + thrown + ")";
+    return report;
   }
 
   AlgorithmEntry a_;

@@ -233,7 +233,7 @@ class PagmoDesigner : public Designer {
   }
 
  private:
-  void run(DesignContext& ctx) override {
+  DesignReport run(DesignContext& ctx) override {
     const unsigned n = static_cast<unsigned>(o_.population);
     const unsigned per_generation = pagmo_bridge::evaluations_per_generation(algorithm_, n);
     pagmo_bridge::Settings s = settings_from(algorithm_, o_);
@@ -296,32 +296,33 @@ class PagmoDesigner : public Designer {
     const long unused = oracle.known() - oracle.asked();
     const long planned = n + static_cast<long>(s.generations) * per_generation;
 
-    ctx.details["pagmo_algorithm"] = algorithm_;
-    ctx.details["population"] = n;
-    ctx.details["generations"] = s.generations;
-    ctx.details["algorithm_seed"] = s.seed;
-    ctx.details["population_seed"] = population_seed;
-    ctx.details["batches"] = windows;
-    ctx.details["speculative_unused"] = unused;
-    ctx.details["batch"] = one_by_one ? "point" : "generation";
-    ctx.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
+    DesignReport r;
+    r.details["pagmo_algorithm"] = algorithm_;
+    r.details["population"] = n;
+    r.details["generations"] = s.generations;
+    r.details["algorithm_seed"] = s.seed;
+    r.details["population_seed"] = population_seed;
+    r.details["batches"] = windows;
+    r.details["speculative_unused"] = unused;
+    r.details["batch"] = one_by_one ? "point" : "generation";
+    r.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
     std::string what;
     if (finished) {
-      ctx.details["pagmo_champion_f"] = pass.champion_f;
+      r.details["pagmo_champion_f"] = pass.champion_f;
       const bool early = oracle.requests() < planned;
-      ctx.termination = early ? Termination::converged : Termination::max_generations;
+      r.termination = early ? Termination::converged : Termination::max_generations;
       what = early ? "stopped by its own tolerances (ftol/xtol)"
                    : "ran its " + std::to_string(s.generations) + " generations";
     } else {
-      ctx.termination = stop;
+      r.termination = stop;
       what = "stopped: " +
              (stop == Termination::wall_time ? std::string("wall-time budget spent") : stop_detail);
     }
-    ctx.message = "pagmo " + algorithm_ + " (population " + std::to_string(n) + ") " + what + "; " +
-                  std::to_string(ctx.used()) + " evaluations in " + std::to_string(windows) +
-                  " batches";
-    if (unused > 0)
-      ctx.message += ", " + std::to_string(unused) + " of them speculative and unused";
+    r.message = "pagmo " + algorithm_ + " (population " + std::to_string(n) + ") " + what + "; " +
+                std::to_string(ctx.used()) + " evaluations in " + std::to_string(windows) +
+                " batches";
+    if (unused > 0) r.message += ", " + std::to_string(unused) + " of them speculative and unused";
+    return r;
   }
 
   pagmo_bridge::PassResult run_pagmo(const pagmo_bridge::Settings& s, unsigned n, unsigned seed,

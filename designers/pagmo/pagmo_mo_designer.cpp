@@ -14,7 +14,7 @@
 // algorithm stops before a generation the remaining budget cannot cover), or
 // design.pagmo_mo.generations. The oracle turns BudgetExhausted (budget, wall time, a stop
 // request) into the bridge's private Abandon, which never leaves the bridge, and the designer
-// rethrows it after the pass.
+// reports it after the pass.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -234,14 +234,46 @@ class PagmoMoDesigner : public Designer {
   }
 
  private:
-  void run(DesignContext& ctx) override {
+  // A single-objective problem; for moead also a population pagmo cannot decompose into weight
+  // vectors for these objectives, which it would refuse only after evaluating the population.
+  std::string explain_unsupported(const Objective& objective) const override {
+    const std::size_t m = objective.objective_names().size();
+    const std::string designer = "designer 'pagmo_mo:" + algorithm_ + "'";
+    if (m < 2)
+      return designer + " is multi-objective and the problem has " + std::to_string(m) +
+             " objectives; allowed: a problem with fitness.objectives (at least 2), or a "
+             "single-objective designer";
+    if (algorithm_ != "moead") return "";
+    const long n = o_.population, objectives = static_cast<long>(m);
+    const std::string population = std::to_string(n), key = path_ + "population";
+    if (n < objectives)
+      return bad_value(file_, key, population,
+                       "at least the number of objectives (" + std::to_string(m) + ")",
+                       designer +
+                           " gives each individual its own weight vector, the corners of "
+                           "the simplex first");
+    if (o_.moead.weight_generation != "grid" || m == 2) return "";
+    // pagmo's grid: C(H + m - 1, m - 1) weight vectors of components k / H, for some H >= 1
+    const auto grid = [&](long h) {
+      long c = 1;
+      for (long i = 1; i < objectives; ++i) c = c * (h + i) / i;
+      return c;
+    };
+    long h = 1;
+    while (grid(h) < n) ++h;
+    if (grid(h) == n) return "";
+    return bad_value(file_, key, population,
+                     std::to_string(grid(h - 1)) + " or " + std::to_string(grid(h)) +
+                         " (the grid sizes nearest it), or " + path_ +
+                         "moead.weight_generation 'low discrepancy' or 'random'",
+                     designer +
+                         " with weight_generation 'grid' needs a population that fills a "
+                         "uniform grid of weight vectors for " +
+                         std::to_string(m) + " objectives");
+  }
+
+  DesignReport run(DesignContext& ctx) override {
     const auto& objectives = ctx.objective().objective_names();
-    if (objectives.size() < 2)
-      throw InputError("designer 'pagmo_mo:" + algorithm_ +
-                       "' is multi-objective and the problem has " +
-                       std::to_string(objectives.size()) +
-                       " objectives; allowed: a problem with fitness.objectives (at least 2), or "
-                       "a single-objective designer");
     const unsigned n = static_cast<unsigned>(o_.population);
     pagmo_bridge::MoSettings s = settings_from(algorithm_, o_);
     s.generations = o_.generations > 0
@@ -259,32 +291,35 @@ class PagmoMoDesigner : public Designer {
       throw InputError(file_ + ": pagmo refused the settings of '" + algorithm_ + "' (" + path_ +
                        "...): " + e.what());
     }
-    ctx.details["pagmo_algorithm"] = algorithm_;
-    ctx.details["population"] = n;
-    ctx.details["generations"] = s.generations;
-    ctx.details["algorithm_seed"] = s.seed;
-    ctx.details["population_seed"] = population_seed;
-    ctx.details["batches"] = oracle.batches();
-    ctx.details["batch"] = pagmo_bridge::mo_batched(algorithm_) ? "generation" : "point";
-    ctx.details["objective_cap"] = kNegLogFitnessCap;
+    DesignReport r;
+    r.details["pagmo_algorithm"] = algorithm_;
+    r.details["population"] = n;
+    r.details["generations"] = s.generations;
+    r.details["algorithm_seed"] = s.seed;
+    r.details["population_seed"] = population_seed;
+    r.details["batches"] = oracle.batches();
+    r.details["batch"] = pagmo_bridge::mo_batched(algorithm_) ? "generation" : "point";
+    r.details["objective_cap"] = kNegLogFitnessCap;
     const std::string head = "pagmo " + algorithm_ + " (population " + std::to_string(n) + ") ";
     const std::string tail = "; " + std::to_string(ctx.used()) + " evaluations in " +
                              std::to_string(oracle.batches()) + " batches";
-    if (oracle.stop()) {
-      ctx.message = head + "stopped" + tail;
-      throw *oracle.stop();  // budget, wall time or interrupted: the wrapper records it
+    if (oracle.stop()) {  // budget, wall time or interrupted
+      r.termination = oracle.stop()->why;
+      r.message = head + "stopped" + tail;
+      return r;
     }
     if (finished) {
       const bool early = oracle.requests() < static_cast<long>(n) * (s.generations + 1);
-      ctx.termination = early ? Termination::converged : Termination::max_generations;
-      ctx.message = head +
-                    (early ? "stopped by its own rule (maco: evalstop)"
-                           : "ran its " + std::to_string(s.generations) + " generations") +
-                    tail;
+      r.termination = early ? Termination::converged : Termination::max_generations;
+      r.message = head +
+                  (early ? "stopped by its own rule (maco: evalstop)"
+                         : "ran its " + std::to_string(s.generations) + " generations") +
+                  tail;
     } else {
-      ctx.termination = Termination::budget;
-      ctx.message = head + "stopped: " + oracle.detail() + tail;
+      r.termination = Termination::budget;
+      r.message = head + "stopped: " + oracle.detail() + tail;
     }
+    return r;
   }
 
   std::string algorithm_;

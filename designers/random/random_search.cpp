@@ -18,7 +18,7 @@ class RandomSearch : public Designer {
   explicit RandomSearch(const RandomOptions& o) : o_(o) {}
 
  private:
-  void run(DesignContext& ctx) override {
+  DesignReport run(DesignContext& ctx) override {
     for (int it = 0; ctx.remaining() > 0; ++it) {
       const long n = std::min<long>(o_.batch, ctx.remaining());
       std::vector<Point> pts(n);
@@ -26,8 +26,7 @@ class RandomSearch : public Designer {
       ctx.evaluate(pts, it);
       ctx.end_iteration(it);
     }
-    ctx.termination = Termination::budget;
-    ctx.message = "evaluation budget spent";
+    return {Termination::budget, "evaluation budget spent"};
   }
   RandomOptions o_;
 };

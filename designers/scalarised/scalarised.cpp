@@ -182,22 +182,27 @@ class ScalarisedDesigner : public Designer {
     return false;
   }
 
-  void run(DesignContext& ctx) override {
+  std::string explain_unsupported(const Objective& objective) const override {
+    const std::size_t m = objective.objective_names().size();
+    if (m >= 2) return "";
+    return "designer 'scalarised:" + inner_ + "' is multi-objective and the problem has " +
+           std::to_string(m) +
+           " objectives; allowed: a problem with fitness.objectives (at least 2), or a "
+           "single-objective designer";
+  }
+
+  DesignReport run(DesignContext& ctx) override {
     const std::size_t m = ctx.objective().objective_names().size();
-    if (m < 2)
-      throw InputError("designer 'scalarised:" + inner_ +
-                       "' is multi-objective and the problem has " + std::to_string(m) +
-                       " objectives; allowed: a problem with fitness.objectives (at least 2), or "
-                       "a single-objective designer");
     std::vector<std::vector<double>> weights;
     std::vector<int> head;
     lattice(static_cast<int>(m), o_.divisions, head, weights, o_.divisions);
     const bool chebyshev = o_.method == "chebyshev";
     std::uniform_int_distribution<std::uint64_t> seeds;
     int batch = 0;
-    ctx.details["method"] = o_.method;
-    ctx.details["inner_designer"] = inner_;
-    ctx.details["optima"] = nlohmann::json::array();
+    DesignReport report;
+    report.details["method"] = o_.method;
+    report.details["inner_designer"] = inner_;
+    report.details["optima"] = nlohmann::json::array();
     long runs = 0;
     for (std::size_t k = 0; k < weights.size() && ctx.remaining() > 0; ++k) {
       const long share = ctx.remaining() / static_cast<long>(weights.size() - k);
@@ -206,10 +211,11 @@ class ScalarisedDesigner : public Designer {
       const ScalarisedObjective objective(ctx, weights[k], chebyshev, batch);
       const DesignResult r = make_inner()->design(objective, Budget{share, 0}, seed);
       ++runs;
-      if (objective.stop()) {
-        ctx.message = "stopped in the run of weight " + std::to_string(k + 1) + " of " +
-                      std::to_string(weights.size());
-        throw *objective.stop();
+      if (objective.stop()) {  // the outer run's budget, wall time or a stop request
+        report.termination = objective.stop()->why;
+        report.message = "stopped in the run of weight " + std::to_string(k + 1) + " of " +
+                         std::to_string(weights.size());
+        return report;
       }
       nlohmann::json opt = {{"weights", weights[k]},
                             {"evaluations", r.evaluations},
@@ -220,12 +226,13 @@ class ScalarisedDesigner : public Designer {
         opt["objectives"] = r.best.objectives;
         opt["scalarised"] = objective.value(r.best);
       }
-      ctx.details["optima"].push_back(opt);
+      report.details["optima"].push_back(opt);
     }
-    ctx.termination = Termination::finished;
-    ctx.message = o_.method + " over " + std::to_string(runs) + " of " +
-                  std::to_string(weights.size()) + " weight vectors with " + inner_ + ", " +
-                  std::to_string(ctx.used()) + " evaluations";
+    report.termination = Termination::finished;
+    report.message = o_.method + " over " + std::to_string(runs) + " of " +
+                     std::to_string(weights.size()) + " weight vectors with " + inner_ + ", " +
+                     std::to_string(ctx.used()) + " evaluations";
+    return report;
   }
 
   ScalarisedOptions o_;

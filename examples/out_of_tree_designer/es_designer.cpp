@@ -25,7 +25,7 @@ class OnePlusLambda : public ismc::Designer {
   explicit OnePlusLambda(const EsOptions& o) : o_(o) {}
 
  private:
-  void run(ismc::DesignContext& ctx) override {
+  ismc::DesignReport run(ismc::DesignContext& ctx) override {
     const int d = ctx.dimension();
     std::normal_distribution<double> n01(0.0, 1.0);
     // a seeded start point, so every seed is an independent run
@@ -51,8 +51,7 @@ class OnePlusLambda : public ismc::Designer {
       step = std::clamp(step * (success ? 1.5 : 0.82), 1e-6, 0.5);
       ctx.end_iteration(g);
     }
-    ctx.termination = ismc::Termination::budget;
-    ctx.message = "evaluation budget spent";
+    return {ismc::Termination::budget, "evaluation budget spent"};
   }
   EsOptions o_;
 };

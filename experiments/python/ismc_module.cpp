@@ -18,6 +18,7 @@
 #include "core/io/scenario.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/errors.hpp"
+#include "core/util/messages.hpp"
 #include "core/util/version.hpp"
 
 namespace py = pybind11;
@@ -151,7 +152,8 @@ py::handle budget_exhausted_type;  // ismc.BudgetExhausted
 
 // What a Python designer's run(ctx) sees: the box, the budget, the seed, and batch evaluation.
 // When the budget is spent, evaluate raises ismc.BudgetExhausted; the designer may catch it to
-// tidy up, or let it end the run (both end the design with the best point seen).
+// tidy up, or let it end the run (both end the design with the best point seen and termination
+// the budget's).
 class PythonContext {
  public:
   explicit PythonContext(DesignContext& ctx) : ctx_(ctx) {}
@@ -189,36 +191,104 @@ class PythonContext {
     return PyEvaluator::to_dict(ev);
   }
   void end_iteration(int iteration) { ctx_.end_iteration(iteration); }
-  void set_message(const std::string& m) { ctx_.message = m; }
+  // the older way to say a message (a returned one takes precedence); kept for designers written
+  // before run(ctx) returned its report
+  void set_message(const std::string& m) { message_ = m; }
+  const std::string& message() const { return message_; }
   const std::optional<BudgetExhausted>& exhausted() const { return exhausted_; }
 
  private:
   DesignContext& ctx_;
   std::optional<BudgetExhausted> exhausted_;
+  std::string message_;
 };
 
-// A Designer whose run is a Python object's run(ctx).
+// A Designer whose run is a Python object's run(ctx), which returns None (finished, no message)
+// or a dict with the optional keys termination (a name as result.json writes it), message and
+// details (a dict of JSON values; NumPy values through their tolist()). A run the budget ended
+// has the budget's termination, whatever it returns.
 class PythonDesigner : public Designer {
  public:
-  explicit PythonDesigner(py::object impl) : impl_(std::move(impl)) {}
+  PythonDesigner(std::string name, py::object impl)
+      : name_(std::move(name)), impl_(std::move(impl)) {}
   ~PythonDesigner() override {
     py::gil_scoped_acquire gil;
     impl_ = py::object();
   }
 
  private:
-  void run(DesignContext& ctx) override {
+  DesignReport run(DesignContext& ctx) override {
     py::gil_scoped_acquire gil;
     PythonContext pc(ctx);
+    DesignReport r;
     try {
-      impl_.attr("run")(py::cast(&pc, py::return_value_policy::reference));
+      r = report_of(impl_.attr("run")(py::cast(&pc, py::return_value_policy::reference)));
     } catch (py::error_already_set& e) {
-      if (pc.exhausted()) throw *pc.exhausted();  // the budget ended it
-      throw RuntimeFailure(std::string("Python designer failed: ") + e.what());
+      // the budget ended it (BudgetExhausted raised through run, or what followed from it)
+      if (!pc.exhausted()) throw RuntimeFailure(std::string("Python designer failed: ") + e.what());
     }
+    if (r.message.empty()) r.message = pc.message();
     // a designer that caught BudgetExhausted itself was still ended by the budget
-    if (pc.exhausted()) throw *pc.exhausted();
+    if (pc.exhausted()) {
+      DesignReport budget = pc.exhausted()->report();
+      r.termination = budget.termination;
+      if (r.message.empty()) r.message = std::move(budget.message);
+    }
+    return r;
   }
+
+  DesignReport report_of(const py::object& returned) const {
+    DesignReport r;
+    if (returned.is_none()) return r;
+    const std::string bad = "Python designer '" + name_ + "': run(ctx) returned ";
+    const std::string keys = "the optional keys termination, message and details";
+    if (!py::isinstance<py::dict>(returned))
+      throw RuntimeFailure(bad + "a value of type " + type_name(returned) +
+                           "; allowed: None or a dict with " + keys);
+    for (const auto& [k, v] : returned.cast<py::dict>()) {
+      const std::string key = py::str(k);
+      const bool text = py::isinstance<py::str>(v);
+      if (key == "termination" && text) {
+        const std::string name = v.cast<std::string>();
+        const std::optional<Termination> t = termination_from_string(name);
+        if (!t)
+          throw RuntimeFailure(bad + "termination '" + name + "'; allowed: one of " +
+                               join(termination_names()));
+        r.termination = *t;
+      } else if (key == "message" && text) {
+        r.message = v.cast<std::string>();
+      } else if (key == "details" && py::isinstance<py::dict>(v)) {
+        r.details = details_json(py::reinterpret_borrow<py::object>(v), bad);
+      } else if (key == "termination" || key == "message" || key == "details") {
+        throw RuntimeFailure(bad + key + " of type " + type_name(v) +
+                             "; allowed: " + (key == "details" ? "a dict" : "a str"));
+      } else {
+        throw RuntimeFailure(bad + "a dict with key '" + key + "'; allowed: " + keys);
+      }
+    }
+    return r;
+  }
+
+  static std::string type_name(py::handle v) {
+    return py::str(py::type::of(v).attr("__name__")).cast<std::string>();
+  }
+  static nlohmann::json details_json(const py::object& details, const std::string& bad) {
+    const py::cpp_function to_list([](const py::object& o) -> py::object {
+      if (py::hasattr(o, "tolist")) return o.attr("tolist")();  // NumPy arrays and scalars
+      throw py::type_error("a value of type " + type_name(o) + " is not JSON");
+    });
+    try {
+      const std::string text =
+          py::module_::import("json")
+              .attr("dumps")(details, py::arg("default") = to_list, py::arg("allow_nan") = false)
+              .cast<std::string>();
+      return nlohmann::json::parse(text);
+    } catch (py::error_already_set& e) {
+      throw RuntimeFailure(bad + "details that are not JSON: " + e.what());
+    }
+  }
+
+  std::string name_;
   py::object impl_;
 };
 
@@ -239,7 +309,7 @@ void register_python_designer(const std::string& name, py::object impl) {
   info.make = [name](const std::string&, const YAML::Node&, const std::string&,
                      const std::string&) -> std::unique_ptr<Designer> {
     py::gil_scoped_acquire gil;
-    return std::make_unique<PythonDesigner>(python_designers().at(name));
+    return std::make_unique<PythonDesigner>(name, python_designers().at(name));
   };
   info.resolve = [](const YAML::Node& options, const std::string&, const std::string&) {
     return options.IsDefined() ? options : YAML::Node(YAML::NodeType::Map);

@@ -19,12 +19,11 @@ class Centre : public ismc::Designer {
 
  private:
   bool uses_seed() const override { return false; }
-  void run(ismc::DesignContext& ctx) override {
+  ismc::DesignReport run(ismc::DesignContext& ctx) override {
     ismc::Point x(ctx.dimension());
     for (int i = 0; i < ctx.dimension(); ++i) x[i] = 0.5 * (ctx.lower()[i] + ctx.upper()[i]);
     ctx.evaluate_one(x, 0);
-    ctx.termination = ismc::Termination::budget;
-    ctx.message = "the centre of the box, evaluated";
+    return {ismc::Termination::budget, "the centre of the box, evaluated"};
   }
 };
 
