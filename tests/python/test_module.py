@@ -9,7 +9,9 @@ program; from the repository root. Each check pins a value another path computed
   the same metrics;
 - a designer written in Python runs inside ismc's design loop: the budget is enforced, the
   history has one row per evaluation, the best is the history's best, the result names the
-  designer, and its best point evaluated again gives the reported fitness;
+  designer, and its best point evaluated again gives the reported fitness; the report its run
+  returns (None, or a dict of termination, message and details) is result.json's, and a bad one
+  fails the design naming what is wrong;
 - a suite with the Python designer beside a C++ one, interrupted (one run stopped half-way) and
   resumed, gives the same summary tables as the suite run whole;
 - bad input raises the CLI's messages as ValueError.
@@ -79,7 +81,19 @@ class RandomInPython:
             ctx.evaluate(X, iteration)
             ctx.end_iteration(iteration)
             iteration += 1
-        ctx.set_message("sampled in Python")
+        return {"message": "sampled in Python"}
+
+
+def design_with(run, budget=4):
+    """ismc.design with a designer whose run(ctx) is `run`."""
+
+    class Designer:
+        pass
+
+    Designer.run = lambda self, ctx: run(ctx)
+    ismc.register_designer("py_report", Designer())
+    return ismc.design(ismc.load_scenario("experiments/scenarios/quick.yaml"), "py_report",
+                       budget=budget, seed=1)
 
 
 class PythonDesigner(unittest.TestCase):
@@ -89,6 +103,7 @@ class PythonDesigner(unittest.TestCase):
         d = ismc.design(s, "py_random", budget=20, seed=3, threads=2)
         self.assertEqual(d["evaluations"], 20)
         self.assertEqual(d["result"]["designer"], "py_random")
+        self.assertEqual(d["termination"], "finished")
         self.assertEqual(d["message"], "sampled in Python")
         rows = list(csv.DictReader(d["history_csv"].splitlines()))
         self.assertEqual(len(rows), 20)
@@ -110,6 +125,52 @@ class PythonDesigner(unittest.TestCase):
                         budget=12, seed=1)
         self.assertEqual(d["evaluations"], 12)
         self.assertEqual(d["termination"], "budget")
+
+    def test_its_returned_report_is_the_results(self):
+        def converged(ctx):
+            ctx.evaluate(np.array([ctx.lower]))
+            return {"termination": "converged", "message": "one point",
+                    "details": {"points": np.array([1.5, 2.0]), "n": np.int64(1), "tag": "x"}}
+
+        d = design_with(converged)
+        self.assertEqual((d["termination"], d["message"]), ("converged", "one point"))
+        self.assertEqual(d["result"]["details"], {"points": [1.5, 2.0], "n": 1, "tag": "x"})
+        def silent(ctx):
+            ctx.evaluate(np.array([ctx.lower]))
+
+        d = design_with(silent)
+        self.assertEqual((d["termination"], d["message"], d["result"]["details"]),
+                         ("finished", "", {}))
+
+    def test_the_budget_ends_the_run_whatever_it_returns(self):
+        def caught(ctx):
+            try:
+                while True:
+                    ctx.evaluate(np.array([ctx.lower]))
+            except ismc.BudgetExhausted:
+                return {"termination": "converged", "details": {"k": 1}}
+
+        d = design_with(caught, budget=3)
+        self.assertEqual((d["termination"], d["message"]), ("budget", "evaluation budget spent"))
+        self.assertEqual(d["result"]["details"], {"k": 1})
+
+    def test_set_message_still_gives_the_message(self):
+        def old_style(ctx):
+            ctx.evaluate(np.array([ctx.lower]))
+            ctx.set_message("said the old way")
+
+        self.assertEqual(design_with(old_style)["message"], "said the old way")
+
+    def test_a_bad_report_fails_the_design_naming_it(self):
+        for returned, words in ((3, "returned a value of type int"), ({"msg": "x"}, "key 'msg'"),
+                                ({"termination": "done"}, "termination 'done'; allowed: one of "
+                                                          "finished, budget"),
+                                ({"message": 1}, "message of type int"),
+                                ({"details": {"f": object()}}, "details that are not JSON")):
+            with self.assertRaises(ismc.RuntimeFailure) as e:
+                design_with(lambda ctx: returned)
+            self.assertIn("Python designer 'py_report'", str(e.exception))
+            self.assertIn(words, str(e.exception))
 
     def test_a_designer_that_raises_fails_with_its_message(self):
         class Broken:

@@ -1,7 +1,8 @@
 """Designers written in Python on ismc's Python designer interface (docs/python.md).
 
-Each is an object with a run(ctx) method; register it with ismc.register_designer and name it
-like any designer (ismc.design, suites run with ismc.run_suite).
+Each is an object with a run(ctx) method that returns its report (a dict with a message here);
+register it with ismc.register_designer and name it like any designer (ismc.design, suites run
+with ismc.run_suite).
 """
 import numpy as np
 
@@ -54,7 +55,7 @@ class ScipyDifferentialEvolution:
                                    **options)
         except ismc.BudgetExhausted:
             pass
-        ctx.set_message(f"scipy differential_evolution, {generation[0]} generations")
+        return {"message": f"scipy differential_evolution, {generation[0]} generations"}
 
 
 class OptunaSampler:
@@ -111,4 +112,5 @@ class OptunaSampler:
                         study.tell(trial, state=optuna.trial.TrialState.FAIL)
         except ismc.BudgetExhausted:
             pass
-        ctx.set_message(f"optuna {self.sampler}, {len(study.trials)} trials in {iteration} batches")
+        return {"message": f"optuna {self.sampler}, {len(study.trials)} trials in {iteration} "
+                           "batches"}
