@@ -3,7 +3,9 @@
 # all translation units must agree).
 function(ismc_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_17)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  # -Werror=return-type: a function that can end without its value (a designer's run without its
+  # DesignReport) does not compile (tests/compile_fail)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter -Werror=return-type)
   if(ISMC_NATIVE_ARCH)
     target_compile_options(${target} PRIVATE -march=native)
   endif()

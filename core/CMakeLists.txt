@@ -62,6 +62,9 @@ add_library(ismc_plugin_api INTERFACE)
 add_library(ismc::plugin_api ALIAS ismc_plugin_api)
 set_target_properties(ismc_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 target_compile_features(ismc_plugin_api INTERFACE cxx_std_17)
+# as for the program's own code: a plugin designer's run that can end without its DesignReport
+# does not compile
+target_compile_options(ismc_plugin_api INTERFACE -Werror=return-type)
 target_include_directories(ismc_plugin_api INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include/ismc>)

@@ -32,6 +32,33 @@ add_test(NAME layers.checker_reports_upward_include
 set_tests_properties(layers.no_upward_include layers.checker_reports_upward_include
                      PROPERTIES LABELS unit)
 
+# A designer whose run returns no report does not compile (issue 22): each case of
+# compile_fail/designer_without_report.cpp is compiled with the flags and include paths of
+# ismc_design, as a designer family is, and must fail with its own message and no other error;
+# case 0, the same designer written right, must compile.
+function(ismc_compile_fail_test name case)
+  set(expect "")
+  if(ARGN)
+    set(expect "-DEXPECT=${ARGN}")
+  endif()
+  add_test(NAME compile_fail.${name}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                   "-DFLAGS=$<TARGET_PROPERTY:ismc_design,COMPILE_OPTIONS>"
+                   "-DINCLUDES=$<TARGET_PROPERTY:ismc_design,INCLUDE_DIRECTORIES>"
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/designer_without_report.cpp
+                   -DCASE=${case} -DOBJECT=${CMAKE_CURRENT_BINARY_DIR}/compile_fail_${case}.o
+                   ${expect} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/expect_compile_error.cmake)
+  set_tests_properties(compile_fail.${name} PROPERTIES LABELS unit TIMEOUT 60)
+endfunction()
+# GCC's words, then Clang's
+ismc_compile_fail_test(designer_with_report_compiles 0)
+ismc_compile_fail_test(void_run 1
+  "conflicting return type specified for .*run|run' has a different return type")
+ismc_compile_fail_test(run_falling_off_its_end 2
+  "control reaches end of non-void function.*return-type|does not return a value in all control paths.*return-type")
+ismc_compile_fail_test(run_without_return 3
+  "no return statement in function returning non-void.*return-type|non-void function does not return a value .*return-type")
+
 # Numbers from one source (docs/testing.md): every figure quoted in the README's headline and in
 # results/**/README.md is found in the committed results; the checker's self-test; and a README
 # with one figure changed must fail it.
