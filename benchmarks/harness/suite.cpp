@@ -1,6 +1,7 @@
 #include "benchmarks/harness/suite.hpp"
 #include "core/io/scenario.hpp"
 #include "core/util/format.hpp"
+#include "core/util/messages.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -31,8 +32,6 @@
 namespace ismc::bench {
 namespace fs = std::filesystem;
 namespace {
-
-std::string fmt(double v) { return format_number(v, 6); }
 
 std::string dir_name(std::string designer) {
   for (char& c : designer)
@@ -75,7 +74,7 @@ SuiteShard parse_shard(const std::string& text, const std::string& what) {
   std::istringstream in(text);
   if (!(in >> s.index >> slash >> s.count) || slash != '/' || in.peek() != EOF || s.count < 1 ||
       s.index < 1 || s.index > s.count)
-    throw InputError(what + " has value '" + text + "': expected K/N with 1 <= K <= N, e.g. 1/2");
+    throw InputError(bad_value(what, "", text, "K/N with 1 <= K <= N, e.g. 1/2"));
   return s;
 }
 
@@ -121,11 +120,13 @@ int run_suite(const SuiteSpec& spec, const std::string& out, bool progress, int 
     for (std::size_t i = 0; i < stale.size() && i < 3; ++i)
       list += "\n  " + stale[i].first->dir + ": " + stale[i].second;
     if (stale.size() > 3) list += "\n  and " + std::to_string(stale.size() - 3) + " more";
-    throw InputError("--out has value '" + out + "', which holds " + std::to_string(stale.size()) +
-                     " run(s) made with something else than this suite file says:" + list +
-                     "\nallowed: the same suite, another --out, or --force to move the stale runs "
-                     "aside (to " +
-                     out + "/stale-N/, nothing is deleted)");
+    throw InputError(
+        bad_value("--out", "", out,
+                  "the same suite, another --out, or --force to move the stale runs "
+                  "aside (to " +
+                      out + "/stale-N/, nothing is deleted)",
+                  "it holds " + std::to_string(stale.size()) +
+                      " run(s) made with something else than this suite file says:" + list + "\n"));
   }
   if (!stale.empty()) {
     const std::string aside = free_stale_name(out + "/stale");
@@ -361,7 +362,7 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
       }
     md << "## Problem `" << p.name << "`\n\nScenario `" << p.scenario << "`";
     for (const auto& s : p.sets) md << ", `" << s << "`";
-    md << ". Best fitness reached by any run: " << fmt(f_best) << ".";
+    md << ". Best fitness reached by any run: " << format_number(f_best, digits::summary) << ".";
     int beat_reference = 0, counted_runs = 0;  // runs as the tables count them (after collapse)
     for (const auto& r : runs)
       for (double f : r.finals) {
@@ -369,8 +370,9 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
         ++counted_runs;
       }
     if (!std::isnan(reference) && counted_runs > 0)
-      md << " The reference gains (the scenario's own) score " << fmt(reference) << "; "
-         << beat_reference << " of " << counted_runs << " runs beat them.";
+      md << " The reference gains (the scenario's own) score "
+         << format_number(reference, digits::summary) << "; " << beat_reference << " of "
+         << counted_runs << " runs beat them.";
     md << "\n\n";
     if (p.front.given()) {
       // a multi-objective problem: its designers are compared on fronts, not on the scalar

@@ -15,6 +15,7 @@
 #include "core/io/plugins.hpp"
 #include "core/io/scenario.hpp"
 #include "core/util/format.hpp"
+#include "core/util/messages.hpp"
 
 namespace ismc::bench {
 namespace fs = std::filesystem;
@@ -43,14 +44,6 @@ FrontNormalisation front_normalisation(const YAML::Node& node, std::size_t objec
     if (!(n.nadir[i] > n.ideal[i]))
       r.fail("nadir", to_yaml(node["nadir"]), "each value above the ideal's");
   return n;
-}
-
-}  // namespace
-namespace {
-
-// "key 'designers[2]' has value 'ga'" for messages
-std::string entry(const std::string& key, const std::string& value) {
-  return "key '" + key + "' has value '" + value + "'";
 }
 
 }  // namespace
@@ -99,11 +92,11 @@ SuiteSpec load_suite(const std::string& path) {
     const double x = seeds[i];
     const std::string key = "seeds[" + std::to_string(i) + "]";
     if (x != std::floor(x) || x > 9007199254740992.0)
-      throw InputError(path + ": " + entry(key, format_number(x)) + "; allowed: an integer >= 0");
+      throw InputError(bad_value(path, key, format_number(x), "an integer >= 0"));
     const auto seed = static_cast<std::uint64_t>(x);
     if (!seen_seeds.insert(seed).second)
-      throw InputError(path + ": " + entry(key, format_number(x)) +
-                       ", a seed listed twice; allowed: distinct seeds (each is one run)");
+      throw InputError(bad_value(path, key, format_number(x), "distinct seeds (each is one run)",
+                                 "a seed listed twice"));
     s.seeds.push_back(seed);
   }
 
@@ -113,16 +106,14 @@ SuiteSpec load_suite(const std::string& path) {
   for (std::size_t i = 0; i < designers.size(); ++i) {
     const std::string key = "designers[" + std::to_string(i) + "]";
     if (!designers[i].IsScalar())
-      throw InputError(path + ": " + entry(key, to_yaml(designers[i])) +
-                       "; allowed: a designer name");
+      throw InputError(bad_value(path, key, to_yaml(designers[i]), "a designer name"));
     const std::string d = designers[i].as<std::string>();
     if (std::find(s.designers.begin(), s.designers.end(), d) != s.designers.end())
-      throw InputError(path + ": " + entry(key, d) +
-                       ", a designer listed twice; allowed: distinct designers");
+      throw InputError(bad_value(path, key, d, "distinct designers", "a designer listed twice"));
     try {
       DesignerRegistry::instance().make(d, YAML::Node(), path);
     } catch (const InputError& e) {
-      throw InputError(path + ": " + entry(key, d) + ": " + e.what());
+      throw InputError(bad_value(path, key, d, "a designer of `ismc designers`", e.what()));
     }
     s.designers.push_back(d);
   }

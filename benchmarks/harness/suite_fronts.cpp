@@ -23,11 +23,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string fmt(double v) { return format_number(v, 6); }
-
 std::string list(const std::vector<double>& v) {
   std::string s;
-  for (double x : v) s += (s.empty() ? "" : ", ") + fmt(x);
+  for (double x : v) s += (s.empty() ? "" : ", ") + format_number(x, digits::summary);
   return "[" + s + "]";
 }
 
@@ -203,7 +201,8 @@ void write_fronts(const SuiteSpec& spec, const SuiteProblem& p, const std::strin
   t.md << "Anytime hypervolume (`hypervolume_ecdf.csv`): the fraction of (run, target) pairs "
           "reached after each number of evaluations, the targets the best hypervolume of any "
           "run ("
-       << fmt(best) << ") minus {0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001}.\n\n";
+       << format_number(best, digits::summary)
+       << ") minus {0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001}.\n\n";
 
   // the median attainment front of each designer's runs
   if (objectives.size() != 2) {
@@ -223,8 +222,9 @@ void write_fronts(const SuiteSpec& spec, const SuiteProblem& p, const std::strin
       t.attainment << p.name << "," << spec.designers[di] << "," << k << "," << runs[di].size()
                    << "," << c[0] << "," << c[1] << "\n";
     t.md << "| " << spec.designers[di] << " | " << runs[di].size() << " | " << surface.size()
-         << " | " << (surface.empty() ? "" : fmt(surface.front()[0])) << " | "
-         << (surface.empty() ? "" : fmt(surface.back()[1])) << " |\n";
+         << " | " << (surface.empty() ? "" : format_number(surface.front()[0], digits::summary))
+         << " | " << (surface.empty() ? "" : format_number(surface.back()[1], digits::summary))
+         << " |\n";
   }
   t.md << "\n";
 }

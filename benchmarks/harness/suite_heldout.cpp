@@ -21,8 +21,6 @@ namespace ismc::bench {
 namespace fs = std::filesystem;
 namespace {
 
-std::string fmt(double v) { return format_number(v, 6); }
-
 std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
@@ -242,23 +240,29 @@ void write_held_out(std::ostream& md, std::ostream& csv, const SuiteProblem& p,
   }
   md << ". Held-out fitness is the mean over the instances, each normalised as its scenario says; "
         "the reference gains score "
-     << fmt(runs.front().held_out.reference_mean)
+     << format_number(runs.front().held_out.reference_mean, digits::summary)
      << " there. Ranks are of the designers' medians (1 = best).\n\n"
      << "| designer | runs | in-sample median | held-out median | held-out q1 | held-out q3 | "
         "rank in sample | rank held out | rank change | below the reference held out |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto& o = out[names[i]];
-    md << "| " << names[i] << " | " << o.size() << " | " << fmt(med_in[i]) << " | "
-       << fmt(med_out[i]) << " | " << fmt(quantile(o, 0.25)) << " | " << fmt(quantile(o, 0.75))
-       << " | " << fmt(rank_in[i]) << " | " << fmt(rank_out[i]) << " | "
-       << fmt(rank_in[i] - rank_out[i]) << " | " << loses[names[i]] << " of " << o.size() << " |\n";
+    md << "| " << names[i] << " | " << o.size() << " | "
+       << format_number(med_in[i], digits::summary) << " | "
+       << format_number(med_out[i], digits::summary) << " | "
+       << format_number(quantile(o, 0.25), digits::summary) << " | "
+       << format_number(quantile(o, 0.75), digits::summary) << " | "
+       << format_number(rank_in[i], digits::summary) << " | "
+       << format_number(rank_out[i], digits::summary) << " | "
+       << format_number(rank_in[i] - rank_out[i], digits::summary) << " | " << loses[names[i]]
+       << " of " << o.size() << " |\n";
   }
   md << "\n"
      << total_loses << " of " << runs.size()
      << " designs score below the reference gains out of sample. Spearman's rho between the "
         "in-sample and held-out medians over designers: "
-     << fmt(spearman(med_in, med_out)) << ". (Rank change: positive = better held out.)\n\n";
+     << format_number(spearman(med_in, med_out), digits::summary)
+     << ". (Rank change: positive = better held out.)\n\n";
 }
 
 }  // namespace ismc::bench

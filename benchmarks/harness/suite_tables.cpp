@@ -8,9 +8,6 @@
 namespace ismc::bench {
 namespace {
 
-std::string fmt(double v) { return format_number(v, 6); }
-std::string percent(double v) { return format_number(100 * v, 3) + " %"; }
-
 bool tested(const DesignerRuns& d) { return d.uses_seed && !d.same_best && d.finals.size() >= 2; }
 
 std::string mark(const DesignerRuns& d) {
@@ -66,27 +63,33 @@ void write_fixed_budget(std::ostream& md, std::ostream& csv, const std::string& 
     const double distinct = d.distinct.empty() ? -1 : quantile(d.distinct, 0.5);
     const std::string runs = d.same_best ? "1 (" + std::to_string(d.same_best_runs) + " seeds)"
                                          : std::to_string(f.size());
-    md << "| " << d.name << mark(d) << " | " << runs << " | " << fmt(med) << " | "
-       << (ci ? "[" + fmt(iv.lo) + ", " + fmt(iv.hi) + "] (" + percent(iv.coverage) + ")"
+    md << "| " << d.name << mark(d) << " | " << runs << " | " << format_number(med, digits::summary)
+       << " | "
+       << (ci ? "[" + format_number(iv.lo, digits::summary) + ", " +
+                    format_number(iv.hi, digits::summary) + "] (" + format_percent(iv.coverage) +
+                    ")"
               : "- (one run)")
-       << " | " << fmt(q1) << " | " << fmt(q3) << " | " << fmt(best) << " | "
-       << (distinct >= 0 ? fmt(distinct) : "") << " | ";
+       << " | " << format_number(q1, digits::summary) << " | " << format_number(q3, digits::summary)
+       << " | " << format_number(best, digits::summary) << " | "
+       << (distinct >= 0 ? format_number(distinct, digits::summary) : "") << " | ";
     if (ob >= 0) {
-      md << fmt(ob) << " of " << d.dimension;
-      if (bind >= 0) md << " (" << fmt(bind) << " binding)";
+      md << format_number(ob, digits::summary) << " of " << d.dimension;
+      if (bind >= 0) md << " (" << format_number(bind, digits::summary) << " binding)";
     }
     md << " |\n";
     csv << problem << "," << d.name << "," << f.size() << "," << med << "," << q1 << "," << q3
-        << "," << best << "," << iv.lo << "," << iv.hi << "," << (ci ? fmt(iv.coverage) : "") << ","
-        << (d.uses_seed ? 1 : 0) << "," << d.same_best_runs << ","
-        << (distinct >= 0 ? fmt(distinct) : "") << "," << (ob >= 0 ? fmt(ob) : "") << ","
-        << (bind >= 0 ? fmt(bind) : "") << "," << d.dimension << "\n";
+        << "," << best << "," << iv.lo << "," << iv.hi << ","
+        << (ci ? format_number(iv.coverage, digits::summary) : "") << "," << (d.uses_seed ? 1 : 0)
+        << "," << d.same_best_runs << ","
+        << (distinct >= 0 ? format_number(distinct, digits::summary) : "") << ","
+        << (ob >= 0 ? format_number(ob, digits::summary) : "") << ","
+        << (bind >= 0 ? format_number(bind, digits::summary) : "") << "," << d.dimension << "\n";
   }
   md << "\nInterval of the median: distribution-free, between order statistics [x_(j), "
         "x_(n+1-j)] with the largest j whose coverage (binomial, stated) is at least "
-     << percent(kMedianIntervalLevel) << "; with fewer than 6 runs no interval reaches it";
+     << format_percent(kMedianIntervalLevel) << "; with fewer than 6 runs no interval reaches it";
   if (lowest_coverage < kMedianIntervalLevel)
-    md << " (here the lowest coverage is " << percent(lowest_coverage) << ")";
+    md << " (here the lowest coverage is " << format_percent(lowest_coverage) << ")";
   md << ". Distinct points: median over runs of the distinct designs evaluated (the budget counts "
         "every evaluation, repeats included). On a bound: median over runs of the variables of "
         "the best design within 1e-3 of the box width of a bound (binding: an inward step of 1 % "
@@ -127,9 +130,10 @@ void write_rank_sum_tests(std::ostream& md, std::ostream& csv, const std::string
      << (any_normal
              ? ", normal approximation beyond " + std::to_string(kExactRankSumSize) + " pooled runs"
              : "")
-     << "; the smallest p these sample sizes allow is " << fmt(smallest_p_min)
+     << "; the smallest p these sample sizes allow is "
+     << format_number(smallest_p_min, digits::summary)
      << ". p_Holm: Holm's step-down correction over the " << rows.size()
-     << " tests of this problem (p_Holm < " << fmt(kSignificance)
+     << " tests of this problem (p_Holm < " << format_number(kSignificance, digits::summary)
      << " in bold; better is named only there). A12: Vargha-Delaney effect size, P(A > B) + "
         "P(A = B)/2.\n\n"
         "| A | B | n_A | n_B | U | p | p_Holm | A12 | better "
@@ -148,13 +152,14 @@ void write_rank_sum_tests(std::ostream& md, std::ostream& csv, const std::string
         << r.a12 << "," << (r.t.z > 0 ? 1 : 0) << "," << method_name(r.t.method) << "," << r.t.p_min
         << "," << (sig ? 1 : 0) << "\n";
     md << "| " << A.name << " | " << B.name << " | " << A.finals.size() << " | " << B.finals.size()
-       << " | " << r.t.u << " | " << fmt(r.t.p) << " | " << (sig ? "**" : "") << fmt(adj[k])
-       << (sig ? "**" : "") << " | " << fmt(r.a12) << " | " << better << " |\n";
+       << " | " << r.t.u << " | " << format_number(r.t.p, digits::summary) << " | "
+       << (sig ? "**" : "") << format_number(adj[k], digits::summary) << (sig ? "**" : "") << " | "
+       << format_number(r.a12, digits::summary) << " | " << better << " |\n";
   }
   if (any_unreachable)
     md << "\nA pair marked \"cannot reach significance\" has too few runs: even complete "
           "separation gives p >= "
-       << fmt(kSignificance) << ".\n";
+       << format_number(kSignificance, digits::summary) << ".\n";
   md << "\n";
 }
 

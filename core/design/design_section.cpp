@@ -93,7 +93,8 @@ DesignSection design_section_from(const YAML::Node& given, const std::string& fi
     make_designer(d, d.designer, file);
   } catch (const InputError& e) {
     if (!d.designer_given) throw;
-    throw InputError(file + ": key 'design.designer' has value '" + d.designer + "': " + e.what());
+    throw InputError(bad_value(file, "design.designer", d.designer,
+                               "a designer whose options (design.FAMILY) it accepts", e.what()));
   }
   return d;
 }

@@ -14,8 +14,6 @@
 namespace ismc {
 namespace {
 
-std::string num(double v) { return format_number(v, 10); }
-
 std::vector<double> terms_of(const Metrics& m) {
   std::vector<double> t{m.c_s, m.unmatched, m.tv_u1, m.effort, m.deviation, m.s0_norm};
   for (int a = 0; a < 6; ++a) t.push_back(m.rmse[a]);
@@ -152,7 +150,8 @@ void FitnessEvaluator::score(Evaluation& e) const {
   }
   const double s0 = e.terms[5];
   if (s0 > config_.s0_limit) {
-    e.reason = "|s(0)| = " + num(s0) + " above fitness.s0_limit " + num(config_.s0_limit);
+    e.reason = "|s(0)| = " + format_number(s0, digits::value) + " above fitness.s0_limit " +
+               format_number(config_.s0_limit, digits::value);
     e.fitness = 0.0;
     return;
   }
@@ -175,8 +174,9 @@ std::string FitnessEvaluator::refusal(const Point& x) const {
   for (int i = 0; i < space_.dimension(); ++i) {
     const auto& v = space_.variables[i];
     if (!(x[i] >= v.lower && x[i] <= v.upper))
-      return "out of bounds: " + v.name + " = " + num(x[i]) + " outside [" + num(v.lower) + ", " +
-             num(v.upper) + "]";
+      return "out of bounds: " + v.name + " = " + format_number(x[i], digits::value) +
+             " outside [" + format_number(v.lower, digits::value) + ", " +
+             format_number(v.upper, digits::value) + "]";
   }
   return {};
 }

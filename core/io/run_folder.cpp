@@ -207,10 +207,10 @@ void claim_run_folder(const std::string& dir, const Fingerprint& fp, bool force,
   const std::string why = run_folder_conflict(dir, fp);
   if (!why.empty()) {
     if (!force)
-      throw InputError(option + " has value '" + dir +
-                       "', a folder that holds a different run: " + why +
-                       "; allowed: a new folder, the same run's folder, or --force to move "
-                       "this one aside");
+      throw InputError(bad_value(option, "", dir,
+                                 "a new folder, the same run's folder, or --force to move this "
+                                 "one aside",
+                                 "a folder that holds a different run: " + why));
     fs::path p = fs::path(dir).lexically_normal();
     if (p.filename().empty()) p = p.parent_path();  // a trailing slash
     const std::string aside = free_stale_name(p.string() + ".stale");

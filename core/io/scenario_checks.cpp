@@ -7,19 +7,16 @@
 #include "core/util/messages.hpp"
 
 namespace ismc {
-namespace {
-
-std::string num(double v) { return format_number(v, digits::check); }
-
-}  // namespace
+namespace {}  // namespace
 
 void check_scenario(const Scenario& s) {
   const std::string& f = s.source;
   const SimulationParams& sim = s.simulation;
   if (!(sim.leg_length_min < sim.leg_length_max))
-    throw InputError(
-        bad_value(f, "simulation.leg_length_min", num(sim.leg_length_min),
-                  "a number below simulation.leg_length_max (" + num(sim.leg_length_max) + ")"));
+    throw InputError(bad_value(f, "simulation.leg_length_min",
+                               format_number(sim.leg_length_min, digits::check),
+                               "a number below simulation.leg_length_max (" +
+                                   format_number(sim.leg_length_max, digits::check) + ")"));
   // the start pose must be a regular configuration inside the leg limits
   const StewartModel model(s.model);
   PoseKinematics k;
@@ -29,19 +26,21 @@ void check_scenario(const Scenario& s) {
   const double smin = svd.singularValues()[5];
   const double cond = smin > 0 ? svd.singularValues()[0] / smin : INFINITY;
   if (!(cond < sim.max_jacobian_condition))
-    throw InputError(bad_value(f, "trajectory.h0", num(s.trajectory.h0),
-                               "a start pose with cond(J_X) below "
-                               "simulation.max_jacobian_condition (" +
-                                   num(sim.max_jacobian_condition) + ")",
-                               "the start pose is singular (cond(J_X) = " + num(cond) + ")"));
+    throw InputError(bad_value(
+        f, "trajectory.h0", format_number(s.trajectory.h0, digits::check),
+        "a start pose with cond(J_X) below "
+        "simulation.max_jacobian_condition (" +
+            format_number(sim.max_jacobian_condition, digits::check) + ")",
+        "the start pose is singular (cond(J_X) = " + format_number(cond, digits::check) + ")"));
   for (int i = 0; i < kLegs; ++i) {
     if (k.q[i] < sim.leg_length_min || k.q[i] > sim.leg_length_max)
-      throw InputError(
-          bad_value(f, "trajectory.h0", num(s.trajectory.h0),
-                    "a start pose with legs in [simulation.leg_length_min, "
-                    "simulation.leg_length_max] = [" +
-                        num(sim.leg_length_min) + ", " + num(sim.leg_length_max) + "] m",
-                    "leg " + std::to_string(i + 1) + " starts at length " + num(k.q[i]) + " m"));
+      throw InputError(bad_value(f, "trajectory.h0", format_number(s.trajectory.h0, digits::check),
+                                 "a start pose with legs in [simulation.leg_length_min, "
+                                 "simulation.leg_length_max] = [" +
+                                     format_number(sim.leg_length_min, digits::check) + ", " +
+                                     format_number(sim.leg_length_max, digits::check) + "] m",
+                                 "leg " + std::to_string(i + 1) + " starts at length " +
+                                     format_number(k.q[i], digits::check) + " m"));
   }
 }
 

@@ -57,9 +57,11 @@ void PlantEngineRegistry::require(const std::string& name, const std::string& wh
   if (built(name)) return;
   const auto u = unavailable_.find(name);
   if (u != unavailable_.end())
-    throw InputError(where + " has value '" + name + "': the " + name +
-                     " plant was not built; install the Debian package " + u->second.package +
-                     " and configure with -D" + u->second.option + "=ON");
+    throw InputError(bad_value(where, "", name,
+                               join(names()) + ", or install the Debian package " +
+                                   u->second.package + " and configure with -D" + u->second.option +
+                                   "=ON",
+                               "the " + name + " plant was not built"));
   throw InputError(bad_value(where, "", name, join(names())));
 }
 

@@ -3,6 +3,7 @@
 // the named precisions below (what the number is for decides how many digits it shows; committed
 // outputs were written with these, so a name's value never changes).
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace ismc {
@@ -22,6 +23,19 @@ inline std::string format_number(double v, int significant = digits::value) {
   os.precision(significant);
   os << v;
   return os.str();
+}
+
+// A fraction as a percentage: 0.957 -> "95.7 %".
+inline std::string format_percent(double fraction, int significant = digits::coarse) {
+  return format_number(100 * fraction, significant) + " %";
+}
+
+// The shortest text that reads back as exactly v (15 to 17 significant digits).
+inline std::string format_round_trip(double v) {
+  for (int p = digits::decimal;; ++p) {
+    const std::string s = format_number(v, p);
+    if (p == digits::round_trip || std::stod(s) == v) return s;
+  }
 }
 
 }  // namespace ismc

@@ -46,7 +46,6 @@ void check_block(const std::string& flag, const std::string& block, const Design
 }
 
 // the precision of landscape.md's tables
-std::string g(double v) { return format_number(v, digits::summary); }
 
 int run(const LandscapeArgs& a) {
   const DesignPoint d = read_design_point(a.design + "/result.json", "--design");
@@ -107,9 +106,12 @@ int run(const LandscapeArgs& a) {
     }
     j["slices"].push_back(js);
     interior += sl.interior_max ? 1 : 0;
-    md << "| " << sl.variable << " | " << g(d.x[v]) << " | [" << g(var.lower) << ", "
-       << g(var.upper) << "] | " << g(sl.values[sl.argmax]) << " | "
-       << g(sl.evaluations[sl.argmax].fitness) << " | " << g(sl.evaluations[sl.at].fitness) << " | "
+    md << "| " << sl.variable << " | " << format_number(d.x[v], digits::summary) << " | ["
+       << format_number(var.lower, digits::summary) << ", "
+       << format_number(var.upper, digits::summary) << "] | "
+       << format_number(sl.values[sl.argmax], digits::summary) << " | "
+       << format_number(sl.evaluations[sl.argmax].fitness, digits::summary) << " | "
+       << format_number(sl.evaluations[sl.at].fitness, digits::summary) << " | "
        << (sl.interior_max ? "yes" : "no") << " |\n";
   }
   j["interior_maxima"] = interior;
@@ -133,16 +135,16 @@ int run(const LandscapeArgs& a) {
     md << "Fitness with every " << a.rows << " of the design times the row scale and every "
        << a.columns << " times the column scale (the design at 1, 1).\n\n| " << a.rows << " \\ "
        << a.columns << " |";
-    for (double c : map.column_scales) md << " " << g(c) << " |";
+    for (double c : map.column_scales) md << " " << format_number(c, digits::summary) << " |";
     md << "\n|---|";
     for (std::size_t c = 0; c < map.column_scales.size(); ++c) md << "---|";
     md << "\n";
     for (std::size_t r = 0; r < map.row_scales.size(); ++r) {
-      md << "| " << g(map.row_scales[r]) << " |";
+      md << "| " << format_number(map.row_scales[r], digits::summary) << " |";
       nlohmann::json row;
       for (std::size_t c = 0; c < map.column_scales.size(); ++c) {
         const Evaluation& e = map.evaluations[r][c];
-        md << " " << g(e.fitness) << " |";
+        md << " " << format_number(e.fitness, digits::summary) << " |";
         row.push_back(e.fitness);
         mcsv << map.row_scales[r] << "," << map.column_scales[c] << "," << e.fitness;
         for (double t : factor_terms(f, e)) mcsv << "," << t;

@@ -74,9 +74,9 @@ int run(const SimulateArgs& a) {
   if (!a.controller.empty()) sets.insert(sets.begin(), "controller=" + a.controller);
   const bool from_design = !a.design.empty() || (!a.gains.empty() && is_design_result(a.gains));
   if (a.pick >= 0 && a.design.empty())
-    throw InputError("--pick has value '" + std::to_string(a.pick) +
-                     "' without --design; allowed: --design DIR --pick N (an evaluation index "
-                     "of DIR/front.csv)");
+    throw InputError(bad_value("--pick", "", std::to_string(a.pick),
+                               "--design DIR --pick N (an evaluation index of DIR/front.csv)",
+                               "without --design"));
   if (a.scenario.empty() && a.design.empty())
     throw InputError(
         "ismc simulate needs --scenario (or --design DIR, whose scenario.yaml it uses)");
@@ -99,10 +99,10 @@ int run(const SimulateArgs& a) {
     }
     // a design's gains belong to its controller: another one is refused, not silently replaced
     if (!a.controller.empty() && a.controller != d.space.controller)
-      throw InputError("--controller has value '" + a.controller + "', but the design in " +
-                       d.file + " is of '" + d.space.controller +
-                       "'; allowed: " + d.space.controller +
-                       " (or --scenario without --design for another " + "controller)");
+      throw InputError(
+          bad_value("--controller", "", a.controller,
+                    d.space.controller + " (or --scenario without --design for another controller)",
+                    "the design in " + d.file + " is of '" + d.space.controller + "'"));
     // the fitness of the point on this scenario, weights normalised at the scenario's own gains
     const FitnessEvaluator fitness(s, d.space);
     const Evaluation e = fitness.evaluate(d.x);

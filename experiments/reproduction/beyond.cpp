@@ -21,8 +21,6 @@ namespace ismc::repro {
 namespace fs = std::filesystem;
 namespace {
 
-std::string g(double v, int p = 4) { return format_number(v, p); }
-
 // The paper box's point with every C1 at `c1` and the paper's K.
 Point paper_point(const DesignSpace& space, const YAML::Node& gains, double c1) {
   Point x(space.dimension());
@@ -97,13 +95,16 @@ void unmatched_true_section(std::ostream& md, const Beyond& b) {
         "| point | C1 | u_m (estimate) | unmatched_true | f with u_m | f with unmatched_true |\n"
         "|---|---|---|---|---|---|\n";
   for (const auto& r : b.unmatched)
-    md << "| " << r.point << " | " << g(r.c1) << " | " << g(r.um) << " | " << g(r.um_true) << " | "
-       << g(r.f_est) << " | " << g(r.f_true) << " |\n";
+    md << "| " << r.point << " | " << format_number(r.c1, digits::table) << " | "
+       << format_number(r.um, digits::table) << " | " << format_number(r.um_true, digits::table)
+       << " | " << format_number(r.f_est, digits::table) << " | "
+       << format_number(r.f_true, digits::table) << " |\n";
   if (b.unmatched.size() == 2) {
     const auto &p = b.unmatched[0], &l = b.unmatched[1];
-    md << "\nWith the estimate, lowering C1 from " << g(p.c1) << " to " << g(l.c1)
-       << " changes the fitness by a factor " << g(l.f_est / p.f_est)
-       << "; with the true term by a factor " << g(l.f_true / p.f_true)
+    md << "\nWith the estimate, lowering C1 from " << format_number(p.c1, digits::table) << " to "
+       << format_number(l.c1, digits::table) << " changes the fitness by a factor "
+       << format_number(l.f_est / p.f_est, digits::table) << "; with the true term by a factor "
+       << format_number(l.f_true / p.f_true, digits::table)
        << (p.um_true == 0 && l.um_true == 0 ? ", through c_s alone (the true term is 0 at both)"
                                             : "")
        << ". The pull of the paper's fitness towards the lowest C1 comes from the noise "
@@ -119,9 +120,13 @@ void actuator_section(std::ostream& md, const Beyond& b) {
         "ISMC at the paper's gains:\n\n"
         "| legs | run | RMSE x (m) | RMSE gamma (rad) | TV of u1 (N) |\n|---|---|---|---|---|\n";
   for (const auto& r : b.actuators)
-    md << "| " << (r.bandwidth == 0 ? std::string("ideal") : g(r.bandwidth) + " Hz") << " | "
-       << (r.ok ? std::string("finished") : "stopped: " + r.reason) << " | " << g(r.rmse_x) << " | "
-       << g(r.rmse_gamma) << " | " << g(r.tv_u1) << " |\n";
+    md << "| "
+       << (r.bandwidth == 0 ? std::string("ideal")
+                            : format_number(r.bandwidth, digits::table) + " Hz")
+       << " | " << (r.ok ? std::string("finished") : "stopped: " + r.reason) << " | "
+       << format_number(r.rmse_x, digits::table) << " | "
+       << format_number(r.rmse_gamma, digits::table) << " | "
+       << format_number(r.tv_u1, digits::table) << " |\n";
   md << "\nWhether the design optimum moves inside the box with lagging legs is studied in "
         "`results/suites/actuators/README.md` (GA designs, their active bounds and slices).\n\n";
 }
@@ -158,8 +163,9 @@ void designed_hybrid_section(std::ostream& md, const std::string& dir) {
       }
       if (f.empty()) continue;
       md << "| " << problem << " | " << d.filename().string() << " | " << f.size() << " | "
-         << g(bench::quantile(f, 0.5)) << " | " << g(bench::quantile(dev, 0.5)) << " | "
-         << g(bench::quantile(tv, 0.5)) << " |\n";
+         << format_number(bench::quantile(f, 0.5), digits::table) << " | "
+         << format_number(bench::quantile(dev, 0.5), digits::table) << " | "
+         << format_number(bench::quantile(tv, 0.5), digits::table) << " |\n";
     }
   }
   md << "\nThe suite's summary.md has the tests (exact rank-sum, Holm-corrected, A12) and "
@@ -200,7 +206,7 @@ void fronts_section(std::ostream& md, const std::string& dir) {
       std::vector<double> v;
       for (const auto& [k, x] : runs) v.push_back(x);
       md << "| " << problem << " | " << budget << " | " << v.size() << " | "
-         << g(bench::quantile(v, 0.5)) << " |\n";
+         << format_number(bench::quantile(v, 0.5), digits::table) << " |\n";
     }
   md << "\nThe suite's summary.md has the hypervolume tests, anytime curves and median "
         "attainment fronts; results/fronts/controllers/README.md says where the fronts cross.\n\n";
@@ -228,27 +234,34 @@ void all_fronts_section(std::ostream& md, const std::string& dir) {
      << dir
      << "`, `benchmarks/fronts/all_controllers.py`). Hypervolume normalised by the box "
         "from (0, 0) to the fixed reference point ("
-     << g(j["reference"][0].get<double>()) << " m s, " << g(j["reference"][1].get<double>())
+     << format_number(j["reference"][0].get<double>(), digits::table) << " m s, "
+     << format_number(j["reference"][1].get<double>(), digits::table)
      << " N):\n\n| controller | median hypervolume | min | max | pooled front | points on the "
         "joint front | paper's gains dominated by its front |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [name, v] : c.items())
-    md << "| " << name << " | " << g(v["hypervolume_median"].get<double>()) << " | "
-       << g(v["hypervolume_min"].get<double>()) << " | " << g(v["hypervolume_max"].get<double>())
-       << " | " << g(v["pooled_hypervolume"].get<double>()) << " | "
+    md << "| " << name << " | "
+       << format_number(v["hypervolume_median"].get<double>(), digits::table) << " | "
+       << format_number(v["hypervolume_min"].get<double>(), digits::table) << " | "
+       << format_number(v["hypervolume_max"].get<double>(), digits::table) << " | "
+       << format_number(v["pooled_hypervolume"].get<double>(), digits::table) << " | "
        << v["on_joint_front"].get<int>() << " of " << v["joint_front"].get<int>() << " | "
        << (v["paper_gains_dominated"].get<bool>() ? "yes" : "no") << " |\n";
   md << "\nPairwise (exact Mann-Whitney over the seeds' hypervolumes, Holm over the pairs):\n\n"
         "| first | second | Holm p | A12 |\n|---|---|---|---|\n";
   for (const auto& p : j["pairs"])
     md << "| " << p["first"].get<std::string>() << " | " << p["second"].get<std::string>() << " | "
-       << g(p["holm_p"].get<double>(), 3) << " | " << g(p["a12"].get<double>(), 3) << " |\n";
+       << format_number(p["holm_p"].get<double>(), 3) << " | "
+       << format_number(p["a12"].get<double>(), 3) << " |\n";
   md << "\nWho holds the joint front of all four (the pooled points no other point dominates), "
         "by leg-force chattering:\n\n| controller | tv_tau (N) | deviation (m s) | points |\n"
         "|---|---|---|---|\n";
   for (const auto& r : j["joint"])
-    md << "| " << r["controller"].get<std::string>() << " | " << g(r["tv_tau"][0].get<double>())
-       << " to " << g(r["tv_tau"][1].get<double>()) << " | " << g(r["deviation"][0].get<double>())
-       << " to " << g(r["deviation"][1].get<double>()) << " | " << r["points"].get<int>() << " |\n";
+    md << "| " << r["controller"].get<std::string>() << " | "
+       << format_number(r["tv_tau"][0].get<double>(), digits::table) << " to "
+       << format_number(r["tv_tau"][1].get<double>(), digits::table) << " | "
+       << format_number(r["deviation"][0].get<double>(), digits::table) << " to "
+       << format_number(r["deviation"][1].get<double>(), digits::table) << " | "
+       << r["points"].get<int>() << " |\n";
   if (j.contains("dominated_share")) {
     md << "\nThe share of each controller's pooled front (rows) that another's pooled front "
           "(columns) dominates:\n\n| dominated \\ by |";
@@ -259,7 +272,8 @@ void all_fronts_section(std::ostream& md, const std::string& dir) {
     for (const auto& [row, shares] : j["dominated_share"].items()) {
       md << "| " << row << " |";
       for (const auto& [col, v] : c.items())
-        md << " " << (row == col ? std::string("-") : g(shares[col].get<double>(), 3)) << " |";
+        md << " " << (row == col ? std::string("-") : format_number(shares[col].get<double>(), 3))
+           << " |";
       md << "\n";
     }
   }
@@ -273,7 +287,7 @@ void all_fronts_section(std::ostream& md, const std::string& dir) {
     md << "| " << inst << " |";
     std::string holders;
     for (const auto& [name, v] : h["controllers"].items()) {
-      md << " " << g(v["hypervolume"].get<double>()) << " |";
+      md << " " << format_number(v["hypervolume"].get<double>(), digits::table) << " |";
       if (v["on_joint_front"].get<int>() > 0)
         holders += (holders.empty() ? "" : ", ") + name + " (" +
                    std::to_string(v["on_joint_front"].get<int>()) + " of " +

@@ -11,8 +11,6 @@
 namespace ismc::repro {
 namespace {
 
-std::string g(double v) { return format_number(v, 3); }
-
 // per axis: how many axes satisfy holds(a_i, b_i), with the numbers
 template <class F>
 int count_axes(const Vec6& a, const Vec6& b, F holds, std::string& detail) {
@@ -20,7 +18,8 @@ int count_axes(const Vec6& a, const Vec6& b, F holds, std::string& detail) {
   std::ostringstream os;
   for (int i = 0; i < 6; ++i) {
     n += holds(a[i], b[i]);
-    os << (i ? ", " : "") << kAxisNames[i] << " " << g(a[i]) << " vs " << g(b[i]);
+    os << (i ? ", " : "") << kAxisNames[i] << " " << format_number(a[i], digits::coarse) << " vs "
+       << format_number(b[i], digits::coarse);
   }
   detail = os.str();
   return n;
@@ -89,7 +88,8 @@ std::vector<Claim> assess_claims(const Reproduction& r, const SeedDesign* seed) 
          "directions",
          "abstract", axes_verdict(slight),
          "rule A, M: hybrid MSE at most 2x the task-space MSE in " + std::to_string(slight) +
-             "/6 axes; largest ratio " + g(max_ratio) + " (" + d1 + ")"});
+             "/6 axes; largest ratio " + format_number(max_ratio, digits::coarse) + " (" + d1 +
+             ")"});
   }
   const Switching sh = switching_part(hyb, dt), st = switching_part(task, dt);
   const int less_effort =
@@ -98,11 +98,17 @@ std::vector<Claim> assess_claims(const Reproduction& r, const SeedDesign* seed) 
     out.push_back({"The hybrid needs a smaller control effort than the task-space ISMC",
                    "abstract, conclusion", parts_verdict(less_effort, 3),
                    "rules B, E: switching part u1 smaller in " + std::to_string(less_effort) +
-                       "/3: RMS " + g(sh.rms) + " vs " + g(st.rms) + " N, energy " + g(sh.energy) +
-                       " vs " + g(st.energy) + " N^2 s, TV " + g(sh.tv) + " vs " + g(st.tv) +
-                       " N; total leg force (feed-forward included): RMS " + g(hyb.force_rms) +
-                       " vs " + g(task.force_rms) + " N, energy " + g(hyb.control_energy) + " vs " +
-                       g(task.control_energy) + " N^2 s"});
+                       "/3: RMS " + format_number(sh.rms, digits::coarse) + " vs " +
+                       format_number(st.rms, digits::coarse) + " N, energy " +
+                       format_number(sh.energy, digits::coarse) + " vs " +
+                       format_number(st.energy, digits::coarse) + " N^2 s, TV " +
+                       format_number(sh.tv, digits::coarse) + " vs " +
+                       format_number(st.tv, digits::coarse) +
+                       " N; total leg force (feed-forward included): RMS " +
+                       format_number(hyb.force_rms, digits::coarse) + " vs " +
+                       format_number(task.force_rms, digits::coarse) + " N, energy " +
+                       format_number(hyb.control_energy, digits::coarse) + " vs " +
+                       format_number(task.control_energy, digits::coarse) + " N^2 s"});
   }
   {  // 5. ISMC reduces chattering compared to SMC (rule B: TV of tau and of u1)
     const int n = smaller(task.tv_tau, smc.tv_tau) + smaller(task.tv_u1, smc.tv_u1);
@@ -110,9 +116,12 @@ std::vector<Claim> assess_claims(const Reproduction& r, const SeedDesign* seed) 
         {"The GA-designed ISMC reduces chattering compared to simple SMC (smooth, "
          "realisable control signals)",
          "introduction, section VI", parts_verdict(n, 2),
-         "rules B, M: total variation of the leg forces " + g(task.tv_tau) + " vs " +
-             g(smc.tv_tau) + " N; of the switching part " + g(task.tv_u1) + " vs " + g(smc.tv_u1) +
-             " N (" + std::to_string(n) + "/2 smaller by > 5 %)"});
+         "rules B, M: total variation of the leg forces " +
+             format_number(task.tv_tau, digits::coarse) + " vs " +
+             format_number(smc.tv_tau, digits::coarse) + " N; of the switching part " +
+             format_number(task.tv_u1, digits::coarse) + " vs " +
+             format_number(smc.tv_u1, digits::coarse) + " N (" + std::to_string(n) +
+             "/2 smaller by > 5 %)"});
   }
   {  // 6. the GA finds the paper's gains (rule A over the 12 gains, each within 20 %)
     const Point& x = ga_x;
@@ -132,10 +141,12 @@ std::vector<Claim> assess_claims(const Reproduction& r, const SeedDesign* seed) 
     out.push_back({"A GA with the paper's settings designs the surface gains of eq. 43-44",
                    "section VI.A", axes_verdict(same, 12),
                    "rules A, G: " + std::to_string(same) +
-                       "/12 GA gains within 20 % of the paper's (largest difference " + g(worst) +
-                       "; a point drawn uniformly from the box matches " + g(chance) +
-                       " on average); GA fitness " + g(ga_fitness) + " vs " +
-                       g(r.design.reference.fitness) +
+                       "/12 GA gains within 20 % of the paper's (largest difference " +
+                       format_number(worst, digits::coarse) +
+                       "; a point drawn uniformly from the box matches " +
+                       format_number(chance, digits::coarse) + " on average); GA fitness " +
+                       format_number(ga_fitness, digits::coarse) + " vs " +
+                       format_number(r.design.reference.fitness, digits::coarse) +
                        " for the paper's gains (the paper's C1_3 = 87 is outside its box)"});
   }
   {  // 7. conclusion: hybrid is the better controller: reasonable tracking and less effort
@@ -147,8 +158,9 @@ std::vector<Claim> assess_claims(const Reproduction& r, const SeedDesign* seed) 
          "conclusion", parts_verdict(reasonable + effort, 2),
          "rules B, M: reasonable (MSE at most 2x the task-space one in >= 5/6 axes): " +
              std::string(reasonable ? "yes" : "no") + " (" + std::to_string(slight) + "/6, up to " +
-             g(max_ratio) + "x); switching energy smaller: " + (effort ? "yes" : "no") + " (" +
-             g(sh.energy) + " vs " + g(st.energy) + " N^2 s)"});
+             format_number(max_ratio, digits::coarse) + "x); switching energy smaller: " +
+             (effort ? "yes" : "no") + " (" + format_number(sh.energy, digits::coarse) + " vs " +
+             format_number(st.energy, digits::coarse) + " N^2 s)"});
   }
   {  // 8. the GA design reduces chattering against the paper's gains
     const int n = smaller(task_ga.tv_u1, task.tv_u1) + smaller(task_ga.tv_tau, task.tv_tau);
@@ -156,35 +168,43 @@ std::vector<Claim> assess_claims(const Reproduction& r, const SeedDesign* seed) 
         {"The GA design (the fitness's chattering goal) reduces chattering against the "
          "paper's gains",
          "abstract, section IV", parts_verdict(n, 2),
-         "rules B, M: TV of u1 " + g(task_ga.tv_u1) + " (GA gains) vs " + g(task.tv_u1) +
-             " N (paper gains); TV of tau " + g(task_ga.tv_tau) + " vs " + g(task.tv_tau) + " N (" +
-             std::to_string(n) + "/2 smaller)"});
+         "rules B, M: TV of u1 " + format_number(task_ga.tv_u1, digits::coarse) +
+             " (GA gains) vs " + format_number(task.tv_u1, digits::coarse) +
+             " N (paper gains); TV of tau " + format_number(task_ga.tv_tau, digits::coarse) +
+             " vs " + format_number(task.tv_tau, digits::coarse) + " N (" + std::to_string(n) +
+             "/2 smaller)"});
   }
   {  // 9. unmatched uncertainty much smaller in the hybrid (measured for both)
     out.push_back(
         {"The unmatched uncertainty is very much smaller in the joint-space (hybrid) "
          "implementation",
          "abstract", kNotComparable,
-         "rule D: u_m = sum norm(P_C d_hat) dt " + g(hyb.unmatched) +
+         "rule D: u_m = sum norm(P_C d_hat) dt " + format_number(hyb.unmatched, digits::coarse) +
              " (hybrid, leg "
              "space, m/s) vs " +
-             g(task.unmatched) +
+             format_number(task.unmatched, digits::coarse) +
              " (task space, m/s and rad/s): different spaces and units; their ratio " +
-             g(task.unmatched / std::max(hyb.unmatched, 1e-300)) + " has no physical meaning"});
+             format_number(task.unmatched / std::max(hyb.unmatched, 1e-300), digits::coarse) +
+             " has no physical meaning"});
   }
   {  // 10. the hybrid avoids the forward-kinematics cost (medians of repeated timings)
     const StepTiming& t = r.timing;
     const bool cheaper = smaller(t.hybrid_us, t.task_us + t.fk_us);
-    auto iqr = [](const StepTiming::Spread& s) { return "IQR " + g(s.q1) + "-" + g(s.q3); };
+    auto iqr = [](const StepTiming::Spread& s) {
+      return "IQR " + format_number(s.q1, digits::coarse) + "-" +
+             format_number(s.q3, digits::coarse);
+    };
     out.push_back(
         {"The hybrid avoids the forward-kinematics computation of the task-space "
          "controller",
          "section V.B", parts_verdict(cheaper, 1),
          "rules B, M: control step, median over " + std::to_string(t.repeats) + " repetitions of " +
-             std::to_string(t.samples) + " steps: " + g(t.hybrid_us) + " us (hybrid law, " +
-             iqr(t.hybrid_iqr) + ") vs " + g(t.task_us + t.fk_us) + " us (task-space law " +
-             g(t.task_us) + " us, " + iqr(t.task_iqr) + ", + forward kinematics " + g(t.fk_us) +
-             " us, " + iqr(t.fk_iqr) + ")" +
+             std::to_string(t.samples) + " steps: " + format_number(t.hybrid_us, digits::coarse) +
+             " us (hybrid law, " + iqr(t.hybrid_iqr) + ") vs " +
+             format_number(t.task_us + t.fk_us, digits::coarse) + " us (task-space law " +
+             format_number(t.task_us, digits::coarse) + " us, " + iqr(t.task_iqr) +
+             ", + forward kinematics " + format_number(t.fk_us, digits::coarse) + " us, " +
+             iqr(t.fk_iqr) + ")" +
              (t.hybrid_us > t.task_us ? "; the hybrid law alone costs more than the task-space law"
                                       : "")});
   }
@@ -194,14 +214,16 @@ std::vector<Claim> assess_claims(const Reproduction& r, const SeedDesign* seed) 
     std::ostringstream os;
     for (int i = 0; i < 6; ++i) {
       holds += k[i] >= r.eq21.max_abs[i];
-      os << (i ? ", " : "") << kAxisNames[i] << " " << g(k[i]) << " vs " << g(r.eq21.max_abs[i]);
+      os << (i ? ", " : "") << kAxisNames[i] << " " << format_number(k[i], digits::coarse) << " vs "
+         << format_number(r.eq21.max_abs[i], digits::coarse);
     }
     out.push_back({"The paper's switching gains K satisfy the bound of eq. 21, K >= norm(d_m)",
                    "section V.A, eq. 21", axes_verdict(holds),
                    "rule A: K_i >= max_t abs(d_i) (lumped perturbation of the plant against the "
                    "nominal model along the trajectory, N and N m) in " +
-                       std::to_string(holds) + "/6 axes (" + os.str() + "); max_t norm(d) = " +
-                       g(r.eq21.max_norm) + " vs min K = " + g(k.minCoeff())});
+                       std::to_string(holds) + "/6 axes (" + os.str() +
+                       "); max_t norm(d) = " + format_number(r.eq21.max_norm, digits::coarse) +
+                       " vs min K = " + format_number(k.minCoeff(), digits::coarse)});
   }
   return out;
 }

@@ -50,8 +50,9 @@ std::vector<SeedDesign> read_seed_designs(const std::string& dir, const DesignSp
     try {
       j = nlohmann::json::parse(in);
     } catch (const std::exception& ex) {
-      throw InputError("option '--seed-designs' has value '" + dir + "': " + file.string() +
-                       " is not JSON (" + ex.what() + ")");
+      throw InputError(bad_value("option '--seed-designs'", "", dir,
+                                 "a folder of design runs whose result.json files are JSON",
+                                 file.string() + " is not JSON (" + ex.what() + ")"));
     }
     SeedDesign sd;
     sd.seed = std::stoull(name.substr(5));

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/model/stewart_model.hpp"
+#include "core/util/format.hpp"
 #include "core/util/version.hpp"
 
 namespace ismc::mujoco {
@@ -14,27 +15,23 @@ namespace {
 // become bodies this light, whose weight (1e-5 N in all) is far below the statics tolerance.
 constexpr double kMasslessMass = 1e-7, kMasslessInertia = 1e-9;
 
-// The shortest text that reads back as exactly v (the model is the scenario's, to the bit).
-std::string num(double v) {
-  for (int p = 15;; ++p) {
-    std::ostringstream os;
-    os.precision(p);
-    os << v;
-    if (p == 17 || std::stod(os.str()) == v) return os.str();
-  }
+// numbers that read back as exactly the scenario's: the model is the scenario's, to the bit
+std::string vec(const Vec3& v) {
+  return format_round_trip(v.x()) + " " + format_round_trip(v.y()) + " " + format_round_trip(v.z());
 }
-std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 std::string quat(const Mat3& R) {
   const Eigen::Quaterniond q(R);
-  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+  return format_round_trip(q.w()) + " " + format_round_trip(q.x()) + " " +
+         format_round_trip(q.y()) + " " + format_round_trip(q.z());
 }
 
 std::string inertial(const LegBodyParams& b, double sign, bool massless) {
   const double m = massless ? kMasslessMass : b.mass;
   const double it = massless ? kMasslessInertia : b.inertia_transverse;
   const double ia = massless ? kMasslessInertia : b.inertia_axial;
-  return "<inertial pos=\"0 0 " + num(sign * b.com_offset) + "\" mass=\"" + num(m) +
-         "\" diaginertia=\"" + num(it) + " " + num(it) + " " + num(ia) + "\"/>";
+  return "<inertial pos=\"0 0 " + format_round_trip(sign * b.com_offset) + "\" mass=\"" +
+         format_round_trip(m) + "\" diaginertia=\"" + format_round_trip(it) + " " +
+         format_round_trip(it) + " " + format_round_trip(ia) + "\"/>";
 }
 
 }  // namespace
@@ -78,8 +75,9 @@ std::string mjcf(const LoopScenario& s, const MjcfOptions& o) {
   // the 1 um leg-length quantum, and critical damping (zeta = 1) removes integration drift within
   // a few steps (measured: docs/plant_mujoco.md).
   const double tc = o.solref_timeconst > 0 ? o.solref_timeconst : 2.0 * h;
-  const std::string solref = num(tc) + " " + num(o.solref_dampratio);
-  const std::string solimp = num(o.solimp) + " " + num(o.solimp) + " 0.001 0.5 2";
+  const std::string solref = format_round_trip(tc) + " " + format_round_trip(o.solref_dampratio);
+  const std::string solimp =
+      format_round_trip(o.solimp) + " " + format_round_trip(o.solimp) + " 0.001 0.5 2";
 
   std::ostringstream x;
   x << "<!-- ismc " << kVersion << ": the Stewart platform of scenario '" << s.name
@@ -93,14 +91,14 @@ std::string mjcf(const LoopScenario& s, const MjcfOptions& o) {
   x << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   // Contacts play no part in the platform: disabled. Newton solves the equality-only problem
   // exactly in one iteration; the tolerance only stops it.
-  x << "  <option timestep=\"" << num(h) << "\" gravity=\"0 0 " << num(-P.gravity)
-    << "\" integrator=\"" << o.integrator
+  x << "  <option timestep=\"" << format_round_trip(h) << "\" gravity=\"0 0 "
+    << format_round_trip(-P.gravity) << "\" integrator=\"" << o.integrator
     << "\" solver=\"Newton\" iterations=\"20\" tolerance=\"1e-12\" jacobian=\"dense\">\n"
     << "    <flag contact=\"disable\"/>\n  </option>\n";
   x << "  <default>\n    <geom contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n"
     << "    <equality solref=\"" << solref << "\" solimp=\"" << solimp << "\"/>\n  </default>\n";
   x << "  <worldbody>\n";
-  x << "    <geom name=\"base\" type=\"cylinder\" size=\"" << num(P.base_radius)
+  x << "    <geom name=\"base\" type=\"cylinder\" size=\"" << format_round_trip(P.base_radius)
     << " 0.01\" pos=\"0 0 -0.01\" rgba=\"0.5 0.5 0.5 1\"/>\n";
   for (int i = 0; i < kLegs; ++i) {
     const std::string id = std::to_string(i + 1);
@@ -110,21 +108,21 @@ std::string mjcf(const LoopScenario& s, const MjcfOptions& o) {
       << "      <joint name=\"base_" << id << "_hinge_1\" type=\"hinge\" axis=\"1 0 0\"/>\n"
       << "      <joint name=\"base_" << id << "_hinge_2\" type=\"hinge\" axis=\"0 1 0\"/>\n"
       << "      " << inertial(P.lower_leg, 1.0, ml) << "\n"
-      << "      <geom type=\"capsule\" fromto=\"0 0 0 0 0 " << num(0.6 * L)
+      << "      <geom type=\"capsule\" fromto=\"0 0 0 0 0 " << format_round_trip(0.6 * L)
       << "\" size=\"0.03\" rgba=\"0.2 0.4 0.8 1\"/>\n"
-      << "      <body name=\"upper_" << id << "\" pos=\"0 0 " << num(L) << "\">\n"
+      << "      <body name=\"upper_" << id << "\" pos=\"0 0 " << format_round_trip(L) << "\">\n"
       << "        <joint name=\"leg_" << id << "\" type=\"slide\" axis=\"0 0 1\" damping=\""
-      << num(P.friction.viscous) << "\"/>\n"
+      << format_round_trip(P.friction.viscous) << "\"/>\n"
       << "        " << inertial(P.upper_leg, -1.0, ml) << "\n"
-      << "        <geom type=\"capsule\" fromto=\"0 0 " << num(-0.6 * L)
+      << "        <geom type=\"capsule\" fromto=\"0 0 " << format_round_trip(-0.6 * L)
       << " 0 0 0\" size=\"0.02\" rgba=\"0.8 0.4 0.2 1\"/>\n"
       << "      </body>\n    </body>\n";
   }
   x << "    <body name=\"platform\" pos=\"" << vec(f.home_pose.head<3>()) << "\">\n"
     << "      <freejoint name=\"platform\"/>\n"
-    << "      <inertial pos=\"0 0 0\" mass=\"" << num(P.platform_mass) << "\" diaginertia=\""
-    << vec(P.platform_inertia) << "\"/>\n"
-    << "      <geom type=\"cylinder\" size=\"" << num(P.platform_radius)
+    << "      <inertial pos=\"0 0 0\" mass=\"" << format_round_trip(P.platform_mass)
+    << "\" diaginertia=\"" << vec(P.platform_inertia) << "\"/>\n"
+    << "      <geom type=\"cylinder\" size=\"" << format_round_trip(P.platform_radius)
     << " 0.01\" rgba=\"0.3 0.7 0.3 0.8\"/>\n    </body>\n";
   x << "  </worldbody>\n  <equality>\n";
   for (int i = 0; i < kLegs; ++i) {
