@@ -142,7 +142,7 @@ TEST(Actuator, ClosedLoopWithTheLagUnmodelledTracksWorseTheSlowerTheLeg) {
     const ClosedLoop loop(s);
     auto c = make_controller(s, loop.nominal());
     const SimulationResult r = loop.run(*c);
-    EXPECT_TRUE(r.ok) << set << ": " << r.reason;
+    EXPECT_TRUE(r.ok()) << set << ": " << r.reason();
     return r.metrics.rmse.norm();
   };
   const double ideal = rmse("");

@@ -40,8 +40,8 @@ TEST(ClosedLoop, NominalExactTaskIsmcStaysOnSurfaceAndEqualsCtc) {
                     {"perturbed_plant=false", "measurement.exact=true", "simulation.log_every=1"});
   const SimulationResult ismc = simulate(s, "task-ismc", true);
   const SimulationResult ctc = simulate(s, "ctc", true);
-  ASSERT_TRUE(ismc.ok) << ismc.reason;
-  ASSERT_TRUE(ctc.ok) << ctc.reason;
+  ASSERT_TRUE(ismc.ok()) << ismc.reason();
+  ASSERT_TRUE(ctc.ok()) << ctc.reason();
   EXPECT_NEAR(ismc.t_end, 10.0, 1e-9);
   EXPECT_LT(max_norm(ismc.series.s), 1e-6);
   std::cout << "max |s| = " << max_norm(ismc.series.s) << "\n";
@@ -82,7 +82,7 @@ TEST(ClosedLoop, PaperScenarioIsmcBeatsItsBaselinesInEveryAxis) {
   std::map<std::string, Metrics> m;
   for (const char* c : {"task-ismc", "ctc", "hybrid-ismc", "pid"}) {
     const SimulationResult r = simulate(s, c);
-    ASSERT_TRUE(r.ok) << c << ": " << r.reason;
+    ASSERT_TRUE(r.ok()) << c << ": " << r.reason();
     ASSERT_NEAR(r.t_end, 2.0, 1e-9) << c;
     m[c] = r.metrics;
   }
@@ -102,7 +102,7 @@ TEST(ClosedLoop, SmcHasReachingPhaseIsmHasNone) {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml",
                              {"simulation.initial_offset=[0.002, -0.002, 0.001, 0, 0.002, 0]"});
   const SimulationResult smc = simulate(s, "smc", true);
-  ASSERT_TRUE(smc.ok) << smc.reason;
+  ASSERT_TRUE(smc.ok()) << smc.reason();
   const double s0 = smc.series.s.front().norm();
   EXPECT_GT(s0, 0.1);
   // |s| decreases from its initial value: down by 10x within 0.1 s
@@ -110,7 +110,7 @@ TEST(ClosedLoop, SmcHasReachingPhaseIsmHasNone) {
   EXPECT_LT(smc.series.s.at(k).norm(), 0.1 * s0);
   for (const char* c : {"task-ismc", "hybrid-ismc"}) {
     const SimulationResult r = simulate(s, c, true);
-    ASSERT_TRUE(r.ok) << c << ": " << r.reason;
+    ASSERT_TRUE(r.ok()) << c << ": " << r.reason();
     EXPECT_LT(r.series.s.front().norm(), 1e-12) << c;
     EXPECT_LT(r.metrics.s0_norm, 1e-12) << c;
   }
@@ -135,7 +135,7 @@ TEST(ClosedLoop, SwitchingGainAboveDisturbanceBoundKeepsSlidingVariableInsideBou
   };
   const SimulationResult strong = run_with_gain(3.0 * W);
   const SimulationResult weak = run_with_gain(0.1 * W);
-  ASSERT_TRUE(strong.ok) << strong.reason;
+  ASSERT_TRUE(strong.ok()) << strong.reason();
   EXPECT_LT(max_norm(strong.series.s), 0.05);
   EXPECT_GT(max_norm(weak.series.s), 0.05);
 }
@@ -153,8 +153,8 @@ TEST(ClosedLoop, NonFiniteControlEndsRunWithReason) {
   const ClosedLoop loop(s);
   NanController c;
   const SimulationResult r = loop.run(c);
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.reason.find("non-finite leg force"), std::string::npos) << r.reason;
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.reason().find("non-finite leg force"), std::string::npos) << r.reason();
   EXPECT_LT(r.t_end, 0.1);
 }
 

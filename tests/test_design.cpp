@@ -141,7 +141,7 @@ TEST_F(QuickFitness, TermsAreTheRunsSlidingVariableSumAndUnmatchedTermWeightedAs
   RunOptions opt;
   opt.log = true;
   const SimulationResult run = loop.run(*c, opt);
-  ASSERT_TRUE(run.ok) << run.reason;
+  ASSERT_TRUE(run.ok()) << run.reason();
   ASSERT_EQ(s.simulation.log_every, 1);
   const double dt = s.simulation.step * s.simulation.control_every;
   double c_s = 0;

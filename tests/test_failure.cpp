@@ -46,9 +46,8 @@ TEST(SimulationFailure, TheClosedLoopRecordsItsFailureAsAValueAndItsMessage) {
   const SimulationResult r = ClosedLoop(s).run(c);
   EXPECT_EQ(r.failure.kind, FailureKind::nonfinite_force);
   EXPECT_EQ(r.failure.time, 51 * 1e-3);  // the first control sample after 0.05 s
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.reason, r.failure.message());
-  EXPECT_EQ(r.reason, "controller produced a non-finite leg force at t = 0.051 s");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.reason(), "controller produced a non-finite leg force at t = 0.051 s");
 }
 
 }  // namespace

@@ -159,12 +159,11 @@ TEST_F(LockstepBatch, EveryInstructionSetGivesTheSameBits) {
     const std::vector<SimulationResult> r = lanes.run(gains, set);
     for (std::size_t i = 0; i < gains.size(); ++i) {
       const Metrics &a = ref[i].metrics, &b = r[i].metrics;
-      EXPECT_EQ(r[i].reason, ref[i].reason) << to_string(set) << " candidate " << i;
+      EXPECT_EQ(r[i].reason(), ref[i].reason()) << to_string(set) << " candidate " << i;
       EXPECT_EQ(r[i].failure.kind, ref[i].failure.kind);
       EXPECT_EQ(r[i].failure.leg, ref[i].failure.leg);
       EXPECT_EQ(r[i].failure.value, ref[i].failure.value);
       EXPECT_EQ(r[i].failure.time, ref[i].failure.time);
-      EXPECT_EQ(r[i].reason, r[i].failure.message());
       EXPECT_EQ(r[i].t_end, ref[i].t_end);
       EXPECT_EQ(b.c_s, a.c_s);
       EXPECT_EQ(b.unmatched, a.unmatched);

@@ -131,7 +131,7 @@ TEST_P(MujocoClosedLoop, SecondEngineRmseWithin25PercentOfClosedForm) {
     const ClosedLoop loop(s);
     auto ctl = make_controller(s, loop.nominal(), c);
     const SimulationResult r = loop.run(*ctl);
-    ASSERT_TRUE(r.ok) << c << " on " << s.plant.engine << ": " << r.reason;
+    ASSERT_TRUE(r.ok()) << c << " on " << s.plant.engine << ": " << r.reason();
     for (int a = 0; a < 6; ++a) rmse[e][a] = r.metrics.rmse[a];
   }
   std::cout << "[ closed loop ] " << c << " RMSE closed-form / MuJoCo:";

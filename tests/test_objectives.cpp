@@ -38,7 +38,7 @@ TEST(Objectives, U1RmsIsTheRmsOfTheRunsOwnSwitchingPartOverLegsAndTime) {
   RunOptions opt;
   opt.log = true;
   const SimulationResult r = loop.run(*controller, opt);
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   double sum = 0;
   for (const Vec6& u : r.series.u1) sum += u.squaredNorm();
   const double rms = std::sqrt(sum / (6.0 * r.series.u1.size()));

@@ -36,7 +36,7 @@ std::pair<Vec6, double> from_series(const TimeSeries& ts, double phi) {
 TEST(Occupancy, HugeBoundaryLayerIsNeverLeft) {
   for (const char* c : {"task-ismc", "hybrid-ismc"}) {
     const SimulationResult r = run(c, "1e6");
-    ASSERT_TRUE(r.ok) << c << ": " << r.reason;
+    ASSERT_TRUE(r.ok()) << c << ": " << r.reason();
     ASSERT_EQ(static_cast<long>(r.series.s.size()), r.metrics.samples) << c;
     const auto [max_s, outside] = from_series(r.series, 1e6);
     EXPECT_EQ(r.metrics.time_outside_layer, 0.0) << c;
@@ -52,7 +52,7 @@ TEST(Occupancy, HugeBoundaryLayerIsNeverLeft) {
 TEST(Occupancy, SignLawIsOutsideTheLayerAtEverySampleButTheFirst) {
   for (const char* c : {"task-ismc", "hybrid-ismc"}) {
     const SimulationResult r = run(c, "0");
-    ASSERT_TRUE(r.ok) << c << ": " << r.reason;
+    ASSERT_TRUE(r.ok()) << c << ": " << r.reason();
     const auto [max_s, outside] = from_series(r.series, 0.0);
     const double n = static_cast<double>(r.metrics.samples);
     EXPECT_GE(r.metrics.time_outside_layer, (n - 1) / n - 1e-12) << c;  // s(0) = 0 exactly
@@ -64,7 +64,7 @@ TEST(Occupancy, SignLawIsOutsideTheLayerAtEverySampleButTheFirst) {
 // The paper's phi = 1 sits in between: a value the two bounds above do not force.
 TEST(Occupancy, PaperBoundaryLayerRatioMatchesTheSeries) {
   const SimulationResult r = run("task-ismc", "1");
-  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_TRUE(r.ok()) << r.reason();
   const auto [max_s, outside] = from_series(r.series, 1.0);
   EXPECT_DOUBLE_EQ(r.metrics.time_outside_layer, outside);
   for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(r.metrics.max_abs_s_over_phi[i], max_s[i]);

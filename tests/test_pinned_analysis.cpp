@@ -76,7 +76,7 @@ TEST(PinnedAnalysis, EachPhiStudyRowIsItsOwnControllerAndBoundaryLayer) {
     own.controllers.parse(controller[i], gains, s.source);
     const ClosedLoop loop(own);
     const SimulationResult r = loop.run(*make_controller(own, loop.nominal(), controller[i]));
-    EXPECT_EQ(rows[i].ok, r.ok) << i;
+    EXPECT_EQ(rows[i].ok, r.ok()) << i;
     EXPECT_EQ(rows[i].m.c_s, r.metrics.c_s) << controller[i] << " phi " << phis[i % 2];
     EXPECT_EQ(rows[i].m.tv_u1, r.metrics.tv_u1) << controller[i] << " phi " << phis[i % 2];
   }

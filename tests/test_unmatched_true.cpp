@@ -75,7 +75,7 @@ TEST(UnmatchedTrue, VanishesToRoundingOnTheMatchedPlantWhileTodaysEstimateDoesNo
     RunOptions opt;
     opt.true_perturbation = true;
     const SimulationResult r = loop.run(*c, opt);
-    ASSERT_TRUE(r.ok) << controller << ": " << r.reason;
+    ASSERT_TRUE(r.ok()) << controller << ": " << r.reason();
     // the perturbation is there: sum |d| dt of order the platform's weight error (25 % of g)
     EXPECT_GT(r.metrics.perturbation_true, 0.5) << controller;
     EXPECT_LT(r.metrics.unmatched_true, 1e-11 * r.metrics.perturbation_true) << controller;
@@ -101,7 +101,7 @@ TEST(UnmatchedTrue, TheActuatorLagIsMatchedToo) {
   auto c = make_controller(s, loop.nominal());
   auto c0 = make_controller(ideal, loop0.nominal());
   const SimulationResult r = loop.run(*c, opt), r0 = loop0.run(*c0, opt);
-  ASSERT_TRUE(r.ok && r0.ok) << r.reason << r0.reason;
+  ASSERT_TRUE(r.ok() && r0.ok()) << r.reason() << r0.reason();
   EXPECT_GT(r.metrics.perturbation_true, r0.metrics.perturbation_true);
   EXPECT_LT(r.metrics.unmatched_true, 1e-11 * r.metrics.perturbation_true);
 }

@@ -114,7 +114,7 @@ Evaluation FitnessEvaluator::run(const Point& x) const {
       return e;
     }
     results.push_back(loop->run(*c, run_options_));
-    if (!results.back().ok) break;  // the later plants are not run
+    if (!results.back().ok()) break;  // the later plants are not run
   }
   std::vector<const SimulationResult*> runs;
   for (const auto& r : results) runs.push_back(&r);
@@ -126,8 +126,8 @@ Evaluation FitnessEvaluator::combine(const std::vector<const SimulationResult*>&
   std::vector<std::vector<double>> per_loop;
   for (const SimulationResult* r : runs) {
     e.t_end = r->t_end;
-    if (!r->ok) {
-      e.reason = "run failed: " + r->reason;
+    if (!r->ok()) {
+      e.reason = "run failed: " + r->reason();
       e.terms = terms_of(r->metrics);
       return e;
     }
@@ -250,7 +250,7 @@ std::vector<Evaluation> FitnessEvaluator::evaluate_batch(const std::vector<Point
         std::vector<const SimulationResult*> runs;
         for (const auto& results : per_loop) {
           runs.push_back(&results[j]);
-          if (!results[j].ok) break;
+          if (!results[j].ok()) break;
         }
         e = combine(runs);
       } else {

@@ -24,18 +24,12 @@ struct TimeSeries {
 
 struct SimulationResult {
   SimulationFailure failure;  // why the run stopped early (kind none: it did not)
-  // `ok` and `reason` are failure.failed() and failure.message(), kept for their readers; only
-  // stop() sets them
-  bool ok = true;
-  std::string reason;
-  double t_end = 0.0;  // simulated time reached, s
+  double t_end = 0.0;         // simulated time reached, s
   Metrics metrics;
   TimeSeries series;
-  void stop(const SimulationFailure& f) {
-    failure = f;
-    ok = !f.failed();
-    reason = f.message();
-  }
+  bool ok() const { return !failure.failed(); }
+  std::string reason() const { return failure.message(); }  // empty when it did not fail
+  void stop(const SimulationFailure& f) { failure = f; }
 };
 
 struct RunOptions {

@@ -152,8 +152,8 @@ int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateA
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json j = to_json(r.metrics);
-  j["status"] = r.ok ? "ok" : "failed";
-  j["reason"] = r.reason;
+  j["status"] = r.ok() ? "ok" : "failed";
+  j["reason"] = r.reason();
   j["t_end"] = r.t_end;
   j["controller"] = s.controller;
   j["scenario"] = s.name;
@@ -168,7 +168,7 @@ int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateA
   write_file_atomic(a.out + "/metrics.json", j.dump(2) + "\n");
   if (!a.quiet) {
     std::cerr << "simulate: " << s.controller << " on '" << s.name << "', " << r.t_end << " s in "
-              << wall << " s wall, status " << (r.ok ? "ok" : "failed: " + r.reason) << "\n";
+              << wall << " s wall, status " << (r.ok() ? "ok" : "failed: " + r.reason()) << "\n";
   }
   return 0;
 }

@@ -129,8 +129,8 @@ py::dict simulate(const Scenario& s, const std::string& controller, double durat
     r = loop.run(*c, opt);
   }
   py::dict d;
-  d["ok"] = r.ok;
-  d["reason"] = r.reason;
+  d["ok"] = r.ok();
+  d["reason"] = r.reason();
   d["t_end"] = r.t_end;
   d["t"] = py::array_t<double>(r.series.t.size(), r.series.t.data());
   d["X_desired"] = rows(r.series.Xd);

@@ -40,8 +40,8 @@ std::vector<PhiRow> phi_study(const Scenario& s, const std::vector<double>& phis
     const ClosedLoop loop(per[i]);
     auto ctrl = make_controller(per[i], loop.nominal(), rows[i].controller);
     const SimulationResult r = loop.run(*ctrl);
-    rows[i].ok = r.ok;
-    rows[i].reason = r.reason;
+    rows[i].ok = r.ok();
+    rows[i].reason = r.reason();
     rows[i].m = r.metrics;
   });
   return rows;

@@ -74,8 +74,8 @@ Beyond beyond_the_paper(const Scenario& s, int threads) {
     auto ctrl = make_controller(per[i], loop.nominal(), "task-ismc");
     const SimulationResult r = loop.run(*ctrl);
     ActuatorRow& row = b.actuators[i];
-    row.ok = r.ok;
-    row.reason = r.reason;
+    row.ok = r.ok();
+    row.reason = r.reason();
     row.rmse_x = r.metrics.rmse[0];
     row.rmse_gamma = r.metrics.rmse[5];
     row.tv_u1 = r.metrics.tv_u1;

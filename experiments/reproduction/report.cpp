@@ -161,9 +161,9 @@ void tracking_section(std::ostream& md, const Reproduction& r) {
       md << " | " << format_number(m.mse[a], 3);
       mse << "," << m.mse[a];
     }
-    const std::string st = c.result.ok ? "ok" : "failed: " + c.result.reason;
+    const std::string st = c.result.ok() ? "ok" : "failed: " + c.result.reason();
     md << " | " << st << " |\n";
-    mse << "," << (c.result.ok ? "ok" : "failed") << "\n";
+    mse << "," << (c.result.ok() ? "ok" : "failed") << "\n";
   }
   md << "\n## Control effort\n\n| controller | RMS leg force (N) | peak leg force (N) | control "
         "energy (N^2 s) | mechanical work (J) | TV of tau (N) | TV of u1 (N) |\n"
@@ -370,9 +370,9 @@ void mujoco_section(std::ostream& md, const Reproduction& r) {
       md << " | " << format_number(m.mse[a], 3);
       mse_mujoco << "," << m.mse[a];
     }
-    const std::string st = c.result.ok ? "ok" : "failed: " + c.result.reason;
+    const std::string st = c.result.ok() ? "ok" : "failed: " + c.result.reason();
     md << " | " << format_number(lo, 3) << "-" << format_number(hi, 3) << " | " << st << " |\n";
-    mse_mujoco << "," << lo << "," << hi << "," << (c.result.ok ? "ok" : "failed") << "\n";
+    mse_mujoco << "," << lo << "," << hi << "," << (c.result.ok() ? "ok" : "failed") << "\n";
   }
   Reproduction on_mujoco = r;
   on_mujoco.runs = r.mujoco_runs;
