@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# one folder per layer the tests check (model, control, sim, design, io, benchmarks, experiments)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+list(FILTER test_sources EXCLUDE REGEX "/(mpi|python|plugins|compile_fail)/")
 # binaries that run the ismc program, designs, suites or the reproduction
 set(cli_tests test_bad_input test_design test_designer_options test_export test_reproduce test_scenario test_suite
     test_seed_independence test_run_folders test_design_resume test_cli_conventions

@@ -1,5 +1,5 @@
 #pragma once
-// Shared check of the lock-step tests (tests/test_lockstep.cpp, test_lockstep_laws.cpp): two
+// Shared check of the lock-step tests (tests/sim/test_lockstep.cpp, test_lockstep_laws.cpp): two
 // evaluations are the same bits in everything a run reports.
 #include "core/design/evaluation.hpp"
 

@@ -130,7 +130,7 @@ class Designer {
                       DesignObserver* observer = nullptr);
   // False for a designer whose result cannot depend on the seed (a fixed start, no random
   // generator): a suite runs it once and lets that run stand for every seed. Tested for every
-  // designer that says so (tests/test_seed_independence.cpp).
+  // designer that says so (tests/design/test_seed_independence.cpp).
   virtual bool uses_seed() const { return true; }
   // The fewest evaluations one iteration of this designer takes on a problem of `dimension`
   // variables (a finite-difference gradient, a generation), or 0 if it has no such unit. A

@@ -28,7 +28,7 @@ class FitnessEvaluator {
   Evaluation evaluate(const Point& x) const;
   // Many candidates on `threads` OpenMP threads, in input order: on the lock-step evaluator
   // when it serves this problem (a group of candidates per SIMD pack), else one by one. Either
-  // way each evaluation is evaluate(x)'s (tests/test_lockstep.cpp), apart from wall times.
+  // way each evaluation is evaluate(x)'s (tests/sim/test_lockstep.cpp), apart from wall times.
   std::vector<Evaluation> evaluate_batch(const std::vector<Point>& xs, int threads) const;
   // Which evaluator evaluate_batch uses: "lock-step (avx512, 8 lanes)" or "scalar (why)".
   std::string evaluator() const;

@@ -4,7 +4,7 @@
 // (SSE2 2 lanes, AVX2 4, AVX-512 8), for every controller of core/control and the measurement
 // chain with seeded sensor noise. A lane's result depends only on its candidate: not on its
 // lane, its group or the instruction set. It is bit-identical to ClosedLoop::run's (the same
-// operations in the same order: tests/test_lockstep.cpp), and failed runs end with the same
+// operations in the same order: tests/sim/test_lockstep.cpp), and failed runs end with the same
 // reason at the same step.
 #include <cstdint>
 #include <string>

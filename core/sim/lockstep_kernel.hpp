@@ -53,7 +53,7 @@ inline B tree(const B* x, int n) {
   return tree(x, half) + tree(x + half, n - half);
 }
 // 3x3 products: Eigen computes rows 0-1 as one SSE2 pair, left to right, and row 2 alone as a
-// reduction (found by comparing the two paths bit for bit, tests/test_lockstep.cpp).
+// reduction (found by comparing the two paths bit for bit, tests/sim/test_lockstep.cpp).
 inline B row_sum(int row, const B& a, const B& b, const B& c) {
   return row < 2 ? a + b + c : sum3(a, b, c);
 }

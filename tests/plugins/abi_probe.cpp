@@ -2,7 +2,7 @@
 // ismc (ISMC_DESIGNER_PLUGIN, as every plugin is written); with ISMC_TEST_OTHER_ABI, as one built
 // against an ismc whose plugin ABI is the next one; with ISMC_TEST_NO_ABI, as one written before
 // the check (an entry point and nothing else). The host must load the first and refuse the others
-// before calling their entry (tests/test_plugin_abi.cpp).
+// before calling their entry (tests/io/test_plugin_abi.cpp).
 #include "core/design/designer_registry.hpp"
 #include "core/design/plugin_abi.hpp"
 

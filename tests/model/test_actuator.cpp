@@ -154,7 +154,7 @@ TEST(Actuator, ClosedLoopWithTheLagUnmodelledTracksWorseTheSlowerTheLeg) {
 
   const Scenario s = load_scenario("experiments/scenarios/quick.yaml",
                                    {"plant.actuator={model: first-order, bandwidth: 20}"});
-  // the lock-step evaluator runs the same lag (tests/test_lockstep_laws.cpp checks its bits)
+  // the lock-step evaluator runs the same lag (tests/sim/test_lockstep_laws.cpp checks its bits)
   EXPECT_EQ(lockstep_unsupported(s, "task-ismc"), "");
 }
 

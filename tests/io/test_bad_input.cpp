@@ -146,7 +146,7 @@ std::vector<BadInputCase> bad_input_table() {
        {"designer 'scalarised:random' is multi-objective and the problem has 0 objectives",
         "allowed: a problem with fitness.objectives (at least 2)"},
        {}},
-      // more plugin cases in tests/test_plugin_abi.cpp
+      // more plugin cases in tests/io/test_plugin_abi.cpp
       {"PluginBuiltForAnotherAbi",
        std::string("designers --plugin ") + ISMC_TEST_PLUGIN_OTHER_ABI,
        {ISMC_TEST_PLUGIN_OTHER_ABI, "was built for plugin ABI", "has plugin ABI",
