@@ -1,7 +1,7 @@
 #pragma once
-// Shared checks for the library-backed designer families (tests/design/test_nlopt.cpp, test_ipopt.cpp,
-// test_ceres.cpp, test_pagmo.cpp; issue 5): running a designer on a test function with an
-// evaluation log, the budget and bounds checks, the rank-sum comparison with `random` over
+// Shared checks for the library-backed designer families (tests/design/test_nlopt.cpp,
+// test_ipopt.cpp, test_ceres.cpp, test_pagmo.cpp; issue 5): running a designer on a test function
+// with an evaluation log, the budget and bounds checks, the rank-sum comparison with `random` over
 // fixed seeds, and the 1-thread / 2-thread comparison of the full evaluation sequence.
 #include <gtest/gtest.h>
 
