@@ -31,13 +31,13 @@
 #include "designers/common/budget_stop.hpp"
 #include "designers/common/finite_differences.hpp"
 #include "designers/common/objective_values.hpp"
+#include "designers/common/start_options.hpp"
 
 namespace ismc {
 namespace {
 
 struct CeresOptions {
-  std::vector<double> start;  // start point (empty: the box centre)
-  bool random_start = false;  // draw the start point from the box by the seed
+  designers::StartOptions start;  // start, random_start (designers/common/start_options.hpp)
   std::string trust_region = "levenberg_marquardt";  // levenberg_marquardt | dogleg
   std::string dogleg_type = "traditional";           // traditional | subspace
   std::string fd_scheme = "central";                 // central | forward
@@ -51,8 +51,7 @@ struct CeresOptions {
 };
 template <class V>
 void visit(V& v, CeresOptions& o) {
-  v.vector_field("start", o.start, -1, any_finite());
-  v.field("random_start", o.random_start);
+  designers::visit_start(v, o.start);
   v.field("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});
   v.field("dogleg_type", o.dogleg_type, {"traditional", "subspace"});
   v.field("fd_scheme", o.fd_scheme, {"central", "forward"});
@@ -175,7 +174,7 @@ class CeresDesigner : public Designer {
     o_.path = args.path;
   }
   // deterministic from its start point, which the seed draws only with random_start
-  bool uses_seed() const override { return o_.random_start; }
+  bool uses_seed() const override { return o_.start.uses_seed(); }
   // the residuals and their finite-difference Jacobian at the start point
   long evaluations_per_iteration(int n) const override {
     return designers::gradient_evaluations(o_.fd_scheme, n);
@@ -190,7 +189,7 @@ class CeresDesigner : public Designer {
 
   DesignReport run(DesignContext& ctx) override {
     const int n = ctx.dimension();
-    Point x = designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
+    Point x = o_.start.point(ctx, o_.file, o_.path);
     SolveState state;
     state.ctx = &ctx;
     state.fd.scheme = o_.fd_scheme;

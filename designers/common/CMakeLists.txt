@@ -1,6 +1,6 @@
 # Code shared by the optional designer families (not a family itself): finite differences that run
 # as one parallel batch through the design context, the capped -ln f and bounded residuals, and
-# the start point of local methods. Used by ipopt and ceres (and the objective helpers by nlopt and
+# the start point of local methods (start_options.hpp, the `start` and `random_start` block). Used by ipopt and ceres (and the objective helpers by nlopt and
 # pagmo).
 add_library(ismc_designer_common STATIC finite_differences.cpp objective_values.cpp)
 ismc_target_defaults(ismc_designer_common)

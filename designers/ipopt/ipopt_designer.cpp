@@ -23,6 +23,7 @@
 #include "designers/common/budget_stop.hpp"
 #include "designers/common/finite_differences.hpp"
 #include "designers/common/objective_values.hpp"
+#include "designers/common/start_options.hpp"
 
 namespace ismc {
 namespace {
@@ -30,8 +31,7 @@ namespace {
 using designers::kNegLogFitnessCap;
 
 struct IpoptOptions {
-  std::vector<double> start;          // start point (empty: the box centre)
-  bool random_start = false;          // draw the start point from the box by the seed
+  designers::StartOptions start;      // start, random_start (designers/common/start_options.hpp)
   std::string fd_scheme = "central";  // central | forward
   double fd_step = 1e-3;              // relative to each variable's range (h_i = fd_step (hi - lo))
   // Ipopt's derivative checker (none | first-order): compares this gradient with Ipopt's own
@@ -47,8 +47,7 @@ struct IpoptOptions {
 };
 template <class V>
 void visit(V& v, IpoptOptions& o) {
-  v.vector_field("start", o.start, -1, any_finite());
-  v.field("random_start", o.random_start);
+  designers::visit_start(v, o.start);
   v.field("fd_scheme", o.fd_scheme, {"central", "forward"});
   v.field("fd_step", o.fd_step, Range{0.0, 0.25, true, false});
   v.field("derivative_test", o.derivative_test, {"none", "first-order"});
@@ -236,7 +235,7 @@ class IpoptDesigner : public Designer {
     o_.path = args.path;
   }
   // deterministic from its start point, which the seed draws only with random_start
-  bool uses_seed() const override { return o_.random_start; }
+  bool uses_seed() const override { return o_.start.uses_seed(); }
   // the objective and its finite-difference gradient at the start point
   long evaluations_per_iteration(int n) const override {
     return designers::gradient_evaluations(o_.fd_scheme, n);
@@ -244,8 +243,7 @@ class IpoptDesigner : public Designer {
 
  private:
   DesignReport run(DesignContext& ctx) override {
-    const Point x0 =
-        designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
+    const Point x0 = o_.start.point(ctx, o_.file, o_.path);
     Ipopt::SmartPtr<Nlp> nlp = new Nlp(ctx, o_, x0);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     auto opts = app->Options();

@@ -22,6 +22,7 @@
 #include "core/design/designer_registry.hpp"
 #include "core/util/messages.hpp"
 #include "designers/common/objective_values.hpp"
+#include "designers/common/start_options.hpp"
 
 namespace ismc {
 namespace {
@@ -55,10 +56,9 @@ const std::vector<std::string> kLocalAlgorithms{"LN_BOBYQA", "LN_COBYLA", "LN_SB
                                                 "LN_NELDERMEAD"};
 
 struct NloptOptions {
-  std::vector<double> start;  // start point (empty: the box centre)
-  bool random_start = false;  // draw the start point from the box by the seed
-  double initial_step = 0;    // local: initial step as a fraction of each range (0: NLopt's own)
-  double xtol_rel = 1e-8;     // stopping tolerances (0: off); the budget always stops the run
+  designers::StartOptions start;  // start, random_start (designers/common/start_options.hpp)
+  double initial_step = 0;  // local: initial step as a fraction of each range (0: NLopt's own)
+  double xtol_rel = 1e-8;   // stopping tolerances (0: off); the budget always stops the run
   double ftol_rel = 0;
   double ftol_abs = 0;
   int population = 0;  // GN_CRS2_LM, GN_ISRES, GN_ESCH, G_MLSL_LDS (0: NLopt's default)
@@ -72,8 +72,7 @@ struct NloptOptions {
 };
 template <class V>
 void visit(V& v, NloptOptions& o) {
-  v.vector_field("start", o.start, -1, any_finite());
-  v.field("random_start", o.random_start);
+  designers::visit_start(v, o.start);
   v.field("initial_step", o.initial_step, closed(0, 1));
   v.field("xtol_rel", o.xtol_rel, nonnegative());
   v.field("ftol_rel", o.ftol_rel, nonnegative());
@@ -149,7 +148,7 @@ class NloptDesigner : public Designer {
   }
   // local algorithms start at a fixed point (unless random_start) and draw no random numbers;
   // the global ones do, but for DIRECT_L, which ignores x0 and is deterministic
-  bool uses_seed() const override { return a_.global ? a_.random : o_.random_start; }
+  bool uses_seed() const override { return a_.global ? a_.random : o_.start.uses_seed(); }
 
  private:
   DesignReport run(DesignContext& ctx) override {
@@ -158,8 +157,8 @@ class NloptDesigner : public Designer {
     // local: the box centre or `start`; global: `start`, else a uniform point of the box (the
     // algorithms that use x0, CRS2 and ISRES, put it in their first population: the centre would
     // hand them a point no other global method gets)
-    Point x = designers::start_point(ctx, o_.start, o_.random_start, o_.file, o_.path + "start");
-    if (a_.global && o_.start.empty() && !o_.random_start) x = ctx.uniform_point();
+    Point x = o_.start.point(ctx, o_.file, o_.path);
+    if (a_.global && o_.start.start.empty() && !o_.start.random_start) x = ctx.uniform_point();
 
     nlopt::opt opt(a_.algorithm, static_cast<unsigned>(d));
     opt.set_lower_bounds(ctx.lower());
