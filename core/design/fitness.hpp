@@ -19,6 +19,12 @@
 
 namespace ismc {
 
+// The numerical version of the closed loop that scores designs. A change that alters any
+// evaluation's bits (a new kernel, another transcendental, another order of operations) bumps it
+// and re-baselines the committed results. Run fingerprints carry it, so a resume over runs of
+// another version is refused, naming both (docs/outputs.md#fingerprints).
+constexpr int kEvaluatorVersion = 1;
+
 class FitnessEvaluator {
  public:
   // `simd`: the widest instruction set the lock-step evaluator may use (SimdSet::none: the scalar

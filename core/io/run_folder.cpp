@@ -91,6 +91,7 @@ void replace_section(std::map<std::string, std::string>& values, const std::stri
 // given, the design section with the request's designer, budget, seed and wall_time.
 Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req) {
   Fingerprint f = from_yaml("design", design_scenario_yaml(s, req));
+  f.values[kEvaluatorVersionKey] = std::to_string(kEvaluatorVersion);
   f.legacy = from_yaml("design", resolved_yaml(s)).values;
   replace_section(f.legacy, "fitness", s.given_fitness);
   std::map<std::string, std::string> design = s.given_design;
@@ -101,11 +102,13 @@ Fingerprint design_fingerprint(const Scenario& s, const DesignRequest& req) {
   design["design.seed"] = seed.Scalar();
   design["design.wall_time"] = wall.Scalar();
   replace_section(f.legacy, "design", design);
+  f.legacy[kEvaluatorVersionKey] = std::to_string(kEvaluatorVersion);
   return f;
 }
 
 Fingerprint simulate_fingerprint(const Scenario& s, const YAML::Node& resolved) {
   Fingerprint f = from_yaml("simulate", resolved);
+  f.values[kEvaluatorVersionKey] = std::to_string(kEvaluatorVersion);
   f.legacy = f.values;
   replace_section(f.legacy, "fitness", s.given_fitness);
   return f;
@@ -165,6 +168,13 @@ std::string run_folder_conflict(const std::string& dir, const Fingerprint& fp) {
     } catch (const nlohmann::json::exception& e) {
       return "its fingerprint.json cannot be read (" + std::string(e.what()) + ")";
     }
+    // written before fingerprints carried it: made by the first evaluator
+    run.values.emplace(kEvaluatorVersionKey, "1");
+    const auto was = run.values.find(kEvaluatorVersionKey);
+    const auto is = fp.values.find(kEvaluatorVersionKey);
+    if (is != fp.values.end() && was->second != is->second)
+      return "its runs were scored by evaluator version " + was->second + ", this ismc's is " +
+             is->second + " (the closed loop changed the bits of every evaluation; re-run them)";
     const std::string why = fingerprint_differences(run, fp);
     if (!why.empty() && !fp.legacy.empty() &&
         fingerprint_differences(run, Fingerprint{fp.kind, fp.legacy, {}}).empty())

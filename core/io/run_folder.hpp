@@ -14,6 +14,8 @@
 namespace ismc {
 
 constexpr int kFingerprintFormat = 1;
+// The fingerprint entry that holds the evaluator's numerical version (kEvaluatorVersion).
+inline constexpr const char* kEvaluatorVersionKey = "evaluator.version";
 
 struct Fingerprint {
   std::string kind;                           // "design" | "simulate"

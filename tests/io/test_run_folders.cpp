@@ -281,5 +281,44 @@ TEST(RunFolders, AFingerprintOfTheOlderFormHoldsTheSameRun) {
       std::string::npos);
 }
 
+// Fingerprints carry the evaluator's numerical version: a run scored by another version is
+// refused naming both versions, a fingerprint written before the key existed is version 1, and
+// --force moves the other version's run aside as any other run.
+TEST(RunFolders, ARunOfAnotherEvaluatorVersionIsRefusedNamingBothVersions) {
+  test::TempDir dir;
+  const Scenario s = load_scenario(kQuick);
+  DesignRequest req;
+  req.designer = "random";
+  req.budget = {4, 0};
+  const Fingerprint now = design_fingerprint(s, req);
+  ASSERT_EQ(now.values.at("evaluator.version"), std::to_string(kEvaluatorVersion));
+
+  const std::string older = dir.file("older");  // no version key: the first evaluator
+  fs::create_directories(older);
+  Fingerprint without = now;
+  without.values.erase("evaluator.version");
+  write_fingerprint(older, without);
+  const std::string older_why = run_folder_conflict(older, now);
+  if (kEvaluatorVersion == 1)
+    EXPECT_EQ(older_why, "");
+  else
+    EXPECT_NE(older_why.find("evaluator version 1"), std::string::npos) << older_why;
+
+  const std::string other = dir.file("other");
+  fs::create_directories(other);
+  Fingerprint next = now;
+  next.values["evaluator.version"] = std::to_string(kEvaluatorVersion + 1);
+  write_fingerprint(other, next);
+  const std::string why = run_folder_conflict(other, now);
+  EXPECT_NE(why.find("evaluator version " + std::to_string(kEvaluatorVersion + 1)),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("this ismc's is " + std::to_string(kEvaluatorVersion)), std::string::npos)
+      << why;
+  EXPECT_THROW(claim_run_folder(other, now, false, "--out"), InputError);
+  claim_run_folder(other, now, true, "--out");  // moved aside, then claimed
+  EXPECT_EQ(run_folder_conflict(other, now), "");
+}
+
 }  // namespace
 }  // namespace ismc
