@@ -41,6 +41,7 @@
 #include "core/design/designer_registry.hpp"
 #include "designers/common/objective_values.hpp"
 #include "designers/pagmo/pagmo_bridge.hpp"
+#include "designers/pagmo/pagmo_report.hpp"
 
 namespace ismc {
 namespace {
@@ -296,12 +297,8 @@ class PagmoDesigner : public Designer {
     const long unused = oracle.known() - oracle.asked();
     const long planned = n + static_cast<long>(s.generations) * per_generation;
 
-    DesignReport r;
-    r.details["pagmo_algorithm"] = algorithm_;
-    r.details["population"] = n;
-    r.details["generations"] = s.generations;
-    r.details["algorithm_seed"] = s.seed;
-    r.details["population_seed"] = population_seed;
+    DesignReport r =
+        pagmo_designers::pagmo_report(algorithm_, n, s.generations, s.seed, population_seed);
     r.details["batches"] = windows;
     r.details["speculative_unused"] = unused;
     r.details["batch"] = one_by_one ? "point" : "generation";

@@ -24,6 +24,7 @@
 #include "core/util/messages.hpp"
 #include "designers/common/objective_values.hpp"
 #include "designers/pagmo/pagmo_mo_bridge.hpp"
+#include "designers/pagmo/pagmo_report.hpp"
 
 namespace ismc {
 namespace {
@@ -291,12 +292,8 @@ class PagmoMoDesigner : public Designer {
       throw InputError(file_ + ": pagmo refused the settings of '" + algorithm_ + "' (" + path_ +
                        "...): " + e.what());
     }
-    DesignReport r;
-    r.details["pagmo_algorithm"] = algorithm_;
-    r.details["population"] = n;
-    r.details["generations"] = s.generations;
-    r.details["algorithm_seed"] = s.seed;
-    r.details["population_seed"] = population_seed;
+    DesignReport r =
+        pagmo_designers::pagmo_report(algorithm_, n, s.generations, s.seed, population_seed);
     r.details["batches"] = oracle.batches();
     r.details["batch"] = pagmo_bridge::mo_batched(algorithm_) ? "generation" : "point";
     r.details["objective_cap"] = kNegLogFitnessCap;
