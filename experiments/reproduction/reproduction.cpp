@@ -128,27 +128,34 @@ Reproduction run(const Options& o) {
 
   // 2. the comparison runs, in parallel
   say(o, "closed-loop comparison runs");
-  r.runs = {{"pid", "pid", YAML::Node(YAML::NodeType::Map), {}},
-            {"ctc", "ctc", YAML::Node(YAML::NodeType::Map), {}},
-            {"smc", "smc", YAML::Node(YAML::NodeType::Map), {}},
-            {"task-ismc (paper gains)", "task-ismc", paper_ismc_gains(), {}},
-            {"task-ismc (GA gains)",
-             "task-ismc",
-             gains_node(r.design.result.best_x, space, "task-ismc", s),
-             {}},
-            // what the best designers reach under the paper's fitness (section 5 below)
-            {"task-ismc (box vertex)",
-             "task-ismc",
-             gains_node(paper_box_vertex(), space, "task-ismc", s),
-             {}},
-            {"hybrid-ismc (paper gains)", "hybrid-ismc", paper_ismc_gains(), {}}};
+  // each run's controller parameters, parsed by its schema (a mapping {} is its defaults)
+  const auto parsed = [&](const std::string& controller, const YAML::Node& params) {
+    ControllerSet set;
+    set.parse(controller, params, s.source);
+    return set.share(controller);
+  };
+  const YAML::Node defaults(YAML::NodeType::Map);
+  r.runs = {
+      {"pid", "pid", parsed("pid", defaults), {}},
+      {"ctc", "ctc", parsed("ctc", defaults), {}},
+      {"smc", "smc", parsed("smc", defaults), {}},
+      {"task-ismc (paper gains)", "task-ismc", parsed("task-ismc", paper_ismc_gains()), {}},
+      {"task-ismc (GA gains)",
+       "task-ismc",
+       parsed("task-ismc", gains_node(r.design.result.best_x, space, "task-ismc", s)),
+       {}},
+      // what the best designers reach under the paper's fitness (section 5 below)
+      {"task-ismc (box vertex)",
+       "task-ismc",
+       parsed("task-ismc", gains_node(paper_box_vertex(), space, "task-ismc", s)),
+       {}},
+      {"hybrid-ismc (paper gains)", "hybrid-ismc", parsed("hybrid-ismc", paper_ismc_gains()), {}}};
   Scenario logged = s;
   const long samples = std::lround(s.trajectory.duration / s.simulation.control_period());
   logged.simulation.log_every = static_cast<int>(std::max<long>(1, samples / 2000));
-  // scenarios are prepared before the parallel region (yaml-cpp is not shared across threads)
   std::vector<Scenario> per_run(r.runs.size(), logged);
   for (std::size_t i = 0; i < r.runs.size(); ++i)
-    per_run[i].controllers.parse(r.runs[i].controller, r.runs[i].params, s.source);
+    per_run[i].controllers.set(r.runs[i].controller, r.runs[i].params);
   parallel_for(static_cast<int>(r.runs.size()), o.threads, [&](int i) {
     ControllerRun& c = r.runs[i];
     const Scenario& sc = per_run[i];

@@ -46,9 +46,9 @@ struct SeedDesign {
 
 // One controller run of the comparison.
 struct ControllerRun {
-  std::string label;       // row name in the tables
-  std::string controller;  // registry name
-  YAML::Node params;       // its parameters
+  std::string label;                                  // row name in the tables
+  std::string controller;                             // registry name
+  std::shared_ptr<const ControllerPrototype> params;  // its parsed parameters
   SimulationResult result;
 };
 
