@@ -15,12 +15,6 @@ namespace ismc {
 
 namespace {
 
-// The sub-algorithm used to check a family's options when that family is not the one run: one
-// is needed to build it, the options do not depend on which.
-std::string probe_algorithm(const DesignerInfo& d) {
-  return d.takes_algorithm && !d.algorithms.empty() ? d.algorithms.front() : "";
-}
-
 const char* const kRunKeys[] = {"designer", "budget", "seed", "wall_time"};
 
 }  // namespace
@@ -46,9 +40,9 @@ DesignSection design_section_from(const YAML::Node& given, const std::string& fi
     for (const auto& info : registry.list())
       if (info.name == k) {
         known = true;
-        auto options = registry.options(k, kv.second, file);
-        options->make(probe_algorithm(info));
-        d.families.emplace_back(k, std::move(options));  // its options, selected or not
+        // its options against its schema, selected or not; the checks that depend on the
+        // sub-algorithm (pagmo_mo's population for nsga2 or moead) when that designer is built
+        d.families.emplace_back(k, registry.options(k, kv.second, file));
       }
     for (const auto& u : registry.unavailable())
       if (!known && k == u.family) {

@@ -36,8 +36,9 @@ struct DesignSection {
 
 // Parse and validate a `design` section (null or undefined: every default): its keys
 // (controller, space, designer, budget, seed, wall_time, one section per family), the options of
-// every family section present, whether that designer is the one run or not, and the requested
-// designer with its options. Messages name `file`.
+// every family section present against the family's schema, whether that designer is the one run
+// or not, and the requested designer built with its options (its cross-field checks). Messages
+// name `file`.
 DesignSection design_section_from(const YAML::Node& section, const std::string& file);
 
 // The space under design; `scenario_controller` is the scenario's `controller`, designed unless

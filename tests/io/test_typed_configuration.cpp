@@ -11,6 +11,7 @@
 
 #include "benchmarks/harness/suite.hpp"
 #include "core/design/design_section.hpp"
+#include "core/design/designer_registry.hpp"
 #include "core/io/run_folder.hpp"
 #include "core/io/scenario.hpp"
 #include "core/util/errors.hpp"
@@ -66,6 +67,23 @@ TEST(TypedConfiguration, LoadingRefusesABadOptionOfAFamilyThatIsNotRun) {
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("design.nlopt.xtol_rel"), std::string::npos) << e.what();
+  }
+}
+
+// A family's options are checked against its schema at load; what depends on the sub-algorithm
+// waits until that designer is built: a pagmo_mo population that suits moead but not nsga2 (a
+// multiple of 4) loads, and building nsga2 with it is refused.
+TEST(TypedConfiguration, AFamilysSubAlgorithmChecksWaitForTheDesignerThatIsBuilt) {
+  bool built = false;
+  for (const auto& d : DesignerRegistry::instance().list()) built = built || d.name == "pagmo_mo";
+  if (!built) GTEST_SKIP() << "pagmo_mo: this build has no pagmo";
+  const Scenario s =
+      load_scenario("experiments/scenarios/quick.yaml", {"design.pagmo_mo.population=15"});
+  try {
+    make_designer(s.design, "pagmo_mo:nsga2", s.source);
+    FAIL() << "nsga2 accepted a population of 15";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("population"), std::string::npos) << e.what();
   }
 }
 
