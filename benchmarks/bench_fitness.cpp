@@ -7,6 +7,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/design/fitness.hpp"
 #include "core/io/scenario.hpp"
+#include "core/sim/lockstep.hpp"
 
 namespace ismc {
 namespace {
@@ -82,6 +83,51 @@ BENCHMARK(BM_NoisyTaskBatchOf8)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
+
+// The roofline figures of results/scaling (docs/performance.md#floating-point-work): the 8
+// candidates of BM_PaperBatchOf8 counted on the one-lane kernel (core/sim/counted_lane.hpp), then
+// timed as one batch on the widest instruction set. Counters: the floating-point operations
+// (additions, multiplications, divisions, square roots) and the divisions of one lane's control
+// step, the C library calls of a step, and the achieved rate (FLOPS).
+void BM_PaperKernelRoofline(benchmark::State& st) {
+  const Scenario s = load_scenario("experiments/scenarios/paper.yaml");
+  const DesignSpace space = paper_box("task-ismc");
+  const FitnessEvaluator f(s, space);
+  if (f.evaluator().rfind("lock-step", 0) != 0) {
+    st.SkipWithError(f.evaluator().c_str());
+    return;
+  }
+  const ClosedLoop loop(s);
+  const LockstepLoop packs(loop, "task-ismc");
+  const auto proto = s.controllers.share("task-ismc");
+  std::vector<int> bound;
+  for (const auto& v : space.variables)
+    for (std::size_t k = 0; k < proto->slots().size(); ++k)
+      if (proto->slots()[k].name == v.name) bound.push_back(static_cast<int>(k));
+  const std::vector<Point> xs = paper_batch();
+  lockstep::OperationCount n;
+  for (const Point& x : xs) {
+    LaneParameters p;
+    if (!packs.parameters(*proto, bound, x.data(), p)) {
+      st.SkipWithError("a candidate outside its parameter's range");
+      return;
+    }
+    n += packs.count_operations(p, nullptr);
+  }
+  for (auto _ : st) benchmark::DoNotOptimize(f.evaluate_batch(xs, 1));
+  const double flops = static_cast<double>(n.add + n.mul + n.div + n.sqrt);
+  const double steps = static_cast<double>(n.steps);
+  st.counters["flop_per_lane_step"] = flops / steps;
+  st.counters["add_per_lane_step"] = static_cast<double>(n.add) / steps;
+  st.counters["mul_per_lane_step"] = static_cast<double>(n.mul) / steps;
+  st.counters["div_per_lane_step"] = static_cast<double>(n.div) / steps;
+  st.counters["sqrt_per_lane_step"] = static_cast<double>(n.sqrt) / steps;
+  st.counters["other_per_lane_step"] = static_cast<double>(n.other) / steps;
+  st.counters["libm_per_lane_step"] = static_cast<double>(n.sin + n.cos + n.tanh) / steps;
+  st.counters["FLOPS"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
+  st.SetLabel(f.evaluator());
+}
+BENCHMARK(BM_PaperKernelRoofline)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Candidate to controller, the per-evaluation overhead outside the simulation: the typed path
 // (copy the parsed parameters, write the bound doubles) against the YAML round trip it replaced

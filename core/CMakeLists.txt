@@ -31,8 +31,9 @@ ismc_add_layer(sim SOURCES sim/scenario.cpp sim/failure.cpp sim/metrics.cpp sim/
 # runs is chosen at run time (core/sim/lockstep.cpp). No floating-point contraction: a lane's
 # result must not depend on the instruction set.
 if(ISMC_HAVE_LOCKSTEP)
-  target_sources(ismc_sim PRIVATE sim/lockstep_sse2.cpp sim/lockstep_avx2.cpp sim/lockstep_avx512.cpp)
-  set_source_files_properties(sim/lockstep_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  target_sources(ismc_sim PRIVATE sim/lockstep_sse2.cpp sim/lockstep_avx2.cpp sim/lockstep_avx512.cpp
+    sim/lockstep_counted.cpp)
+  set_source_files_properties(sim/lockstep_sse2.cpp sim/lockstep_counted.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
   set_source_files_properties(sim/lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
   set_source_files_properties(sim/lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-uninitialized")
   target_compile_definitions(ismc_sim PRIVATE ISMC_HAVE_LOCKSTEP)

@@ -380,4 +380,24 @@ std::vector<SimulationResult> LockstepLoop::run(const std::vector<LaneParameters
   return out;
 }
 
+lockstep::OperationCount LockstepLoop::count_operations(const LaneParameters& candidate,
+                                                        SimulationResult* result) const {
+  lockstep::OperationCount count;
+#ifdef ISMC_HAVE_LOCKSTEP
+  const lockstep::Gains gains = lane_gains(candidate);
+  LaneNoise noise;
+  noise.rng.seed(noise_seed_);
+  noise.length = setup_.length_noise > 0;
+  noise.rate = setup_.rate_noise > 0;
+  lockstep::LaneResult lane;
+  lockstep::run_counted(setup_, gains, &noise, lane, count);
+  if (result) *result = to_result(lane, setup_);
+#else
+  (void)candidate;
+  (void)result;
+  throw InputError("the lock-step evaluator is not available in this build");
+#endif
+  return count;
+}
+
 }  // namespace ismc

@@ -50,6 +50,10 @@ class LockstepLoop {
   std::vector<SimulationResult> run(const std::vector<LaneParameters>& candidates,
                                     SimdSet set) const;
   std::vector<SimulationResult> run(const std::vector<IsmcGains>& gains, SimdSet set) const;
+  // One candidate's run on the counted one-lane kernel (core/sim/counted_lane.hpp): its
+  // operations, and its result (the same as on any instruction set's lanes).
+  lockstep::OperationCount count_operations(const LaneParameters& candidate,
+                                            SimulationResult* result = nullptr) const;
 
  private:
   lockstep::Gains lane_gains(const LaneParameters& p) const;

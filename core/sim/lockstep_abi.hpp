@@ -4,6 +4,8 @@
 // type may cross into those translation units, or the linker could keep an AVX-512 copy of an
 // inline function for the whole program (docs/performance.md#lock-step-evaluation).
 
+#include <initializer_list>
+
 #include "core/sim/failure_kind.hpp"
 
 namespace ismc::lockstep {
@@ -104,5 +106,27 @@ void run_avx2(const Setup& setup, const Gains* gains, void* const* noise, int la
               LaneResult* out);
 void run_avx512(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
                 LaneResult* out);
+
+// The operations of one lane's run, counted by the kernel compiled on core/sim/counted_lane.hpp:
+// IEEE additions (and subtractions), multiplications, divisions and square roots; the other lane
+// operations (compares, selects, abs, min, max, round, copysign, negation); and the calls made
+// per lane (C library sine, cosine and tanh, standard normal draws, condition estimates).
+struct OperationCount {
+  long add = 0, mul = 0, div = 0, sqrt = 0, other = 0;
+  long sin = 0, cos = 0, tanh = 0, normal = 0, rcond = 0;
+  long steps = 0, samples = 0;  // RK4 steps and control samples the run took
+  OperationCount& operator+=(const OperationCount& o) {
+    for (long OperationCount::*f :
+         {&OperationCount::add, &OperationCount::mul, &OperationCount::div, &OperationCount::sqrt,
+          &OperationCount::other, &OperationCount::sin, &OperationCount::cos, &OperationCount::tanh,
+          &OperationCount::normal, &OperationCount::rcond, &OperationCount::steps,
+          &OperationCount::samples})
+      this->*f += o.*f;
+    return *this;
+  }
+};
+// One candidate on the counted lane: its result, and its operations added to `count`.
+void run_counted(const Setup& setup, const Gains& gains, void* noise, LaneResult& out,
+                 OperationCount& count);
 
 }  // namespace ismc::lockstep

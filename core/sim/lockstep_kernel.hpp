@@ -9,11 +9,12 @@
 //
 // Included by one translation unit per instruction set, which defines ISMC_LOCKSTEP_ARCH (an
 // xsimd architecture) and ISMC_LOCKSTEP_NS (a namespace of its own, so that no function here is
-// shared between instruction sets). Operations are IEEE additions, multiplications, divisions and
-// square roots in a fixed order, compiled with -ffp-contract=off, so a lane's result does not
-// depend on the lane, the pack width or the instruction set. Sines, cosines and tanh are the C
-// library's, per lane, as in the scalar path; so are the normal draws of the sensor noise, which
-// come from each lane's own engine (Setup::draw).
+// shared between instruction sets), and by core/sim/lockstep_counted.cpp, which defines
+// ISMC_LOCKSTEP_LANE instead (the counted one-lane type of core/sim/counted_lane.hpp). Operations
+// are IEEE additions, multiplications, divisions and square roots in a fixed order, compiled with
+// -ffp-contract=off, so a lane's result does not depend on the lane, the pack width or the
+// instruction set. Sines, cosines and tanh are the C library's, per lane, as in the scalar path; so
+// are the normal draws of the sensor noise, which come from each lane's own engine (Setup::draw).
 #include <math.h>
 
 #include <cmath>
@@ -24,10 +25,20 @@
 
 namespace ismc::lockstep::ISMC_LOCKSTEP_NS {
 
-using Arch = xsimd::ISMC_LOCKSTEP_ARCH;
-using B = xsimd::batch<double, Arch>;
-using Mask = xsimd::batch_bool<double, Arch>;
+// The lane type: an xsimd batch of the instruction set, or the type ISMC_LOCKSTEP_LANE names
+// (core/sim/counted_lane.hpp). Lane operations are called unqualified, found by argument-dependent
+// lookup in the lane type's namespace.
+#ifdef ISMC_LOCKSTEP_ARCH
+using B = xsimd::batch<double, xsimd::ISMC_LOCKSTEP_ARCH>;
+using Mask = xsimd::batch_bool<double, xsimd::ISMC_LOCKSTEP_ARCH>;
+#else
+using B = ISMC_LOCKSTEP_LANE;
+using Mask = decltype(B() < B());
+#endif
 constexpr int W = static_cast<int>(B::size);
+// calls made per lane, counted on the counted lane only
+template <class T, class A>
+inline void note_calls(const xsimd::batch<T, A>&, long OperationCount::*, long) {}
 
 struct V3 {
   B x, y, z;
@@ -40,7 +51,7 @@ inline B dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.
 inline V3 cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline B norm(const V3& a) { return xsimd::sqrt(dot(a, a)); }
+inline B norm(const V3& a) { return sqrt(dot(a, a)); }
 // Sums in the order Eigen's reductions use for the scalar path's fixed sizes (so that the two
 // paths round alike): a strided 3-term dot product (a coefficient of a 3x3 product) as
 // x0 + (x1 + x2), a contiguous 6-vector as (x0 + (x2 + x4)) + (x1 + (x3 + x5)) (SSE2 pairs).
@@ -73,11 +84,13 @@ inline V3 mul_transposed_seq(const B (&m)[3][3], const V3& v) {
           m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
 }
 inline V3 constant(const double (&v)[3]) { return {B(v[0]), B(v[1]), B(v[2])}; }
-inline Mask finite(const B& x) { return xsimd::abs(x) <= B(std::numeric_limits<double>::max()); }
+inline Mask finite(const B& x) { return abs(x) <= B(std::numeric_limits<double>::max()); }
 
 // Per-lane C library calls where the scalar path makes them.
 inline void sincos_lanes(const B& x, B& s, B& c) {
   alignas(64) double xs[W], ss[W], cs[W];
+  note_calls(x, &OperationCount::sin, W);
+  note_calls(x, &OperationCount::cos, W);
   x.store_aligned(xs);
   for (int i = 0; i < W; ++i) {
     ss[i] = std::sin(xs[i]);
@@ -88,6 +101,7 @@ inline void sincos_lanes(const B& x, B& s, B& c) {
 }
 inline B tanh_lanes(const B& x) {
   alignas(64) double xs[W];
+  note_calls(x, &OperationCount::tanh, W);
   x.store_aligned(xs);
   for (int i = 0; i < W; ++i) xs[i] = std::tanh(xs[i]);
   return B::load_aligned(xs);
@@ -299,9 +313,9 @@ inline void friction(const BodyModel& P, const B (&qd)[6], const Mask& live, B (
     ff[i] = B(P.viscous) * qd[i];
     if (P.coulomb == 0.0) continue;
     const B x = qd[i] / B(P.coulomb_velocity);
-    const Mask saturated = xsimd::abs(x) > B(19.1);
-    B t = xsimd::copysign(B(1.0), x);
-    if (xsimd::any(live & !saturated)) t = xsimd::select(saturated, t, tanh_lanes(x));
+    const Mask saturated = abs(x) > B(19.1);
+    B t = copysign(B(1.0), x);
+    if (any(live & !saturated)) t = select(saturated, t, tanh_lanes(x));
     ff[i] = ff[i] + B(P.coulomb) * t;
   }
 }
@@ -312,7 +326,7 @@ inline void solve_spd(const B (&M)[6][6], const B (&b)[6], B (&x)[6]) {
   for (int j = 0; j < 6; ++j) {
     B d = M[j][j];
     for (int p = 0; p < j; ++p) d = d - L[j][p] * L[j][p];
-    const B ljj = xsimd::sqrt(d);
+    const B ljj = sqrt(d);
     L[j][j] = ljj;
     const B inv = B(1.0) / ljj;
     for (int i = j + 1; i < 6; ++i) {
@@ -343,22 +357,22 @@ inline void lu_factor(const B (&A)[6][6], bool transpose, Lu& lu) {
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) lu.a[i][j] = transpose ? A[j][i] : A[i][j];
   for (int k = 0; k < 6; ++k) {
-    B best = xsimd::abs(lu.a[k][k]);
+    B best = abs(lu.a[k][k]);
     B p = B(static_cast<double>(k));
     for (int i = k + 1; i < 6; ++i) {
-      const B v = xsimd::abs(lu.a[i][k]);
+      const B v = abs(lu.a[i][k]);
       const Mask bigger = v > best;
-      best = xsimd::select(bigger, v, best);
-      p = xsimd::select(bigger, B(static_cast<double>(i)), p);
+      best = select(bigger, v, best);
+      p = select(bigger, B(static_cast<double>(i)), p);
     }
     lu.pivot[k] = p;
     for (int i = k + 1; i < 6; ++i) {
       const Mask swap = p == B(static_cast<double>(i));
-      if (!xsimd::any(swap)) continue;
+      if (!any(swap)) continue;
       for (int j = 0; j < 6; ++j) {
         const B t = lu.a[k][j];
-        lu.a[k][j] = xsimd::select(swap, lu.a[i][j], t);
-        lu.a[i][j] = xsimd::select(swap, t, lu.a[i][j]);
+        lu.a[k][j] = select(swap, lu.a[i][j], t);
+        lu.a[i][j] = select(swap, t, lu.a[i][j]);
       }
     }
     for (int i = k + 1; i < 6; ++i) {
@@ -400,8 +414,8 @@ inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6], bool contiguous =
     for (int i = k + 1; i < 6; ++i) {
       const Mask swap = lu.pivot[k] == B(static_cast<double>(i));
       const B t = x[k];
-      x[k] = xsimd::select(swap, x[i], t);
-      x[i] = xsimd::select(swap, t, x[i]);
+      x[k] = select(swap, x[i], t);
+      x[i] = select(swap, t, x[i]);
     }
   // substitutions as Eigen's unrolled triangular solver: x_i -= (row segment . x segment)
   B p[6];
@@ -495,43 +509,42 @@ inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6],
                        bool has_surface) {
   B ae[6], as[6];
   for (int i = 0; i < 6; ++i) {
-    ae[i] = xsimd::abs(err[i]);
-    as[i] = xsimd::abs(s[i]);
+    ae[i] = abs(err[i]);
+    as[i] = abs(s[i]);
     m.sq_sum[i] = m.sq_sum[i] + err[i] * err[i];
-    m.max_abs_error[i] = xsimd::max(m.max_abs_error[i], ae[i]);
+    m.max_abs_error[i] = max(m.max_abs_error[i], ae[i]);
     m.iae[i] = m.iae[i] + dt * ae[i];
     m.itae[i] = m.itae[i] + (dt * B(t)) * ae[i];
   }
   const B tau2 = squared_norm(tau);
   m.force_sq_sum = m.force_sq_sum + tau2 / B(6.0);
-  B peak = xsimd::abs(tau[0]);
-  for (int i = 1; i < 6; ++i) peak = xsimd::max(peak, xsimd::abs(tau[i]));
-  m.force_peak = xsimd::max(m.force_peak, peak);
+  B peak = abs(tau[0]);
+  for (int i = 1; i < 6; ++i) peak = max(peak, abs(tau[i]));
+  m.force_peak = max(m.force_peak, peak);
   m.control_energy = m.control_energy + dt * tau2;
   B work[6];
-  for (int i = 0; i < 6; ++i) work[i] = xsimd::abs(tau[i] * qd[i]);
+  for (int i = 0; i < 6; ++i) work[i] = abs(tau[i] * qd[i]);
   m.mechanical_work = m.mechanical_work + dt * sum6(work);
   m.effort = m.effort + dt * squared_norm(u1);
-  m.deviation = m.deviation + dt * xsimd::sqrt(squared_norm(err));
-  const B s_norm = xsimd::sqrt(squared_norm(s));
+  m.deviation = m.deviation + dt * sqrt(squared_norm(err));
+  const B s_norm = sqrt(squared_norm(s));
   m.c_s = m.c_s + dt * s_norm;
   if (m.samples == 0) m.s0_norm = s_norm;
   if (has_surface) {
     const B inf(std::numeric_limits<double>::infinity());
     B as_max = as[0];
     for (int i = 0; i < 6; ++i) {
-      const B ratio = xsimd::select(phi > B(0.0), as[i] / phi, inf);
-      m.max_s_phi[i] =
-          xsimd::select(as[i] > B(0.0), xsimd::max(m.max_s_phi[i], ratio), m.max_s_phi[i]);
-      if (i > 0) as_max = xsimd::max(as_max, as[i]);
+      const B ratio = select(phi > B(0.0), as[i] / phi, inf);
+      m.max_s_phi[i] = select(as[i] > B(0.0), max(m.max_s_phi[i], ratio), m.max_s_phi[i]);
+      if (i > 0) as_max = max(as_max, as[i]);
     }
-    m.outside = m.outside + xsimd::select(as_max > phi, B(1.0), B(0.0));
+    m.outside = m.outside + select(as_max > phi, B(1.0), B(0.0));
   }
   if (m.samples > 0) {
     B tv_tau[6], tv_u1[6];
     for (int i = 0; i < 6; ++i) {
-      tv_tau[i] = xsimd::abs(tau[i] - m.prev_tau[i]);
-      tv_u1[i] = xsimd::abs(u1[i] - m.prev_u1[i]);
+      tv_tau[i] = abs(tau[i] - m.prev_tau[i]);
+      tv_u1[i] = abs(u1[i] - m.prev_u1[i]);
     }
     m.tv_tau = m.tv_tau + sum6(tv_tau);
     m.tv_u1 = m.tv_u1 + sum6(tv_u1);
@@ -541,7 +554,7 @@ inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6],
       d1[i] = (e[i] - m.prev_e[i]) / dt - m.prev_ed[i];
       d2[i] = -(C1[i] / C2[i]) * d1[i];
     }
-    m.unmatched = m.unmatched + dt * xsimd::sqrt(squared_norm(d1) + squared_norm(d2));
+    m.unmatched = m.unmatched + dt * sqrt(squared_norm(d1) + squared_norm(d2));
   }
   for (int i = 0; i < 6; ++i) {
     m.prev_tau[i] = tau[i];
@@ -603,8 +616,8 @@ inline Mask all_finite(const B (&v)[6]) {
   return m;
 }
 inline B max_abs_diff(const B (&a)[6], const B (&b)[6]) {
-  B m = xsimd::abs(a[0] - b[0]);
-  for (int i = 1; i < 6; ++i) m = xsimd::max(m, xsimd::abs(a[i] - b[i]));
+  B m = abs(a[0] - b[0]);
+  for (int i = 1; i < 6; ++i) m = max(m, abs(a[i] - b[i]));
   return m;
 }
 
@@ -647,8 +660,7 @@ inline void probe(const BodyModel& P, double step, const ProbeState* in, int lan
 // over one step with the command held, the rate limit; returns the step's mean force.
 inline void saturate(const Setup& S, const B (&u)[6], B (&out)[6]) {
   for (int i = 0; i < 6; ++i)
-    out[i] = S.force_limit > 0 ? xsimd::min(xsimd::max(u[i], B(-S.force_limit)), B(S.force_limit))
-                               : u[i];
+    out[i] = S.force_limit > 0 ? min(max(u[i], B(-S.force_limit)), B(S.force_limit)) : u[i];
 }
 inline void actuator_step(const Setup& S, B (&F)[6], const B (&u)[6], B (&mean)[6]) {
   B target[6];
@@ -659,10 +671,10 @@ inline void actuator_step(const Setup& S, B (&F)[6], const B (&u)[6], B (&mean)[
         target[i] + ((F[i] - target[i]) * B(S.actuator_T_over_h)) * B(S.actuator_one_minus_decay);
     if (S.rate_change_limit > 0) {
       const B change = next - F[i];
-      const Mask limited = xsimd::abs(change) > B(S.rate_change_limit);
-      const B ramp = xsimd::copysign(B(S.rate_change_limit), change);
-      next = xsimd::select(limited, F[i] + ramp, next);
-      mean[i] = xsimd::select(limited, F[i] + B(0.5) * ramp, mean[i]);
+      const Mask limited = abs(change) > B(S.rate_change_limit);
+      const B ramp = copysign(B(S.rate_change_limit), change);
+      next = select(limited, F[i] + ramp, next);
+      mean[i] = select(limited, F[i] + B(0.5) * ramp, mean[i]);
     }
     F[i] = next;
   }
@@ -698,9 +710,9 @@ struct Surface {
 
 // K times the boundary-layer switching s / (|s| + phi) (zero where |s| + phi = 0).
 inline void switching(const B (&K)[6], const B (&s)[6], const B& phi, B (&out)[6]) {
-  const B d = xsimd::sqrt(squared_norm(s)) + phi;
+  const B d = sqrt(squared_norm(s)) + phi;
   const B zero(0.0);
-  for (int i = 0; i < 6; ++i) out[i] = K[i] * xsimd::select(d > zero, s[i] / d, zero);
+  for (int i = 0; i < 6; ++i) out[i] = K[i] * select(d > zero, s[i] / d, zero);
 }
 
 // joint_reference (core/control/joint_reference.hpp): kinematics at X_d and q_dot_d = J_X X_dot_d.
@@ -826,6 +838,8 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
         double zl[6], zr[6];
         for (int l = 0; l < W; ++l) {
           if (l < lanes) S.draw(noise[l], zl, zr);  // padding lanes repeat the last lane
+          note_calls(B(), &OperationCount::normal,
+                     6 * ((S.length_noise > 0 ? 1 : 0) + (S.rate_noise > 0 ? 1 : 0)));
           for (int i = 0; i < 6; ++i) {
             z_length[i][l] = zl[i];
             z_rate[i][l] = zr[i];
@@ -838,8 +852,7 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
         if (S.length_noise > 0) q_m[i] = q_m[i] + B(S.length_noise) * B::load_aligned(z_length[i]);
         if (S.rate_noise > 0)
           qd_meas[i] = qd_meas[i] + B(S.rate_noise) * B::load_aligned(z_rate[i]);
-        if (S.quantization > 0)
-          q_m[i] = B(S.quantization) * xsimd::round(q_m[i] / B(S.quantization));
+        if (S.quantization > 0) q_m[i] = B(S.quantization) * round(q_m[i] / B(S.quantization));
       }
       // estimator: warm-started Newton forward kinematics (core/model/kinematics.cpp)
       if (!warm_ready) kinematics(S.plant, X_hat, k_hat);
@@ -849,21 +862,21 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
       Lu lu;
       for (int it = 0; it < S.fk_iterations; ++it) {
         going = going & (residual > tol);
-        if (!xsimd::any(going)) break;
+        if (!any(going)) break;
         B rhs[6], dX[6];
         for (int i = 0; i < 6; ++i) rhs[i] = q_m[i] - k_hat.q[i];
         lu_factor(k_hat.JX, false, lu);
         lu_solve(lu, rhs, dX);
         going = going & all_finite(dX);
-        for (int i = 0; i < 6; ++i) X_hat[i] = xsimd::select(going, X_hat[i] + dX[i], X_hat[i]);
+        for (int i = 0; i < 6; ++i) X_hat[i] = select(going, X_hat[i] + dX[i], X_hat[i]);
         kinematics(S.plant, X_hat, k_hat);
-        residual = xsimd::select(going, max_abs_diff(k_hat.q, q_m), residual);
+        residual = select(going, max_abs_diff(k_hat.q, q_m), residual);
       }
       lu_factor(k_hat.JX, false, lu);
       lu_solve(lu, qd_meas, Xd_hat);
       const Mask fk_bad = live & ((residual > B(S.fk_failure_residual)) | !all_finite(X_hat));
-      if (xsimd::any(fk_bad)) fail(fk_bad, Status::fk_failed, residual, t, 0);
-      if (!xsimd::any(live)) break;
+      if (any(fk_bad)) fail(fk_bad, Status::fk_failed, residual, t, 0);
+      if (!any(live)) break;
 
       // the control law (core/control/<law>.cpp): one law for every lane of a pack
       B e[6], ed[6], s[6], u1[6];
@@ -953,8 +966,8 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
       }
       first = false;
       const Mask tau_bad = live & !all_finite(tau);
-      if (xsimd::any(tau_bad)) fail(tau_bad, Status::nonfinite_force, zero, t, 0);
-      if (!xsimd::any(live)) break;
+      if (any(tau_bad)) fail(tau_bad, Status::nonfinite_force, zero, t, 0);
+      if (!any(live)) break;
 
       B err[6];
       for (int i = 0; i < 6; ++i) err[i] = rX[i] - x.X[i];
@@ -970,13 +983,13 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
     t_end = t + S.step;
     // checks on the true state (ClosedLoop::run's check_state)
     const Mask state_bad = live & !(all_finite(x.X) & all_finite(x.Xd));
-    if (xsimd::any(state_bad)) fail(state_bad, Status::nonfinite_state, zero, t_end, 0);
-    for (int i = 0; i < 6 && xsimd::any(live); ++i) {
+    if (any(state_bad)) fail(state_bad, Status::nonfinite_state, zero, t_end, 0);
+    for (int i = 0; i < 6 && any(live); ++i) {
       const Mask out_of_range =
           live & !((k.q[i] >= B(S.leg_length_min)) & (k.q[i] <= B(S.leg_length_max)));
-      if (xsimd::any(out_of_range)) fail(out_of_range, Status::leg_length, k.q[i], t_end, i);
+      if (any(out_of_range)) fail(out_of_range, Status::leg_length, k.q[i], t_end, i);
     }
-    if (n % 10 == 0 && xsimd::any(live)) {
+    if (n % 10 == 0 && any(live)) {
       alignas(64) double cond[W];
       for (int l = 0; l < W; ++l) {
         cond[l] = 1.0;
@@ -985,15 +998,16 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
         for (int c = 0; c < 6; ++c)
           for (int r = 0; r < 6; ++r) m[c * 6 + r] = lane(k.JX[r][c], l);
         cond[l] = S.rcond(m);
+        note_calls(B(), &OperationCount::rcond, 1);
       }
       const B rc = B::load_aligned(cond);
       const Mask bad = live & !(rc > B(1.0 / S.max_jacobian_condition));
-      if (xsimd::any(bad)) {
+      if (any(bad)) {
         const B c = one / rc;
         fail(bad, Status::condition, c, t_end, 0);
       }
     }
-    if (!xsimd::any(live)) break;
+    if (!any(live)) break;
   }
   for (int i = 0; i < lanes; ++i) {
     if (reported[i]) continue;

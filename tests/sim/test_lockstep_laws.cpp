@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 
 #include "core/control/controller_registry.hpp"
@@ -226,6 +227,105 @@ TEST(LockstepLaws, EveryParameterOfEveryLawChangesTheKernelsResult) {
   }
   // task-ismc and hybrid-ismc 31 each (Kp, Kd, C1, C2, K: 6 each, phi), smc 13, ctc 12, pid 13
   EXPECT_EQ(checked, 31 + 13 + 12 + 31 + 13);
+}
+
+// Two results with the same bits in every metric, the same end and the same failure.
+bool same_run(const SimulationResult& a, const SimulationResult& b) {
+  bool same = a.t_end == b.t_end && a.reason() == b.reason();
+  struct Compare {
+    bool& same;
+    void operator()(const char*, bool, const Vec6& x, const Vec6& y) const {
+      same = same && std::memcmp(x.data(), y.data(), sizeof(double) * 6) == 0;
+    }
+    void operator()(const char*, bool, double x, double y) const {
+      same = same && std::memcmp(&x, &y, sizeof x) == 0;
+    }
+    void operator()(const char*, bool, long x, long y) const { same = same && x == y; }
+  };
+  visit_metrics(Compare{same}, a.metrics, b.metrics);
+  return same;
+}
+
+// The counted one-lane kernel (core/sim/counted_lane.hpp) shares no lane code with xsimd: a
+// plain double per operation. Its result equal to a SIMD lane's, bit for bit, for every law in
+// every single-plant configuration, shows that the kernel computes a lane from its values alone
+// (no operation depends on the lane type); and its count shows the work each law does.
+TEST(LockstepLaws, TheCountedOneLaneKernelGivesEverySimdLanesBitsForEveryLaw) {
+  if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
+  int compared = 0, failed = 0;
+  for (const std::string controller : kLaws)
+    for (const Config& c : kConfigs) {
+      if (c.plants) continue;  // one loop per plant: the single-plant cases cover the kernel
+      SCOPED_TRACE(controller + ", " + c.name);
+      const Scenario s = scenario_of(c, controller);
+      const DesignSpace space = design_space_of(s.design, controller);
+      const FitnessEvaluator f(s, space);
+      const ClosedLoop loop(s);
+      const LockstepLoop packs(loop, controller);
+      const auto proto = s.controllers.share(controller);
+      std::vector<int> bound;
+      for (const auto& v : space.variables)
+        for (std::size_t k = 0; k < proto->slots().size(); ++k)
+          if (proto->slots()[k].name == v.name) bound.push_back(static_cast<int>(k));
+      ASSERT_EQ(bound.size(), space.variables.size());
+      const std::vector<Point> xs = candidates(f, 20261217);
+      std::vector<LaneParameters> lanes;
+      for (std::size_t i = 0; i < xs.size(); i += 8) {
+        LaneParameters p;
+        ASSERT_TRUE(packs.parameters(*proto, bound, xs[i].data(), p));
+        lanes.push_back(p);
+      }
+      const std::vector<SimulationResult> simd = packs.run(lanes, simd_set());
+      for (std::size_t i = 0; i < lanes.size(); ++i) {
+        SimulationResult one;
+        const lockstep::OperationCount n = packs.count_operations(lanes[i], &one);
+        EXPECT_TRUE(same_run(one, simd[i])) << "candidate " << i << ": '" << one.reason()
+                                            << "' against '" << simd[i].reason() << "'";
+        EXPECT_GT(n.add, 0);
+        EXPECT_EQ(n.samples, simd[i].metrics.samples);
+        // sensor noise: 12 normal draws per control sample (a length and a rate per leg); a
+        // run that fails at a sample has drawn for it without counting it
+        if (simd[i].ok()) EXPECT_EQ(n.normal, c.noise ? 12 * n.samples : 0);
+        failed += !simd[i].ok();
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 5 * 6 * 8);
+  EXPECT_GE(failed, 1);
+}
+
+// The count of a control step follows the kernel's structure. Per step of the paper scenario's
+// task-space ISMC (control every step, the model terms at the mid-hold pose), the kinematics with
+// their 3 sines and 3 cosines are computed 4 times by RK4 (3 stages and the new state), once per
+// Newton iteration of the estimator and once at the mid-hold pose: 3 (5 + fk_iterations) sines.
+// The differences of a 200-step and a 100-step run give one step's count without the start. A
+// third iteration is not run: after two the residual is below fk_tolerance (1e-12) at every step,
+// and a pack stops iterating when no lane goes on.
+TEST(LockstepLaws, TheCountedKernelsSinesPerStepFollowItsStructure) {
+  if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
+  for (int iterations : {1, 2, 3}) {
+    SCOPED_TRACE("fk_iterations " + std::to_string(iterations));
+    lockstep::OperationCount n[2];
+    for (int r = 0; r < 2; ++r) {
+      Scenario s = load_scenario("experiments/scenarios/paper.yaml");
+      s.measurement.fk_iterations = iterations;
+      s.trajectory.duration = 0.01 * (r + 1);
+      const ClosedLoop loop(s);
+      const LockstepLoop packs(loop, "task-ismc");
+      LaneParameters p;
+      ASSERT_TRUE(packs.parameters(*s.controllers.share("task-ismc"), {}, nullptr, p));
+      SimulationResult result;
+      n[r] = packs.count_operations(p, &result);
+      ASSERT_TRUE(result.ok()) << result.reason();
+      EXPECT_EQ(n[r].steps, 100 * (r + 1));
+      EXPECT_EQ(n[r].samples, 100 * (r + 1));
+    }
+    EXPECT_EQ(n[1].sin - n[0].sin, 100 * 3 * (5 + std::min(iterations, 2)));
+    EXPECT_EQ(n[1].cos, n[1].sin);
+    EXPECT_EQ(n[1].rcond - n[0].rcond, 10);  // the condition estimate every 10 steps
+    EXPECT_EQ(n[1].normal, 0);               // no sensor noise
+    EXPECT_GT(n[1].add - n[0].add, 0);
+  }
 }
 
 }  // namespace
