@@ -1,0 +1,94 @@
+// The core's floating-point throughput, for the roofline estimate of results/scaling/README.md:
+// what the lock-step kernel's operations (4-wide AVX2 additions, multiplications, divisions and
+// square roots, and the C library's sine and cosine per lane) cost at best on this machine,
+// measured in the same run as the kernel. Independent chains, so that throughput and not latency
+// limits; no contraction into FMA (the kernel has none). AVX2 is a run-time choice: without it the
+// vector benchmarks are skipped.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+typedef double V4 __attribute__((vector_size(32)));
+constexpr int kChains = 16;
+
+// kChains independent a * m + c chains: 2 operations of 4 lanes per chain and round.
+__attribute__((target("avx2"), noinline)) double add_mul_rounds(long rounds) {
+  V4 acc[kChains];
+  for (int c = 0; c < kChains; ++c) acc[c] = V4{1.0, 1.0, 1.0, 1.0} * (1.0 + c * 1e-3);
+  const V4 m = {0.999999, 0.999999, 0.999999, 0.999999}, a = {1e-9, 1e-9, 1e-9, 1e-9};
+  for (long r = 0; r < rounds; ++r)
+    for (int c = 0; c < kChains; ++c) {
+      V4 t = acc[c] * m;
+      asm("" : "+x"(t));  // keep the multiply and the add apart
+      acc[c] = t + a;
+    }
+  double sum = 0;
+  for (int c = 0; c < kChains; ++c) sum += acc[c][0];
+  return sum;
+}
+// kChains independent chains of divisions x -> k / x (the values alternate, stay finite).
+__attribute__((target("avx2"), noinline)) double div_rounds(long rounds) {
+  V4 acc[kChains];
+  for (int c = 0; c < kChains; ++c) acc[c] = V4{1.5, 1.5, 1.5, 1.5} + c;
+  const V4 k = {3.0, 3.0, 3.0, 3.0};
+  for (long r = 0; r < rounds; ++r)
+    for (int c = 0; c < kChains; ++c) acc[c] = k / acc[c];
+  double sum = 0;
+  for (int c = 0; c < kChains; ++c) sum += acc[c][0];
+  return sum;
+}
+
+bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+
+void BM_PeakAvx2AddMul(benchmark::State& st) {
+  if (!has_avx2()) {
+    st.SkipWithError("no AVX2 on this machine");
+    return;
+  }
+  const long rounds = 1 << 20;
+  for (auto _ : st) {
+    long r = rounds;
+    benchmark::DoNotOptimize(r);  // opaque: the call is not hoisted out of the loop
+    benchmark::DoNotOptimize(add_mul_rounds(r));
+  }
+  st.counters["FLOPS"] =
+      benchmark::Counter(2.0 * 4 * kChains * rounds, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PeakAvx2AddMul)->Unit(benchmark::kMillisecond);
+
+void BM_PeakAvx2Div(benchmark::State& st) {
+  if (!has_avx2()) {
+    st.SkipWithError("no AVX2 on this machine");
+    return;
+  }
+  const long rounds = 1 << 18;
+  for (auto _ : st) {
+    long r = rounds;
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(div_rounds(r));
+  }
+  // per 4-wide division instruction
+  st.counters["vdiv"] =
+      benchmark::Counter(1.0 * kChains * rounds, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PeakAvx2Div)->Unit(benchmark::kMillisecond);
+
+// The C library's sine and cosine of one double each, on angles in the range the platform's
+// Euler angles take (|x| < 0.3 rad).
+void BM_LibmSinCos(benchmark::State& st) {
+  std::vector<double> x(1024);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.3 * std::sin(0.37 * i);
+  for (auto _ : st)
+    for (double v : x) {
+      benchmark::DoNotOptimize(std::sin(v));
+      benchmark::DoNotOptimize(std::cos(v));
+    }
+  st.counters["sincos"] = benchmark::Counter(static_cast<double>(x.size()),
+                                             benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_LibmSinCos);
+
+}  // namespace
