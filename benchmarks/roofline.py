@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""A roofline-style estimate of the lock-step kernel: its counted work per control step against
+the core's measured throughput for each kind of operation (docs/performance.md#floating-point-work).
+
+  bench_peak --benchmark_repetitions=3 --benchmark_out=peak.json
+  bench_fitness --benchmark_filter='BM_PaperKernelRoofline' --benchmark_repetitions=3 --benchmark_out=kernel.json
+  benchmarks/roofline.py peak.json kernel.json
+
+The kernel's work is exact (BM_PaperKernelRoofline counts it on the one-lane kernel); the time of
+a pack step is the measured batch time of the same 8 candidates on the widest instruction set. Each
+kind of work gets the time it would take alone at the measured peak (additions and
+multiplications at BM_PeakAvx2AddMul's rate, divisions and square roots at BM_PeakAvx2Div's, the
+C library's sine-cosine pairs at BM_LibmSinCos's, one lane at a time). Their sum is a bound that
+assumes no overlap between kinds; the largest alone is the bound with perfect overlap.
+"""
+import json
+import re
+import sys
+
+
+def medians(path):
+    with open(path) as f:
+        d = json.load(f)
+    out = {}
+    for b in d["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            out[b["run_name"].split("/")[0]] = b
+    return out, d["context"]
+
+
+def main(peak_path, kernel_path):
+    peak, ctx = medians(peak_path)
+    kernel, _ = medians(kernel_path)
+    r = kernel["BM_PaperKernelRoofline"]
+    lanes = int(re.search(r"(\d+) lanes", r["label"]).group(1))
+    per_lane = {k: r[k] for k in ("add_per_lane_step", "mul_per_lane_step", "div_per_lane_step",
+                                  "sqrt_per_lane_step", "other_per_lane_step",
+                                  "libm_per_lane_step", "flop_per_lane_step")}
+    achieved = r["FLOPS"]
+    step = lanes * per_lane["flop_per_lane_step"] / achieved  # seconds per pack step
+    addmul_rate = peak["BM_PeakAvx2AddMul"]["FLOPS"]
+    vdiv_rate = peak["BM_PeakAvx2Div"]["vdiv"]
+    sincos_rate = peak["BM_LibmSinCos"]["sincos"]
+    t_addmul = lanes * (per_lane["add_per_lane_step"] + per_lane["mul_per_lane_step"]) / addmul_rate
+    t_div = (per_lane["div_per_lane_step"] + per_lane["sqrt_per_lane_step"]) / vdiv_rate
+    t_libm = lanes * (per_lane["libm_per_lane_step"] / 2) / sincos_rate
+    bound_serial = t_addmul + t_div + t_libm
+    bound_overlap = max(t_addmul, t_div, t_libm)
+    us = 1e6
+    print(f"{ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
+          f"{r['label']}\n")
+    print("Work of one control step of one lane (paper scenario, task-space ISMC):\n")
+    print("| additions | multiplications | divisions | square roots | other lane ops | "
+          "C library calls | floating-point operations |\n|---|---|---|---|---|---|---|")
+    print("| {add_per_lane_step:.0f} | {mul_per_lane_step:.0f} | {div_per_lane_step:.0f} | "
+          "{sqrt_per_lane_step:.0f} | {other_per_lane_step:.0f} | {libm_per_lane_step:.1f} | "
+          "{flop_per_lane_step:.0f} |".format(**per_lane))
+    print(f"\nOne pack step ({lanes} lanes) against the core's measured peaks:\n")
+    print("| | time per pack step (us) | share of the measured step |\n|---|---|---|")
+    print(f"| measured (BM_PaperKernelRoofline) | {step * us:.2f} | 100 % |")
+    for name, t in (("additions and multiplications at the add/multiply peak", t_addmul),
+                    ("divisions and square roots at the division peak", t_div),
+                    ("sines and cosines at the C library's rate", t_libm),
+                    ("sum (no overlap between kinds)", bound_serial),
+                    ("largest alone (perfect overlap)", bound_overlap)):
+        print(f"| {name} | {t * us:.2f} | {100 * t / step:.0f} % |")
+    print(f"\nAchieved {achieved / 1e9:.2f} GFLOP/s against {addmul_rate / 1e9:.2f} GFLOP/s "
+          f"measured add/multiply peak ({100 * achieved / addmul_rate:.0f} %); "
+          f"the kernel runs at {100 * bound_serial / step:.0f} % of the no-overlap bound.")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
