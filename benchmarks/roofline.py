@@ -55,6 +55,26 @@ def main(peak_path, kernel_path):
     print("| {add_per_lane_step:.0f} | {mul_per_lane_step:.0f} | {div_per_lane_step:.0f} | "
           "{sqrt_per_lane_step:.0f} | {other_per_lane_step:.0f} | {libm_per_lane_step:.1f} | "
           "{flop_per_lane_step:.0f} |".format(**per_lane))
+    mhz = ctx["mhz_per_cpu"]
+    print("\nThe core's measured peaks (medians):\n")
+    print("| operation | rate | per cycle or call |\n|---|---|---|")
+    print(f"| 4-wide additions and multiplications (no FMA) | {addmul_rate / 1e9:.2f} GFLOP/s | "
+          f"{addmul_rate / (mhz * 1e6):.2f} flops per cycle at {mhz} MHz |")
+    print(f"| 4-wide divisions | {vdiv_rate / 1e6:.1f} M/s | "
+          f"{mhz * 1e6 / vdiv_rate:.2f} cycles each |")
+    print(f"| C library sine and cosine of one double | {sincos_rate / 1e6:.1f} M pairs/s | "
+          f"{1e9 / sincos_rate:.2f} ns per pair |")
+    if "BM_PaperBatchOf8" in kernel:
+        by_path = {}
+        for b in json.load(open(kernel_path))["benchmarks"]:
+            if b.get("aggregate_name") in ("median", "stddev") and \
+                    b["run_name"].startswith("BM_PaperBatchOf8/"):
+                by_path[(b["run_name"].split("/")[1], b["aggregate_name"])] = b["cpu_time"]
+        scalar, packed = by_path[("lockstep:0", "median")], by_path[("lockstep:1", "median")]
+        print(f"\nBM_PaperBatchOf8 (CPU ms per 8 candidates): scalar {scalar:.0f} "
+              f"(sd {by_path[('lockstep:0', 'stddev')]:.1f}), lock-step {packed:.0f} "
+              f"(sd {by_path[('lockstep:1', 'stddev')]:.1f}), scalar / lock-step "
+              f"{scalar / packed:.2f}")
     print(f"\nOne pack step ({lanes} lanes) against the core's measured peaks:\n")
     print("| | time per pack step (us) | share of the measured step |\n|---|---|---|")
     print(f"| measured (BM_PaperKernelRoofline) | {step * us:.2f} | 100 % |")
@@ -66,7 +86,8 @@ def main(peak_path, kernel_path):
         print(f"| {name} | {t * us:.2f} | {100 * t / step:.0f} % |")
     print(f"\nAchieved {achieved / 1e9:.2f} GFLOP/s against {addmul_rate / 1e9:.2f} GFLOP/s "
           f"measured add/multiply peak ({100 * achieved / addmul_rate:.0f} %); "
-          f"the kernel runs at {100 * bound_serial / step:.0f} % of the no-overlap bound.")
+          f"the kernel runs at {100 * bound_serial / step:.0f} % of the no-overlap bound "
+          f"(at most {step / bound_serial:.2f}x left without removing work).")
 
 
 if __name__ == "__main__":
