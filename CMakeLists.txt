@@ -7,6 +7,7 @@ endif()
 
 option(ISMC_NATIVE_ARCH "Compile for this machine's instruction set (-march=native; faster, but Eigen's alignment then differs from prebuilt libraries that hold Eigen members, such as pagmo)" OFF)
 option(ISMC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISMC_PRECOMPILED_HEADERS "Precompile the headers every test parses (OFF for clang-tidy, which cannot read GCC's precompiled headers)" ON)
 option(ISMC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(ISMC_WITH_NLOPT "Build the nlopt designer family (libnlopt-cxx-dev)" ON)
 option(ISMC_WITH_IPOPT "Build the ipopt designer family (coinor-libipopt-dev)" ON)

@@ -1,6 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# tests/precompiled.hpp is compiled once and reused by every test binary (same flags, so GCC
+# accepts it; -Winvalid-pch, which CMake adds, says when it does not).
+if(ISMC_PRECOMPILED_HEADERS)
+  # an executable like the tests, so that it is compiled as position-independent as they are
+  add_executable(ismc_test_pch precompiled.cpp)
+  ismc_target_defaults(ismc_test_pch)
+  target_link_libraries(ismc_test_pch PRIVATE ismc_all GTest::gtest_main)
+  target_precompile_headers(ismc_test_pch PRIVATE precompiled.hpp)
+endif()
+
 # one folder per layer the tests check (model, control, sim, design, io, benchmarks, experiments)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/(mpi|python|plugins|compile_fail)/")
