@@ -35,9 +35,10 @@ std::vector<Point> paper_batch() {
   return xs;
 }
 void run_batch_of_8(benchmark::State& st, const Scenario& s, const std::string& controller) {
-  const FitnessEvaluator f(s, paper_box(controller));
-  const std::vector<Point> xs = paper_batch();
   const bool lockstep = st.range(0) == 1;
+  // the scalar arm: ClosedLoop::run (single evaluations of a lock-step evaluator run the kernel)
+  const FitnessEvaluator f(s, paper_box(controller), lockstep ? simd_set() : SimdSet::none);
+  const std::vector<Point> xs = paper_batch();
   if (lockstep && f.evaluator().rfind("lock-step", 0) != 0) {
     st.SkipWithError(f.evaluator().c_str());
     return;
@@ -84,8 +85,31 @@ BENCHMARK(BM_NoisyTaskBatchOf8)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 
+// Single evaluations, one by one, of the same 8 candidates: on the scalar ClosedLoop::run
+// (onelane:0) and on the kernel's plain one-lane instantiation (onelane:1), which single
+// evaluations run wherever the kernel serves the problem. Time per 8 evaluations.
+void BM_PaperOneLane(benchmark::State& st) {
+  const Scenario s = load_scenario("experiments/scenarios/paper.yaml");
+  const bool one_lane = st.range(0) == 1;
+  const FitnessEvaluator f(s, paper_box("task-ismc"), one_lane ? simd_set() : SimdSet::none);
+  if (one_lane && f.evaluator().rfind("lock-step", 0) != 0) {
+    st.SkipWithError(f.evaluator().c_str());
+    return;
+  }
+  const std::vector<Point> xs = paper_batch();
+  for (auto _ : st)
+    for (const Point& x : xs) benchmark::DoNotOptimize(f.evaluate(x));
+  st.SetLabel(one_lane ? "one-lane kernel" : "scalar");
+}
+BENCHMARK(BM_PaperOneLane)
+    ->ArgName("onelane")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+
 // The roofline figures of results/scaling (docs/performance.md#floating-point-work): the 8
-// candidates of BM_PaperBatchOf8 counted on the one-lane kernel (core/sim/counted_lane.hpp), then
+// candidates of BM_PaperBatchOf8 counted on the one-lane kernel (core/sim/one_lane.hpp), then
 // timed as one batch on the widest instruction set. Counters: the floating-point operations
 // (additions, multiplications, divisions, square roots) and the divisions of one lane's control
 // step, the C library calls of a step, and the achieved rate (FLOPS).

@@ -25,15 +25,15 @@ ismc_add_layer(control SOURCES control/measurement.cpp control/controller_regist
   control/pid.cpp control/ctc.cpp control/smc.cpp control/task_ismc.cpp control/hybrid_ismc.cpp
   DEPS ismc_model)
 ismc_add_layer(sim SOURCES sim/scenario.cpp sim/failure.cpp sim/metrics.cpp sim/simulation.cpp sim/outputs.cpp
-  sim/plant_engine.cpp sim/lockstep.cpp sim/unmatched.cpp
+  sim/plant_engine.cpp sim/lockstep.cpp sim/unmatched.cpp sim/run_controller.cpp
   DEPS ismc_control)
 # The lock-step kernels, one translation unit per instruction set with that set's flags; which one
 # runs is chosen at run time (core/sim/lockstep.cpp). No floating-point contraction: a lane's
 # result must not depend on the instruction set.
 if(ISMC_HAVE_LOCKSTEP)
   target_sources(ismc_sim PRIVATE sim/lockstep_sse2.cpp sim/lockstep_avx2.cpp sim/lockstep_avx512.cpp
-    sim/lockstep_counted.cpp)
-  set_source_files_properties(sim/lockstep_sse2.cpp sim/lockstep_counted.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+    sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp)
+  set_source_files_properties(sim/lockstep_sse2.cpp sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
   set_source_files_properties(sim/lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
   set_source_files_properties(sim/lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-uninitialized")
   target_compile_definitions(ismc_sim PRIVATE ISMC_HAVE_LOCKSTEP)

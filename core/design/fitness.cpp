@@ -103,17 +103,27 @@ Evaluation FitnessEvaluator::run(const Point& x) const {
   std::vector<SimulationResult> results;
   results.reserve(loops_.size());
   static const std::vector<int> kNone;
-  for (const auto& loop : loops_) {
-    std::string error;
-    const std::unique_ptr<Controller> c =
-        prototype_->make(x.empty() ? kNone : bound_, x.data(), loop->nominal(),
-                         control_context(loop->scenario()), &error);
-    if (!c) {
-      Evaluation e;
-      e.reason = "invalid controller parameters: " + error;
-      return e;
+  const std::vector<int>& bound = x.empty() ? kNone : bound_;
+  // the kernel's one lane where it serves the problem (the result of a lane of a batch), else
+  // ClosedLoop::run with the controller the prototype makes
+  LaneParameters g;
+  const bool on_kernel =
+      !lockstep_.empty() && lockstep_.front()->parameters(*prototype_, bound, x.data(), g);
+  for (std::size_t i = 0; i < loops_.size(); ++i) {
+    if (on_kernel) {
+      results.push_back(lockstep_[i]->run_one(g));
+    } else {
+      const ClosedLoop& loop = *loops_[i];
+      std::string error;
+      const std::unique_ptr<Controller> c = prototype_->make(
+          bound, x.data(), loop.nominal(), control_context(loop.scenario()), &error);
+      if (!c) {
+        Evaluation e;
+        e.reason = "invalid controller parameters: " + error;
+        return e;
+      }
+      results.push_back(loop.run(*c, run_options_));
     }
-    results.push_back(loop->run(*c, run_options_));
     if (!results.back().ok()) break;  // the later plants are not run
   }
   std::vector<const SimulationResult*> runs;

@@ -143,6 +143,29 @@ void draw(void* engine, double* length, double* rate) {
   }
 }
 
+// A candidate's noise engine: every one starts from the seed, as its scalar run's would.
+LaneNoise lane_noise(const lockstep::Setup& u, std::uint64_t seed) {
+  LaneNoise noise;
+  noise.rng.seed(seed);
+  noise.length = u.length_noise > 0;
+  noise.rate = u.rate_noise > 0;
+  return noise;
+}
+
+// A lane's time series, as ClosedLoop::run logs it.
+void log_sample(void* context, const lockstep::SampleLog& l) {
+  TimeSeries& ts = *static_cast<TimeSeries*>(context);
+  const auto vec = [](const double(&v)[6]) { return Vec6(Eigen::Map<const Vec6>(v)); };
+  ts.t.push_back(l.t);
+  ts.Xd.push_back(vec(l.Xd));
+  ts.X.push_back(vec(l.X));
+  ts.X_hat.push_back(vec(l.X_hat));
+  ts.q.push_back(vec(l.q));
+  ts.tau.push_back(vec(l.tau));
+  ts.s.push_back(vec(l.s));
+  ts.u1.push_back(vec(l.u1));
+}
+
 // The kernel's name of a controller; false if it has none.
 bool law_of(const std::string& controller, lockstep::Law& law) {
   static const std::pair<const char*, lockstep::Law> kLaws[] = {
@@ -221,12 +244,12 @@ std::string lockstep_unsupported(const LoopScenario& s, const std::string& contr
   return {};
 }
 
-LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller)
+LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller, double duration)
     : nominal_(loop.nominal()), context_(control_context(loop.scenario())) {
   const LoopScenario& s = loop.scenario();
   const SimulationParams& sp = s.simulation;
   const double h = sp.step;
-  const long steps = std::lround(s.trajectory.duration / h);
+  const long steps = std::lround((duration > 0 ? duration : s.trajectory.duration) / h);
   const double dt_control = h * sp.control_every;
   // the reference of every control sample, as ClosedLoop::run computes it
   const long samples = (steps + sp.control_every - 1) / sp.control_every;
@@ -367,11 +390,7 @@ std::vector<SimulationResult> LockstepLoop::run(const std::vector<LaneParameters
       if (lanes_of(s) >= n && static_cast<int>(s) < static_cast<int>(use)) use = s;
     for (int i = 0; i < n; ++i) {
       lanes[i] = lane_gains(candidates[begin + i]);
-      // every candidate's noise starts from the seed, as its scalar run's would
-      noise[i] = LaneNoise{};
-      noise[i].rng.seed(noise_seed_);
-      noise[i].length = setup_.length_noise > 0;
-      noise[i].rate = setup_.rate_noise > 0;
+      noise[i] = lane_noise(setup_, noise_seed_);
       engines[i] = &noise[i];
     }
     kernel(use)(setup_, lanes.data(), engines.data(), n, results.data());
@@ -380,15 +399,37 @@ std::vector<SimulationResult> LockstepLoop::run(const std::vector<LaneParameters
   return out;
 }
 
+SimulationResult LockstepLoop::run_one(const LaneParameters& candidate, long log_every) const {
+#ifdef ISMC_HAVE_LOCKSTEP
+  const lockstep::Gains gains = lane_gains(candidate);
+  LaneNoise noise = lane_noise(setup_, noise_seed_);
+  SimulationResult out;
+  lockstep::Observer log;
+  log.every = log_every;
+  log.log = &log_sample;
+  log.context = &out.series;
+  if (log_every > 0)
+    out.series.reserve(
+        static_cast<std::size_t>(setup_.steps / setup_.control_every / log_every + 2));
+  lockstep::LaneResult lane;
+  lockstep::run_one_lane(setup_, gains, &noise, lane, log_every > 0 ? &log : nullptr);
+  TimeSeries series = std::move(out.series);
+  out = to_result(lane, setup_);
+  out.series = std::move(series);
+  return out;
+#else
+  (void)candidate;
+  (void)log_every;
+  throw InputError("the lock-step evaluator is not available in this build");
+#endif
+}
+
 lockstep::OperationCount LockstepLoop::count_operations(const LaneParameters& candidate,
                                                         SimulationResult* result) const {
   lockstep::OperationCount count;
 #ifdef ISMC_HAVE_LOCKSTEP
   const lockstep::Gains gains = lane_gains(candidate);
-  LaneNoise noise;
-  noise.rng.seed(noise_seed_);
-  noise.length = setup_.length_noise > 0;
-  noise.rate = setup_.rate_noise > 0;
+  LaneNoise noise = lane_noise(setup_, noise_seed_);
   lockstep::LaneResult lane;
   lockstep::run_counted(setup_, gains, &noise, lane, count);
   if (result) *result = to_result(lane, setup_);

@@ -39,8 +39,9 @@ using LaneParameters = std::variant<IsmcGains, SmcGains, PdGains, PidGains>;
 
 class LockstepLoop {
  public:
-  // `loop` and `controller` must be ones lockstep_unsupported accepts.
-  LockstepLoop(const ClosedLoop& loop, const std::string& controller);
+  // `loop` and `controller` must be ones lockstep_unsupported accepts; `duration` as
+  // RunOptions::duration (<= 0: the trajectory's).
+  LockstepLoop(const ClosedLoop& loop, const std::string& controller, double duration = -1.0);
   // The controller's parameter struct with the bound values written; false if a value is
   // outside its parameter's range (that candidate is not run).
   bool parameters(const ControllerPrototype& proto, const std::vector<int>& bound,
@@ -50,7 +51,11 @@ class LockstepLoop {
   std::vector<SimulationResult> run(const std::vector<LaneParameters>& candidates,
                                     SimdSet set) const;
   std::vector<SimulationResult> run(const std::vector<IsmcGains>& gains, SimdSet set) const;
-  // One candidate's run on the counted one-lane kernel (core/sim/counted_lane.hpp): its
+  // One candidate on the plain one-lane kernel (what single evaluations and ismc simulate run);
+  // with log_every > 0 its time series too, every log_every-th control sample, as ClosedLoop::run
+  // logs it. The same result as on any instruction set's lanes.
+  SimulationResult run_one(const LaneParameters& candidate, long log_every = 0) const;
+  // One candidate's run on the counted one-lane kernel (core/sim/one_lane.hpp): its
   // operations, and its result (the same as on any instruction set's lanes).
   lockstep::OperationCount count_operations(const LaneParameters& candidate,
                                             SimulationResult* result = nullptr) const;

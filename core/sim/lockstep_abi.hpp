@@ -107,7 +107,24 @@ void run_avx2(const Setup& setup, const Gains* gains, void* const* noise, int la
 void run_avx512(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
                 LaneResult* out);
 
-// The operations of one lane's run, counted by the kernel compiled on core/sim/counted_lane.hpp:
+// One control sample of a lane, as ClosedLoop::run logs it (core/sim/simulation.hpp's TimeSeries):
+// the desired, true and estimated poses, the true leg lengths, the command, s and u1.
+struct SampleLog {
+  double t;
+  double Xd[6], X[6], X_hat[6], q[6], tau[6], s[6], u1[6];
+};
+// What a one-lane run logs: every `every`-th control sample, passed to log(context, sample).
+struct Observer {
+  long every = 1;
+  void (*log)(void* context, const SampleLog& sample) = nullptr;
+  void* context = nullptr;
+};
+// One candidate on the plain one-lane kernel (core/sim/one_lane.hpp): what single evaluations
+// and ismc simulate run; `observer` (may be null) gets its time series.
+void run_one_lane(const Setup& setup, const Gains& gains, void* noise, LaneResult& out,
+                  const Observer* observer);
+
+// The operations of one lane's run, counted by the kernel compiled on core/sim/one_lane.hpp:
 // IEEE additions (and subtractions), multiplications, divisions and square roots; the other lane
 // operations (compares, selects, abs, min, max, round, copysign, negation); and the calls made
 // per lane (C library sine, cosine and tanh, standard normal draws, condition estimates).

@@ -9,8 +9,8 @@
 //
 // Included by one translation unit per instruction set, which defines ISMC_LOCKSTEP_ARCH (an
 // xsimd architecture) and ISMC_LOCKSTEP_NS (a namespace of its own, so that no function here is
-// shared between instruction sets), and by core/sim/lockstep_counted.cpp, which defines
-// ISMC_LOCKSTEP_LANE instead (the counted one-lane type of core/sim/counted_lane.hpp). Operations
+// shared between instruction sets), and by core/sim/lockstep_one_lane.cpp, which defines
+// ISMC_LOCKSTEP_LANE instead (a one-lane type of core/sim/one_lane.hpp). Operations
 // are IEEE additions, multiplications, divisions and square roots in a fixed order, compiled with
 // -ffp-contract=off, so a lane's result does not depend on the lane, the pack width or the
 // instruction set. Sines, cosines and tanh are the C library's, per lane, as in the scalar path; so
@@ -26,7 +26,7 @@
 namespace ismc::lockstep::ISMC_LOCKSTEP_NS {
 
 // The lane type: an xsimd batch of the instruction set, or the type ISMC_LOCKSTEP_LANE names
-// (core/sim/counted_lane.hpp). Lane operations are called unqualified, found by argument-dependent
+// (core/sim/one_lane.hpp). Lane operations are called unqualified, found by argument-dependent
 // lookup in the lane type's namespace.
 #ifdef ISMC_LOCKSTEP_ARCH
 using B = xsimd::batch<double, xsimd::ISMC_LOCKSTEP_ARCH>;
@@ -753,10 +753,28 @@ inline void task_space_law(const Setup& S, const B (&X_hat)[6], const B (&Xd_hat
   lu_solve(lu, w1, u1);
 }
 
+// Lane 0's control sample for an observer.
+inline void log_sample(const Observer& o, double t, const B (&Xd)[6], const B (&X)[6],
+                       const B (&X_hat)[6], const B (&q)[6], const B (&tau)[6], const B (&s)[6],
+                       const B (&u1)[6]) {
+  SampleLog l;
+  l.t = t;
+  for (int i = 0; i < 6; ++i) {
+    l.Xd[i] = lane(Xd[i], 0);
+    l.X[i] = lane(X[i], 0);
+    l.X_hat[i] = lane(X_hat[i], 0);
+    l.q[i] = lane(q[i], 0);
+    l.tau[i] = lane(tau[i], 0);
+    l.s[i] = lane(s[i], 0);
+    l.u1[i] = lane(u1[i], 0);
+  }
+  o.log(o.context, l);
+}
+
 // The closed loop of ClosedLoop::run with the law S.law, `lanes` candidates (padding lanes repeat
-// the last one and are not reported).
-inline void run(const Setup& S, const Gains* gains, void* const* noise, int lanes,
-                LaneResult* out) {
+// the last one and are not reported); `observer`, if given, gets lane 0's time series.
+inline void run(const Setup& S, const Gains* gains, void* const* noise, int lanes, LaneResult* out,
+                const Observer* observer = nullptr) {
   B Kp[6], Kd[6], C1[6], C2[6], K[6];
   gather(gains, lanes, &Gains::Kp, Kp);
   gather(gains, lanes, &Gains::Kd, Kd);
@@ -815,7 +833,7 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
   B tau[6], force[6], applied[6];  // commanded; the actuators' force and its mean over a step
   for (int i = 0; i < 6; ++i) integral[i] = prev_e[i] = tau[i] = force[i] = 0.0;
   bool first = true;
-  alignas(64) double z_length[6][W], z_rate[6][W];  // one sample's sensor noise, per lane
+  alignas(64) double z_length[6][W] = {}, z_rate[6][W] = {};  // one sample's noise, per lane
   long sample = 0;
   const B tol(S.fk_tolerance), one(1.0), zero(0.0);
 
@@ -973,6 +991,8 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
       for (int i = 0; i < 6; ++i) err[i] = rX[i] - x.X[i];
       accumulate(acc, dt, t, err, tau, u1, qd_true, s, e, ed, surface_C1, surface_C2, phi,
                  has_surface);
+      if (observer && sample % observer->every == 0)
+        log_sample(*observer, t, rX, x.X, X_hat, k.q, tau, s, u1);
       ++sample;
     }
     if (S.actuator) {

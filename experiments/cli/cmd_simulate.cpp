@@ -14,6 +14,7 @@
 #include "core/io/run_folder.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
+#include "core/sim/run_controller.hpp"
 #include "core/util/messages.hpp"
 #include "core/util/schema.hpp"
 #include "core/util/version.hpp"
@@ -144,11 +145,11 @@ int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateA
   const bool from_design = !design_fitness.is_null();
 
   const ClosedLoop loop(s);
-  auto controller = make_controller(s, loop.nominal());
   const auto t0 = std::chrono::steady_clock::now();
   RunOptions opt;
   opt.log = true;
-  const SimulationResult r = loop.run(*controller, opt);
+  std::string path;
+  const SimulationResult r = run_controller(loop, s.controller, opt, &path);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json j = to_json(r.metrics);
@@ -158,6 +159,7 @@ int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateA
   j["controller"] = s.controller;
   j["scenario"] = s.name;
   j["plant_engine"] = s.plant.engine;
+  j["closed_loop"] = path;
   j["measurement_seed"] = s.measurement.seed;
   j["version"] = kVersion;
   j["wall_time_s"] = wall;

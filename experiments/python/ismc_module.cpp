@@ -16,6 +16,7 @@
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
 #include "core/io/scenario.hpp"
+#include "core/sim/run_controller.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/errors.hpp"
 #include "core/util/messages.hpp"
@@ -122,11 +123,10 @@ py::dict simulate(const Scenario& s, const std::string& controller, double durat
   {
     py::gil_scoped_release release;
     const ClosedLoop loop(s);
-    const std::unique_ptr<Controller> c = make_controller(s, loop.nominal(), controller);
     RunOptions opt;
     opt.log = true;
     opt.duration = duration;
-    r = loop.run(*c, opt);
+    r = run_controller(loop, controller, opt);
   }
   py::dict d;
   d["ok"] = r.ok();

@@ -7,6 +7,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/control/gains.hpp"
 #include "core/design/batch.hpp"
+#include "core/sim/run_controller.hpp"
 
 namespace ismc::repro {
 namespace {
@@ -38,8 +39,7 @@ std::vector<PhiRow> phi_study(const Scenario& s, const std::vector<double>& phis
     per[i].controllers.parse(rows[i].controller, paper_gains(rows[i].phi), s.source);
   parallel_for(static_cast<int>(rows.size()), threads, [&](int i) {
     const ClosedLoop loop(per[i]);
-    auto ctrl = make_controller(per[i], loop.nominal(), rows[i].controller);
-    const SimulationResult r = loop.run(*ctrl);
+    const SimulationResult r = run_controller(loop, rows[i].controller, {});
     rows[i].ok = r.ok();
     rows[i].reason = r.reason();
     rows[i].m = r.metrics;

@@ -13,6 +13,7 @@
 #include "core/design/batch.hpp"
 #include "core/design/design_space.hpp"
 #include "core/design/fitness.hpp"
+#include "core/sim/run_controller.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/format.hpp"
 #include "core/util/text_file.hpp"
@@ -71,8 +72,7 @@ Beyond beyond_the_paper(const Scenario& s, int threads) {
   }
   parallel_for(static_cast<int>(per.size()), threads, [&](int i) {
     const ClosedLoop loop(per[i]);
-    auto ctrl = make_controller(per[i], loop.nominal(), "task-ismc");
-    const SimulationResult r = loop.run(*ctrl);
+    const SimulationResult r = run_controller(loop, "task-ismc", {});
     ActuatorRow& row = b.actuators[i];
     row.ok = r.ok();
     row.reason = r.reason();

@@ -10,6 +10,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/control/gains.hpp"
 #include "core/design/batch.hpp"
+#include "core/sim/run_controller.hpp"
 #include "core/util/messages.hpp"
 
 namespace ismc::repro {
@@ -160,10 +161,9 @@ Reproduction run(const Options& o) {
     ControllerRun& c = r.runs[i];
     const Scenario& sc = per_run[i];
     const ClosedLoop loop(sc);
-    auto ctrl = make_controller(sc, loop.nominal(), c.controller);
     RunOptions opt;
     opt.log = true;
-    c.result = loop.run(*ctrl, opt);
+    c.result = run_controller(loop, c.controller, opt);
   });
 
   // 2a. the same GA at other seeds (a suite's runs): their designs, simulated as the GA's own
@@ -177,8 +177,7 @@ Reproduction run(const Options& o) {
                                     s.source);
     parallel_for(static_cast<int>(r.ga_seeds.size()), o.threads, [&](int i) {
       const ClosedLoop loop(per_seed[i]);
-      auto ctrl = make_controller(per_seed[i], loop.nominal(), "task-ismc");
-      r.ga_seeds[i].metrics = loop.run(*ctrl).metrics;
+      r.ga_seeds[i].metrics = run_controller(loop, "task-ismc", {}).metrics;
     });
   }
 
@@ -191,8 +190,7 @@ Reproduction run(const Options& o) {
     parallel_for(static_cast<int>(r.mujoco_runs.size()), o.threads, [&](int i) {
       ControllerRun& c = r.mujoco_runs[i];
       const ClosedLoop loop(per_run[i]);
-      auto ctrl = make_controller(per_run[i], loop.nominal(), c.controller);
-      c.result = loop.run(*ctrl);
+      c.result = run_controller(loop, c.controller, {});  // ClosedLoop::run: MuJoCo
     });
   }
 

@@ -1,6 +1,6 @@
-// The lock-step evaluator against the scalar closed loop
-// (docs/performance.md#lock-step-evaluation): the same terms for every candidate, failing ones
-// included; results independent of batch, lane, thread count and instruction set.
+// The lock-step evaluator against the scalar closed loop (docs/performance.md#lock-step-evaluation;
+// an evaluator on SimdSet::none runs ClosedLoop::run): the same terms for every candidate, failing
+// ones included; results independent of batch, lane, thread count and instruction set.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,7 +21,7 @@ namespace {
 // with thin boundary layers drive legs out of their range, so some lanes fail part-way.
 struct LockstepBatch : ::testing::Test {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
-  std::unique_ptr<FitnessEvaluator> f;
+  std::unique_ptr<FitnessEvaluator> f, scalar;
   std::vector<Point> xs;
   void SetUp() override {
     if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
@@ -33,6 +33,8 @@ struct LockstepBatch : ::testing::Test {
     s.design =
         design_section_from(YAML::Load(space + "{name: phi, lower: 0, upper: 2}]}"), s.source);
     f = std::make_unique<FitnessEvaluator>(s, design_space_of(s.design, "task-ismc"));
+    scalar = std::make_unique<FitnessEvaluator>(s, design_space_of(s.design, "task-ismc"),
+                                                SimdSet::none);
     std::mt19937_64 rng(20261214);
     for (int c = 0; c < 64; ++c) {
       Point x;
@@ -50,7 +52,7 @@ TEST_F(LockstepBatch, AgreesWithTheScalarPathOnEveryTermOfEveryCandidateIncludin
   const std::vector<Evaluation> fast = f->evaluate_batch(xs, 1);
   int failed = 0, identical = 0, terms = 0;
   for (std::size_t i = 0; i < xs.size(); ++i) {
-    const Evaluation ref = f->evaluate(xs[i]);
+    const Evaluation ref = scalar->evaluate(xs[i]);
     EXPECT_EQ(fast[i].reason, ref.reason) << "candidate " << i;
     EXPECT_EQ(fast[i].t_end, ref.t_end) << "candidate " << i;
     failed += !ref.reason.empty();
@@ -97,12 +99,13 @@ TEST_F(LockstepBatch, AgreesOnASetOfPlantsWithTheirOwnMeasurementChainsAndTheWor
                  "{platform_mass_factor: 0.8, measurement: {length_quantization: 1.0e-5}}]}"),
       s);
   const FitnessEvaluator plants(s, design_space_of(s.design, "task-ismc"));
+  const FitnessEvaluator plants_scalar(s, design_space_of(s.design, "task-ismc"), SimdSet::none);
   ASSERT_EQ(plants.evaluator().rfind("lock-step", 0), 0u) << plants.evaluator();
   const std::vector<Point> some(xs.begin(), xs.begin() + 20);
   const std::vector<Evaluation> fast = plants.evaluate_batch(some, 2);
   int failed = 0;
   for (std::size_t i = 0; i < some.size(); ++i) {
-    const Evaluation ref = plants.evaluate(some[i]);
+    const Evaluation ref = plants_scalar.evaluate(some[i]);
     EXPECT_TRUE(same_bits(fast[i], ref))
         << "candidate " << i << ": " << fast[i].reason << " / " << ref.reason;
     failed += !ref.reason.empty();
@@ -117,6 +120,7 @@ TEST_F(LockstepBatch, AgreesWithControlHeldOverSeveralStepsWithAndWithoutHoldCom
     s.simulation.control_every = 4;
     s.simulation.hold_compensation = hold;
     const FitnessEvaluator held(s, design_space_of(s.design, "task-ismc"));
+    const FitnessEvaluator held_scalar(s, design_space_of(s.design, "task-ismc"), SimdSet::none);
     // gains of the paper box's size, which the slower sampling still stabilises
     std::vector<Point> some;
     std::mt19937_64 rng(11);
@@ -131,7 +135,7 @@ TEST_F(LockstepBatch, AgreesWithControlHeldOverSeveralStepsWithAndWithoutHoldCom
     const std::vector<Evaluation> fast = held.evaluate_batch(some, 1);
     int ok = 0;
     for (std::size_t i = 0; i < some.size(); ++i) {
-      const Evaluation ref = held.evaluate(some[i]);
+      const Evaluation ref = held_scalar.evaluate(some[i]);
       EXPECT_TRUE(same_bits(fast[i], ref))
           << "hold " << hold << " candidate " << i << ": " << fast[i].reason;
       ok += ref.reason.empty();

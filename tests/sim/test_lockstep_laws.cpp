@@ -21,6 +21,7 @@ namespace ismc {
 namespace {
 
 using test::same_bits;
+using test::same_run;
 // Where two evaluations differ: the terms that do, with their relative difference.
 std::string difference(const Evaluation& a, const Evaluation& b) {
   std::string out = "'" + a.reason + "' / '" + b.reason + "'";
@@ -129,9 +130,10 @@ TEST_P(LockstepLaws, EveryTermOfEveryCandidateIsTheScalarLoopsBitsAtEveryLaneCou
     const FitnessEvaluator widest(s, space);
     ASSERT_EQ(widest.evaluator().rfind("lock-step", 0), 0u) << widest.evaluator();
     const std::vector<Point> xs = candidates(widest, 20261216);
-    // the reference: the scalar closed loop, one candidate at a time
+    // the reference: the scalar closed loop (ClosedLoop::run), one candidate at a time
+    const FitnessEvaluator scalar(s, space, SimdSet::none);
     std::vector<Evaluation> ref;
-    for (const Point& x : xs) ref.push_back(widest.evaluate(x));
+    for (const Point& x : xs) ref.push_back(scalar.evaluate(x));
     for (const Evaluation& e : ref) {
       (e.reason.empty() ? ok_total : failed_total) += 1;
       if (!e.reason.empty()) last_reason = e.reason;
@@ -158,11 +160,16 @@ TEST_P(LockstepLaws, EveryTermOfEveryCandidateIsTheScalarLoopsBitsAtEveryLaneCou
         EXPECT_TRUE(same_bits(part[j], ref[order[j]]))
             << to_string(set) << " candidate " << order[j];
     }
+    // a batch of one on SSE2 (a pack with a padding lane), and single evaluations, which run the
+    // plain one-lane kernel
     const FitnessEvaluator one(s, space, SimdSet::sse2);
     for (std::size_t i = 0; i < xs.size(); i += 7) {
       const std::vector<Evaluation> lone = one.evaluate_batch({xs[i]}, 1);
       EXPECT_TRUE(same_bits(lone[0], ref[i])) << "one lane, candidate " << i;
     }
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      EXPECT_TRUE(same_bits(widest.evaluate(xs[i]), ref[i]))
+          << "single evaluation, candidate " << i;
   }
   // the boxes exercise both running and failing lanes (pid, unstable at this 1 ms sample for
   // larger gains, runs to the end in about a quarter of them)
@@ -215,12 +222,13 @@ TEST(LockstepLaws, EveryParameterOfEveryLawChangesTheKernelsResult) {
       s.design = design_section_from(
           YAML::Load("{space: [{name: " + slot.name + ", lower: 0, upper: 1.0e9}]}"), s.source);
       const FitnessEvaluator f(s, design_space_of(s.design, controller));
+      const FitnessEvaluator scalar(s, design_space_of(s.design, controller), SimdSet::none);
       const double v0 = value_of(*proto, controller, slot);
       const double v1 = v0 > 0 ? 1.2 * v0 : 0.5;
       const std::vector<Evaluation> moved = f.evaluate_batch({{v0}, {v1}}, 1);
       EXPECT_EQ(moved[0].reason, "");
-      EXPECT_TRUE(same_bits(moved[0], f.evaluate({v0})));
-      EXPECT_TRUE(same_bits(moved[1], f.evaluate({v1})));
+      EXPECT_TRUE(same_bits(moved[0], scalar.evaluate({v0})));
+      EXPECT_TRUE(same_bits(moved[1], scalar.evaluate({v1})));
       EXPECT_NE(moved[0].terms, moved[1].terms) << "the kernel ignores " << slot.name;
       ++checked;
     }
@@ -229,24 +237,7 @@ TEST(LockstepLaws, EveryParameterOfEveryLawChangesTheKernelsResult) {
   EXPECT_EQ(checked, 31 + 13 + 12 + 31 + 13);
 }
 
-// Two results with the same bits in every metric, the same end and the same failure.
-bool same_run(const SimulationResult& a, const SimulationResult& b) {
-  bool same = a.t_end == b.t_end && a.reason() == b.reason();
-  struct Compare {
-    bool& same;
-    void operator()(const char*, bool, const Vec6& x, const Vec6& y) const {
-      same = same && std::memcmp(x.data(), y.data(), sizeof(double) * 6) == 0;
-    }
-    void operator()(const char*, bool, double x, double y) const {
-      same = same && std::memcmp(&x, &y, sizeof x) == 0;
-    }
-    void operator()(const char*, bool, long x, long y) const { same = same && x == y; }
-  };
-  visit_metrics(Compare{same}, a.metrics, b.metrics);
-  return same;
-}
-
-// The counted one-lane kernel (core/sim/counted_lane.hpp) shares no lane code with xsimd: a
+// The counted one-lane kernel (core/sim/one_lane.hpp) shares no lane code with xsimd: a
 // plain double per operation. Its result equal to a SIMD lane's, bit for bit, for every law in
 // every single-plant configuration, shows that the kernel computes a lane from its values alone
 // (no operation depends on the lane type); and its count shows the work each law does.

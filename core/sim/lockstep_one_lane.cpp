@@ -1,0 +1,18 @@
+// The lock-step kernel on the plain one-lane type (core/sim/one_lane.hpp): one candidate, as
+// single evaluations and ismc simulate run it. Flags as the other kernels' (core/CMakeLists.txt):
+// no contraction, so the lane computes what a SIMD lane computes.
+#include "core/sim/one_lane.hpp"
+
+#define ISMC_LOCKSTEP_LANE ::ismc::lockstep::one_lane::Plain
+#define ISMC_LOCKSTEP_NS one_lane_kernel
+#include "core/sim/lockstep_kernel.hpp"
+
+namespace ismc::lockstep {
+
+void run_one_lane(const Setup& setup, const Gains& gains, void* noise, LaneResult& out,
+                  const Observer* observer) {
+  void* const engines[1] = {noise};
+  one_lane_kernel::run(setup, &gains, engines, 1, &out, observer);
+}
+
+}  // namespace ismc::lockstep
