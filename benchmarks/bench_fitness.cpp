@@ -124,10 +124,7 @@ void BM_PaperKernelRoofline(benchmark::State& st) {
   const ClosedLoop loop(s);
   const LockstepLoop packs(loop, "task-ismc");
   const auto proto = s.controllers.share("task-ismc");
-  std::vector<int> bound;
-  for (const auto& v : space.variables)
-    for (std::size_t k = 0; k < proto->slots().size(); ++k)
-      if (proto->slots()[k].name == v.name) bound.push_back(static_cast<int>(k));
+  const std::vector<int> bound = proto->bind(space.names(), "task-ismc", "", "design.space");
   const std::vector<Point> xs = paper_batch();
   lockstep::OperationCount n;
   for (const Point& x : xs) {
@@ -168,10 +165,7 @@ struct CandidateSetup {
 void BM_CandidateToControllerTyped(benchmark::State& st) {
   CandidateSetup c;
   const auto proto = c.s.controllers.share("task-ismc");
-  std::vector<int> bound;
-  for (const auto& v : c.space.variables)
-    for (std::size_t k = 0; k < proto->slots().size(); ++k)
-      if (proto->slots()[k].name == v.name) bound.push_back(static_cast<int>(k));
+  const std::vector<int> bound = proto->bind(c.space.names(), "task-ismc", "", "design.space");
   for (auto _ : st)
     benchmark::DoNotOptimize(proto->make(bound, c.x.data(), c.nominal, c.ctx, nullptr));
 }

@@ -160,6 +160,12 @@ if(ISMC_HAVE_PYTHON)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISMC_BIN=$<TARGET_FILE:ismc>")
 endif()
 
+# The check that a reproduction is the committed one apart from timings (results/paper/README.md).
+add_test(NAME reproduction.same_apart_from_timings
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/test_same_reproduction.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(reproduction.same_apart_from_timings PROPERTIES LABELS unit)
+
 # One typed configuration (docs/architecture.md): no struct or class in core/ holds YAML after a
 # scenario is loaded, and the checker's self-test (YAML members in a synthetic tree are reported).
 add_test(NAME typed_config.no_yaml_member_in_core

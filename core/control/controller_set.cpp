@@ -46,19 +46,7 @@ void ControllerSet::merge(const std::string& name, const YAML::Node& overrides,
 void ControllerSet::set_values(const std::string& name, const std::vector<std::string>& names,
                                const std::vector<double>& values) {
   const ControllerPrototype& p = at(name);
-  std::vector<int> bound;
-  for (const auto& v : names) {
-    const auto& slots = p.slots();
-    const auto it = std::find_if(slots.begin(), slots.end(),
-                                 [&](const ParameterSlot& s) { return s.name == v; });
-    if (it == slots.end()) {
-      std::vector<std::string> known;
-      for (const auto& s : slots) known.push_back(s.name);
-      throw InputError(bad_value("", "design variable", v,
-                                 "a parameter of controller '" + name + "': " + join(known)));
-    }
-    bound.push_back(static_cast<int>(it - slots.begin()));
-  }
+  const std::vector<int> bound = p.bind(names, name, "", "design variable");
   by_name_[name] = p.with_values(bound, values.data());
 }
 

@@ -83,6 +83,26 @@ class ControllerPrototype {
   std::unique_ptr<Controller> make(const StewartModel& nominal, const ControlContext& ctx) const {
     return make({}, nullptr, nominal, ctx, nullptr);
   }
+  // The slot of each of `names`, in order: the `bound` of make, parameters and with_values. A name
+  // no slot has is refused with an InputError naming `source`, `key`, the name and every slot of
+  // `controller` (this prototype's controller).
+  std::vector<int> bind(const std::vector<std::string>& names, const std::string& controller,
+                        const std::string& source, const std::string& key) const {
+    std::vector<int> bound;
+    const std::vector<ParameterSlot>& all = slots();
+    for (const std::string& name : names) {
+      std::size_t k = 0;
+      while (k < all.size() && all[k].name != name) ++k;
+      if (k == all.size()) {
+        std::string list;
+        for (const ParameterSlot& slot : all) list += (list.empty() ? "" : ", ") + slot.name;
+        throw InputError(bad_value(source, key, name,
+                                   "a parameter of controller '" + controller + "': " + list));
+      }
+      bound.push_back(static_cast<int>(k));
+    }
+    return bound;
+  }
 };
 
 template <class P>

@@ -34,20 +34,7 @@ FitnessEvaluator::FitnessEvaluator(const Scenario& s, DesignSpace space, SimdSet
   prototype_ = s.controllers.share(space_.controller);
   // every variable binds to a double of that controller's parameters, once, here: a name that
   // binds to none is refused with the names that exist
-  const auto& slots = prototype_->slots();
-  for (const DesignVariable& v : space_.variables) {
-    int found = -1;
-    for (std::size_t k = 0; k < slots.size(); ++k)
-      if (slots[k].name == v.name) found = static_cast<int>(k);
-    if (found < 0) {
-      std::string list;
-      for (const auto& sl : slots) list += (list.empty() ? "" : ", ") + sl.name;
-      throw InputError(s.source + ": key 'design.space' has a variable named '" + v.name +
-                       "'; allowed: a parameter of controller '" + space_.controller +
-                       "': " + list);
-    }
-    bound_.push_back(found);
-  }
+  bound_ = prototype_->bind(space_.names(), space_.controller, s.source, "design.space");
   // one closed loop per perturbation (the plant differs, the nominal model does not)
   if (config_.perturbations.empty()) {
     loops_.push_back(std::make_unique<ClosedLoop>(s));

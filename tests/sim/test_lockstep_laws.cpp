@@ -254,10 +254,7 @@ TEST(LockstepLaws, TheCountedOneLaneKernelGivesEverySimdLanesBitsForEveryLaw) {
       const ClosedLoop loop(s);
       const LockstepLoop packs(loop, controller);
       const auto proto = s.controllers.share(controller);
-      std::vector<int> bound;
-      for (const auto& v : space.variables)
-        for (std::size_t k = 0; k < proto->slots().size(); ++k)
-          if (proto->slots()[k].name == v.name) bound.push_back(static_cast<int>(k));
+      const std::vector<int> bound = proto->bind(space.names(), controller, "", "design.space");
       ASSERT_EQ(bound.size(), space.variables.size());
       const std::vector<Point> xs = candidates(f, 20261217);
       std::vector<LaneParameters> lanes;
