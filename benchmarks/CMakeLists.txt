@@ -2,7 +2,7 @@
 add_library(ismc_bench_harness STATIC harness/scaling.cpp harness/micro.cpp harness/suite.cpp harness/stats.cpp
   harness/suite_file.cpp
   harness/suite_tables.cpp harness/run_history.cpp harness/suite_export.cpp
-  harness/suite_weights.cpp harness/suite_heldout.cpp harness/suite_fronts.cpp
+  harness/suite_weights.cpp harness/suite_heldout.cpp harness/suite_fronts.cpp harness/suite_reevaluate.cpp
   harness/history_file.cpp)
 ismc_target_defaults(ismc_bench_harness)
 find_package(ZLIB REQUIRED)  # compressed run histories (harness/history_file.hpp)

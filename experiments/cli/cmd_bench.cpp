@@ -5,8 +5,10 @@
 #include "benchmarks/harness/micro.hpp"
 #include "benchmarks/harness/scaling.hpp"
 #include "benchmarks/harness/suite.hpp"
+#include "benchmarks/harness/suite_reevaluate.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
+#include "core/util/format.hpp"
 #include "core/util/messages.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/interrupt.hpp"
@@ -20,7 +22,7 @@ struct BenchArgs {
   std::string out, scenario = "experiments/scenarios/paper.yaml", suite, filter, shard = "1/1";
   std::vector<std::string> sets;
   int repetitions = 5, max_threads = 2, batch = 8, repeats = 3, max_runs = -1, threads = 0;
-  bool quiet = false, no_plots = false, force = false, summary_only = false;
+  bool quiet = false, no_plots = false, force = false, summary_only = false, reevaluate = false;
 };
 
 }  // namespace
@@ -67,6 +69,14 @@ Runner add_bench(CLI::App& app) {
       ->excludes("--max-runs")
       ->excludes("--shard")
       ->excludes("--force");
+  suite
+      ->add_flag("--reevaluate", a->reevaluate,
+                 "run nothing: evaluate every finished run's best design in --out again and "
+                 "compare it with its result.json, bit for bit (OUT/reevaluation.csv)")
+      ->excludes("--max-runs")
+      ->excludes("--shard")
+      ->excludes("--force")
+      ->excludes("--summary-only");
 
   return [a, micro, scaling, suite]() {
     if (micro->parsed()) {
@@ -93,6 +103,19 @@ Runner add_bench(CLI::App& app) {
       bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
       const bench::SuiteShard shard = bench::parse_shard(a->shard, "option '--shard'");
       if (a->threads > 0) spec.threads = a->threads;
+      if (a->reevaluate) {
+        if (world().rank != 0) return 0;
+        if (!std::filesystem::is_directory(a->out + "/runs"))
+          throw InputError(bad_value("--out", "", a->out, "the --out of a suite run",
+                                     "it holds no runs/ folder"));
+        const bench::Reevaluation r = bench::reevaluate_suite(spec, a->out, spec.threads);
+        std::cout << "suite re-evaluation: " << r.identical << " of " << r.runs
+                  << " runs the same bit for bit; largest relative change of a fitness "
+                  << format_number(r.max_relative, digits::summary)
+                  << (r.worst.empty() ? "" : " (" + r.worst + ")") << "; " << a->out
+                  << "/reevaluation.csv\n";
+        return r.identical == r.runs ? 0 : 1;
+      }
       if (a->summary_only) {
         if (world().rank != 0) return 0;
         if (!std::filesystem::is_directory(a->out + "/runs"))

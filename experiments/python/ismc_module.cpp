@@ -12,6 +12,7 @@
 
 #include "benchmarks/harness/suite.hpp"
 #include "benchmarks/harness/suite_export.hpp"
+#include "benchmarks/harness/suite_reevaluate.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/design/design_run.hpp"
 #include "core/design/designer_registry.hpp"
@@ -350,6 +351,23 @@ int run_suite(const std::string& suite, const std::string& out, int max_runs, bo
   return bench::run_suite(spec, out, false, max_runs, {}, force);
 }
 
+// `ismc bench suite --reevaluate` from Python (a suite with Python designers loads only here): the
+// counts, and out/reevaluation.csv written.
+py::dict reevaluate_suite(const std::string& suite, const std::string& out, int threads) {
+  const bench::SuiteSpec spec = bench::load_suite(suite);
+  bench::Reevaluation r;
+  {
+    py::gil_scoped_release release;
+    r = bench::reevaluate_suite(spec, out, threads);
+  }
+  py::dict d;
+  d["runs"] = r.runs;
+  d["identical"] = r.identical;
+  d["max_relative"] = r.max_relative;
+  d["worst"] = r.worst;
+  return d;
+}
+
 // `ismc export SUITE_DIR` from Python: the CSV text, one row per run (pandas.read_csv(io.StringIO
 // (text)) gives the table).
 std::string export_suite(const std::string& dir) {
@@ -426,6 +444,10 @@ PYBIND11_MODULE(ismc, m) {
         py::arg("force") = false,
         "Run a suite file's pending runs here (Python designers included) and summarise it, as "
         "`ismc bench suite`; returns the number of runs done now.");
+  m.def("reevaluate_suite", &reevaluate_suite, py::arg("suite"), py::arg("out"),
+        py::arg("threads") = 1,
+        "Evaluate every finished run's best design again, as `ismc bench suite --reevaluate`: "
+        "{runs, identical, max_relative, worst}, and OUT/reevaluation.csv.");
   m.def("export_suite", &export_suite, py::arg("suite_dir"),
         "The CSV of `ismc export SUITE_DIR` as text: one row per run of a suite folder.");
   m.def("design", &design, py::arg("scenario"), py::arg("designer") = "ga", py::arg("budget") = 420,

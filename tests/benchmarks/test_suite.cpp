@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -313,6 +314,40 @@ TEST(Suite, ARunFolderIsADesignFolderThatSimulateReruns) {
   EXPECT_EQ(metrics["terms"]["c_s"], result["terms"]["c_s"]);
   EXPECT_EQ(metrics["terms"]["chattering"], result["terms"]["chattering"]);
   EXPECT_EQ(test::slurp(run + "/scenario.yaml").find("chattering") != std::string::npos, true);
+}
+
+// --reevaluate (docs/suites.md#re-evaluation): every finished run's best design evaluated again
+// gives its recorded fitness and terms bit for bit, so the command exits 0; a recorded fitness one
+// ulp off is found, named in reevaluation.csv with its relative change, and the command exits 1.
+TEST(Suite, ReevaluateFindsEveryRunsRecordedBitsAndAFitnessOneUlpOff) {
+  test::TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kSuite);
+  const std::string out = dir.file("o");
+  ASSERT_EQ(test::run_cli("bench suite --quiet --no-plots --max-runs 4 --suite " + suite +
+                          " --out " + out)
+                .code,
+            0);
+  const auto same = test::run_cli("bench suite --reevaluate --suite " + suite + " --out " + out);
+  EXPECT_EQ(same.code, 0) << same.out << same.err;
+  EXPECT_NE(same.out.find("4 of 4 runs the same bit for bit"), std::string::npos) << same.out;
+  // one run's recorded fitness moved by one ulp
+  const std::string run = out + "/runs/quick/random/seed-1/result.json";
+  auto result = nlohmann::json::parse(test::slurp(run));
+  const double f = result["fitness"].get<double>();
+  ASSERT_GT(f, 0.0);
+  result["fitness"] = std::nextafter(f, 1.0);
+  std::ofstream(run) << result.dump(2);
+  const auto moved = test::run_cli("bench suite --reevaluate --suite " + suite + " --out " + out);
+  EXPECT_EQ(moved.code, 1) << moved.out << moved.err;
+  EXPECT_NE(moved.out.find("3 of 4 runs the same bit for bit"), std::string::npos) << moved.out;
+  EXPECT_NE(moved.out.find("(quick random seed 1)"), std::string::npos) << moved.out;
+  const std::string csv = test::slurp(out + "/reevaluation.csv");
+  EXPECT_NE(csv.find("\nquick,random,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",no\n"), std::string::npos) << csv;
+  const auto none =
+      test::run_cli("bench suite --reevaluate --suite " + suite + " --out " + dir.file("empty"));
+  EXPECT_EQ(none.code, 2) << none.err;
+  EXPECT_NE(none.err.find("it holds no runs/ folder"), std::string::npos) << none.err;
 }
 
 // Every committed suite file of the command line is valid: designers known, scenarios and

@@ -5,6 +5,8 @@ Registers SciPy's differential evolution and Optuna's TPE and CMA-ES samplers, t
 suite in this process with ismc.run_suite (it resumes).
 
   PYTHONPATH=build/release/python python3 benchmarks/suites/python/run.py --out results/suites/python
+
+With --reevaluate it runs nothing and checks every finished run's best design instead.
 """
 import argparse
 import os
@@ -33,8 +35,18 @@ def main():
     p.add_argument("--suite", default=os.path.join(HERE, "suite.yaml"))
     p.add_argument("--out", required=True)
     p.add_argument("--max-runs", type=int, default=-1)
+    p.add_argument("--reevaluate", action="store_true",
+                   help="run nothing: evaluate every finished run's best design again "
+                        "(as ismc bench suite --reevaluate); exit 1 if one differs")
     a = p.parse_args()
     register()
+    if a.reevaluate:
+        r = ismc.reevaluate_suite(a.suite, a.out, threads=2)
+        worst = f" ({r['worst']})" if r["worst"] else ""
+        print(f"suite re-evaluation: {r['identical']} of {r['runs']} runs the same bit for bit; "
+              f"largest relative change of a fitness {r['max_relative']:.6g}{worst}; "
+              f"{a.out}/reevaluation.csv")
+        sys.exit(0 if r["identical"] == r["runs"] else 1)
     done = ismc.run_suite(a.suite, a.out, max_runs=a.max_runs)
     print(f"python suite: {done} runs done now", file=sys.stderr)
 
