@@ -76,6 +76,10 @@ def source_pool(root, folders=None, runs=False):
             files += glob.glob(os.path.join(suite, "runs/*/*/*/result.json"))
     if "scaling" in folders:
         files += glob.glob(os.path.join(root, "results/scaling/*.md"))
+    # the re-baselining table and each suite's re-evaluation (results/REBASELINE.md)
+    files += glob.glob(os.path.join(root, "results/REBASELINE.md"))
+    for suite in [os.path.join(root, "results", f) + "/" for f in folders if f.startswith("suites/")]:
+        files += glob.glob(os.path.join(suite, "reevaluation.csv"))
     for f in folders:
         if f.startswith("fronts/"):  # a front study's table (results/fronts/<study>/fronts.md)
             files += [os.path.join(root, "results", f, "fronts.md")]

@@ -91,6 +91,9 @@ nlohmann::json run_scaling(const Scenario& s, const ScalingOptions& o) {
   };
   for (const FitnessEvaluator* fe : {&scalar, &f}) {
     const std::string path = fe == &scalar ? "scalar" : "fast";
+    // each path against its own 1-thread result (the two paths differ in the last bits since
+    // evaluator version 2: docs/performance.md)
+    reference.clear();
     nlohmann::json ranked = nlohmann::json::array();
     for (int t = 1; t <= o.max_threads; ++t) {
       const BatchEvaluator batch(*fe, t);

@@ -23,7 +23,10 @@ namespace ismc {
 // evaluation's bits (a new kernel, another transcendental, another order of operations) bumps it
 // and re-baselines the committed results. Run fingerprints carry it, so a resume over runs of
 // another version is refused, naming both (docs/outputs.md#fingerprints).
-constexpr int kEvaluatorVersion = 1;
+//   1: ClosedLoop::run and the lock-step kernel, bit-identical, with the C library's sin, cos, tanh
+//   2: the kernel everywhere it serves a loop, summing in its own order, with its own sin, cos
+//      and tanh (core/sim/lane_math.hpp); ClosedLoop::run elsewhere
+constexpr int kEvaluatorVersion = 2;
 
 class FitnessEvaluator {
  public:

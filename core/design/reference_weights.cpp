@@ -57,7 +57,7 @@ std::vector<double> reference_terms_of(const Scenario& s, const FitnessReference
   ref.controller = r.controller;
   DesignSpace space;
   space.controller = r.controller;
-  const FitnessEvaluator f(ref, space, SimdSet::none);
+  const FitnessEvaluator f(ref, space);
   return f.reference_terms();
 }
 

@@ -303,6 +303,34 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
   u.rcond = &rcond;
 }
 
+LaneMath probe_lane_math(const std::vector<double>& x, SimdSet set) {
+  lockstep::MathProbe probe = nullptr;
+#ifdef ISMC_HAVE_LOCKSTEP
+  switch (set) {
+    case SimdSet::none:
+      probe = &lockstep::math_one_lane;
+      break;
+    case SimdSet::sse2:
+      probe = &lockstep::math_sse2;
+      break;
+    case SimdSet::avx2:
+      probe = &lockstep::math_avx2;
+      break;
+    case SimdSet::avx512:
+      probe = &lockstep::math_avx512;
+      break;
+  }
+#endif
+  if (!probe || !runs_here(set))
+    throw InputError("the lock-step evaluator is not available (" + to_string(set) + ")");
+  LaneMath out;
+  out.sin.resize(x.size());
+  out.cos.resize(x.size());
+  out.tanh.resize(x.size());
+  probe(x.data(), static_cast<int>(x.size()), out.sin.data(), out.cos.data(), out.tanh.data());
+  return out;
+}
+
 std::vector<lockstep::ProbeResult> probe_model(const StewartModel& model, double h,
                                                const std::vector<lockstep::ProbeState>& states,
                                                SimdSet set) {

@@ -3,9 +3,9 @@
 // candidates at once, one SIMD lane per candidate, with the instruction set chosen at run time
 // (SSE2 2 lanes, AVX2 4, AVX-512 8), for every controller of core/control and the measurement
 // chain with seeded sensor noise. A lane's result depends only on its candidate: not on its
-// lane, its group or the instruction set. It is bit-identical to ClosedLoop::run's (the same
-// operations in the same order: tests/sim/test_lockstep.cpp), and failed runs end with the same
-// reason at the same step.
+// lane, its group or the instruction set: it is the plain one lane's (LockstepLoop::run_one), bit
+// for bit (tests/sim/test_lockstep*.cpp). It agrees with ClosedLoop::run's to the last bits of the
+// sines and cosines (docs/performance.md#lock-step-evaluation).
 #include <cstdint>
 #include <string>
 #include <variant>
@@ -33,6 +33,13 @@ std::string lockstep_unsupported(const LoopScenario& s, const std::string& contr
 std::vector<lockstep::ProbeResult> probe_model(const StewartModel& model, double h,
                                                const std::vector<lockstep::ProbeState>& states,
                                                SimdSet set);
+
+// The kernel's sine, cosine and tanh of `x` (core/sim/lane_math.hpp) on the lanes of `set`, or on
+// the plain one lane for SimdSet::none: for tests against the C library and across lane types.
+struct LaneMath {
+  std::vector<double> sin, cos, tanh;
+};
+LaneMath probe_lane_math(const std::vector<double>& x, SimdSet set);
 
 // A candidate's parameters, as its controller's own struct (ctc: PdGains).
 using LaneParameters = std::variant<IsmcGains, SmcGains, PdGains, PidGains>;

@@ -96,6 +96,13 @@ void probe_avx2(const BodyModel& model, double h, const ProbeState* in, int lane
 void probe_avx512(const BodyModel& model, double h, const ProbeState* in, int lanes,
                   ProbeResult* out);
 
+// The kernel's sine, cosine and tanh (core/sim/lane_math.hpp) of x[0..n): for tests.
+using MathProbe = void (*)(const double* x, int n, double* sin, double* cos, double* tanh);
+void math_sse2(const double* x, int n, double* sin, double* cos, double* tanh);
+void math_avx2(const double* x, int n, double* sin, double* cos, double* tanh);
+void math_avx512(const double* x, int n, double* sin, double* cos, double* tanh);
+void math_one_lane(const double* x, int n, double* sin, double* cos, double* tanh);
+
 // One kernel per instruction set: `lanes` candidates (at most the kernel's width) in lock-step;
 // noise[i] is lane i's noise engine (used only with sensor noise).
 using Kernel = void (*)(const Setup& setup, const Gains* gains, void* const* noise, int lanes,
@@ -127,7 +134,8 @@ void run_one_lane(const Setup& setup, const Gains& gains, void* noise, LaneResul
 // The operations of one lane's run, counted by the kernel compiled on core/sim/one_lane.hpp:
 // IEEE additions (and subtractions), multiplications, divisions and square roots; the other lane
 // operations (compares, selects, abs, min, max, round, copysign, negation); and the calls made
-// per lane (C library sine, cosine and tanh, standard normal draws, condition estimates).
+// per lane (the kernel's sine, cosine and tanh evaluations, whose operations are counted in the
+// others too; standard normal draws and condition estimates).
 struct OperationCount {
   long add = 0, mul = 0, div = 0, sqrt = 0, other = 0;
   long sin = 0, cos = 0, tanh = 0, normal = 0, rcond = 0;

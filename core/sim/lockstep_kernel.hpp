@@ -9,18 +9,21 @@
 //
 // Included by one translation unit per instruction set, which defines ISMC_LOCKSTEP_ARCH (an
 // xsimd architecture) and ISMC_LOCKSTEP_NS (a namespace of its own, so that no function here is
-// shared between instruction sets), and by core/sim/lockstep_one_lane.cpp, which defines
-// ISMC_LOCKSTEP_LANE instead (a one-lane type of core/sim/one_lane.hpp). Operations
+// shared between instruction sets), and by core/sim/lockstep_one_lane.cpp and
+// lockstep_counted.cpp, which define ISMC_LOCKSTEP_LANE instead (a one-lane type of
+// core/sim/one_lane.hpp). Operations
 // are IEEE additions, multiplications, divisions and square roots in a fixed order, compiled with
 // -ffp-contract=off, so a lane's result does not depend on the lane, the pack width or the
-// instruction set. Sines, cosines and tanh are the C library's, per lane, as in the scalar path; so
-// are the normal draws of the sensor noise, which come from each lane's own engine (Setup::draw).
+// instruction set. Sines, cosines and tanh are the kernel's own (core/sim/lane_math.hpp), built
+// from those operations; the normal draws of the sensor noise come from each lane's own engine
+// (Setup::draw).
 #include <math.h>
 
 #include <cmath>
 #include <limits>
 #include <xsimd/xsimd.hpp>
 
+#include "core/sim/lane_math.hpp"
 #include "core/sim/lockstep_abi.hpp"
 
 namespace ismc::lockstep::ISMC_LOCKSTEP_NS {
@@ -52,59 +55,37 @@ inline V3 cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline B norm(const V3& a) { return sqrt(dot(a, a)); }
-// Sums in the order Eigen's reductions use for the scalar path's fixed sizes (so that the two
-// paths round alike): a strided 3-term dot product (a coefficient of a 3x3 product) as
-// x0 + (x1 + x2), a contiguous 6-vector as (x0 + (x2 + x4)) + (x1 + (x3 + x5)) (SSE2 pairs).
-inline B sum3(const B& a, const B& b, const B& c) { return a + (b + c); }
-inline B sum6(const B (&x)[6]) { return (x[0] + (x[2] + x[4])) + (x[1] + (x[3] + x[5])); }
-// An unvectorised reduction of x[from..from+n): halves, recursively (Eigen's unroller).
-inline B tree(const B* x, int n) {
-  if (n == 1) return x[0];
-  const int half = n / 2;
-  return tree(x, half) + tree(x + half, n - half);
-}
-// 3x3 products: Eigen computes rows 0-1 as one SSE2 pair, left to right, and row 2 alone as a
-// reduction (found by comparing the two paths bit for bit, tests/sim/test_lockstep.cpp).
-inline B row_sum(int row, const B& a, const B& b, const B& c) {
-  return row < 2 ? a + b + c : sum3(a, b, c);
+// Sums left to right, the kernel's one order (no other implementation's order is copied).
+inline B sum3(const B& a, const B& b, const B& c) { return a + b + c; }
+inline B sum6(const B (&x)[6]) { return x[0] + x[1] + x[2] + x[3] + x[4] + x[5]; }
+inline B sum(const B* x, int n) {
+  B s = x[0];
+  for (int i = 1; i < n; ++i) s = s + x[i];
+  return s;
 }
 inline V3 mul(const B (&m)[3][3], const V3& v) {
-  return {row_sum(0, m[0][0] * v.x, m[0][1] * v.y, m[0][2] * v.z),
-          row_sum(1, m[1][0] * v.x, m[1][1] * v.y, m[1][2] * v.z),
-          row_sum(2, m[2][0] * v.x, m[2][1] * v.y, m[2][2] * v.z)};
+  return {sum3(m[0][0] * v.x, m[0][1] * v.y, m[0][2] * v.z),
+          sum3(m[1][0] * v.x, m[1][1] * v.y, m[1][2] * v.z),
+          sum3(m[2][0] * v.x, m[2][1] * v.y, m[2][2] * v.z)};
 }
 inline V3 mul_transposed(const B (&m)[3][3], const V3& v) {
-  return {row_sum(0, m[0][0] * v.x, m[1][0] * v.y, m[2][0] * v.z),
-          row_sum(1, m[0][1] * v.x, m[1][1] * v.y, m[2][1] * v.z),
-          row_sum(2, m[0][2] * v.x, m[1][2] * v.y, m[2][2] * v.z)};
-}
-inline V3 mul_transposed_seq(const B (&m)[3][3], const V3& v) {
-  return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
-          m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
-          m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
+  return {sum3(m[0][0] * v.x, m[1][0] * v.y, m[2][0] * v.z),
+          sum3(m[0][1] * v.x, m[1][1] * v.y, m[2][1] * v.z),
+          sum3(m[0][2] * v.x, m[1][2] * v.y, m[2][2] * v.z)};
 }
 inline V3 constant(const double (&v)[3]) { return {B(v[0]), B(v[1]), B(v[2])}; }
 inline Mask finite(const B& x) { return abs(x) <= B(std::numeric_limits<double>::max()); }
 
-// Per-lane C library calls where the scalar path makes them.
+// The kernel's own sine, cosine and tanh (core/sim/lane_math.hpp), the same on every lane type;
+// counted as evaluations on the counted lane (their operations are in its other counts too).
 inline void sincos_lanes(const B& x, B& s, B& c) {
-  alignas(64) double xs[W], ss[W], cs[W];
   note_calls(x, &OperationCount::sin, W);
   note_calls(x, &OperationCount::cos, W);
-  x.store_aligned(xs);
-  for (int i = 0; i < W; ++i) {
-    ss[i] = std::sin(xs[i]);
-    cs[i] = std::cos(xs[i]);
-  }
-  s = B::load_aligned(ss);
-  c = B::load_aligned(cs);
+  lane_math::sincos(x, s, c);
 }
 inline B tanh_lanes(const B& x) {
-  alignas(64) double xs[W];
   note_calls(x, &OperationCount::tanh, W);
-  x.store_aligned(xs);
-  for (int i = 0; i < W; ++i) xs[i] = std::tanh(xs[i]);
-  return B::load_aligned(xs);
+  return lane_math::tanh(x);
 }
 
 // PoseKinematics (core/model/kinematics.hpp), with the sines and cosines kept for T_dot.
@@ -151,7 +132,7 @@ inline void kinematics(const BodyModel& g, const B (&X)[6], Kin& k) {
     k.JX[i][0] = k.n[i].x;
     k.JX[i][1] = k.n[i].y;
     k.JX[i][2] = k.n[i].z;
-    const V3 mt = mul_transposed_seq(k.T, m);  // J.rightCols<3>() * T: column-vectorised
+    const V3 mt = mul_transposed(k.T, m);
     k.JX[i][3] = mt.x;
     k.JX[i][4] = mt.y;
     k.JX[i][5] = mt.z;
@@ -162,9 +143,9 @@ inline void kinematics(const BodyModel& g, const B (&X)[6], Kin& k) {
 inline void world_inertia(const BodyModel& P, const Kin& k, B (&Iw)[3][3]) {
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b)
-      Iw[a][b] = row_sum(a, k.R[a][0] * P.platform_inertia[0] * k.R[b][0],
-                         k.R[a][1] * P.platform_inertia[1] * k.R[b][1],
-                         k.R[a][2] * P.platform_inertia[2] * k.R[b][2]);
+      Iw[a][b] = sum3(k.R[a][0] * P.platform_inertia[0] * k.R[b][0],
+                      k.R[a][1] * P.platform_inertia[1] * k.R[b][1],
+                      k.R[a][2] * P.platform_inertia[2] * k.R[b][2]);
 }
 
 // StewartModel::mass_matrix
@@ -197,9 +178,7 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, B (&M)[6][6]) {
         for (int b = 0; b < 3; ++b) {
           TL[a][b] = TL[a][b] + bnv[a] * nv[b];
           TR[a][b] = TR[a][b] + bnv[a] * uv[b];
-          // Eigen splits `BR += P1 - P2` into BR += P1; BR -= P2
-          BR[a][b] = BR[a][b] + buv[a] * uv[b];
-          BR[a][b] = BR[a][b] - arv[a] * rv[b];
+          BR[a][b] = BR[a][b] + (buv[a] * uv[b] - arv[a] * rv[b]);
         }
         BR[a][a] = BR[a][a] + alpha * rr;
       }
@@ -215,19 +194,19 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, B (&M)[6][6]) {
   const B mass = B(P.platform_mass) + sum_alpha;
   for (int a = 0; a < 3; ++a) TL[a][a] = TL[a][a] + mass;
   // Euler-rate coordinates: M = B^T Mn B, B = blkdiag(I, T)
-  B TtBR[3][3];  // (T^T BR) first, then times T, as Eigen evaluates T^T * BR * T
+  B TtBR[3][3];  // T^T BR, then times T
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       M[a][b] = TL[a][b];
-      const B trt = row_sum(a, TR[a][0] * k.T[0][b], TR[a][1] * k.T[1][b], TR[a][2] * k.T[2][b]);
+      const B trt = sum3(TR[a][0] * k.T[0][b], TR[a][1] * k.T[1][b], TR[a][2] * k.T[2][b]);
       M[a][3 + b] = trt;
       M[3 + b][a] = trt;
-      TtBR[a][b] = row_sum(a, k.T[0][a] * BR[0][b], k.T[1][a] * BR[1][b], k.T[2][a] * BR[2][b]);
+      TtBR[a][b] = sum3(k.T[0][a] * BR[0][b], k.T[1][a] * BR[1][b], k.T[2][a] * BR[2][b]);
     }
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b)
       M[3 + a][3 + b] =
-          row_sum(a, TtBR[a][0] * k.T[0][b], TtBR[a][1] * k.T[1][b], TtBR[a][2] * k.T[2][b]);
+          sum3(TtBR[a][0] * k.T[0][b], TtBR[a][1] * k.T[1][b], TtBR[a][2] * k.T[2][b]);
 }
 
 // StewartModel::generalized_force: M X_ddot + V X_dot + G; Xdd null is X_ddot = 0 (the bias).
@@ -298,7 +277,7 @@ inline void matvec(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
     y[i] = A[i][0] * x[0] + A[i][1] * x[1] + A[i][2] * x[2] + A[i][3] * x[3] + A[i][4] * x[4] +
            A[i][5] * x[5];
 }
-// A^T x: each element a contiguous dot product (Eigen's inner-vectorised coefficient)
+// A^T x
 inline void matvec_transposed(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
   for (int i = 0; i < 6; ++i) {
     const B p[6] = {A[0][i] * x[0], A[1][i] * x[1], A[2][i] * x[2],
@@ -348,7 +327,7 @@ inline void solve_spd(const B (&M)[6][6], const B (&b)[6], B (&x)[6]) {
   }
 }
 
-// LU with partial pivoting, the pivot chosen per lane (first largest |a_ik|, as Eigen's).
+// LU with partial pivoting, the pivot chosen per lane (the first largest |a_ik|).
 struct Lu {
   B a[6][6];
   B pivot[6];  // row swapped with row k, per lane
@@ -381,34 +360,8 @@ inline void lu_factor(const B (&A)[6][6], bool transpose, Lu& lu) {
     }
   }
 }
-// Eigen's vectorised sum of n contiguous terms with SSE2 pairs: the pairs summed as a halving
-// tree (lane by lane), the two lanes added, then the odd last term.
-inline void pair_tree(const B* x, int pairs, B& lane0, B& lane1) {
-  if (pairs == 1) {
-    lane0 = x[0];
-    lane1 = x[1];
-    return;
-  }
-  const int half = pairs / 2;
-  B a0, a1, b0, b1;
-  pair_tree(x, half, a0, a1);
-  pair_tree(x + 2 * half, pairs - half, b0, b1);
-  lane0 = a0 + b0;
-  lane1 = a1 + b1;
-}
-inline B pair_sum(const B* x, int n) {
-  if (n < 2) return x[0];
-  B lane0, lane1;
-  pair_tree(x, n / 2, lane0, lane1);
-  const B sum = lane0 + lane1;
-  return n % 2 ? sum + x[n - 1] : sum;
-}
-
-// The solve of an LU whose rows are contiguous (`contiguous`: Eigen's x.partialPivLu() of a
-// transposed expression factorises a row-major copy, whose row segments its triangular solver
-// sums as vectorised pairs) or strided (a column-major PartialPivLU<Mat6>: unvectorised trees).
-inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6], bool contiguous = false) {
-  const auto sum = contiguous ? &pair_sum : &tree;
+// The solve of an LU factorisation: the row swaps, then forward and back substitution.
+inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6]) {
   for (int i = 0; i < 6; ++i) x[i] = b[i];
   for (int k = 0; k < 6; ++k)
     for (int i = k + 1; i < 6; ++i) {
@@ -417,7 +370,7 @@ inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6], bool contiguous =
       x[k] = select(swap, x[i], t);
       x[i] = select(swap, t, x[i]);
     }
-  // substitutions as Eigen's unrolled triangular solver: x_i -= (row segment . x segment)
+  // substitutions: x_i -= (row segment . x segment)
   B p[6];
   for (int i = 1; i < 6; ++i) {
     for (int j = 0; j < i; ++j) p[j] = lu.a[i][j] * x[j];
@@ -771,6 +724,24 @@ inline void log_sample(const Observer& o, double t, const B (&Xd)[6], const B (&
   o.log(o.context, l);
 }
 
+// The kernel's sine, cosine and tanh of x[0..n), `W` at a time (tests against the C library).
+inline void probe_math(const double* x, int n, double* sin, double* cos, double* tanh) {
+  for (int at = 0; at < n; at += W) {
+    alignas(64) double in[W], s[W], c[W], t[W];
+    for (int i = 0; i < W; ++i) in[i] = x[at + (at + i < n ? i : 0)];
+    B sb, cb;
+    sincos_lanes(B::load_aligned(in), sb, cb);
+    sb.store_aligned(s);
+    cb.store_aligned(c);
+    tanh_lanes(B::load_aligned(in)).store_aligned(t);
+    for (int i = 0; i < W && at + i < n; ++i) {
+      sin[at + i] = s[i];
+      cos[at + i] = c[i];
+      tanh[at + i] = t[i];
+    }
+  }
+}
+
 // The closed loop of ClosedLoop::run with the law S.law, `lanes` candidates (padding lanes repeat
 // the last one and are not reported); `observer`, if given, gets lane 0's time series.
 inline void run(const Setup& S, const Gains* gains, void* const* noise, int lanes, LaneResult* out,
@@ -955,7 +926,7 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
           matvec(MN, task_acc, Macc);
           for (int i = 0; i < 6; ++i) w[i] = gf[i] + Macc[i];
           lu_factor(k_ref.JX, true, lu);
-          lu_solve(lu, w, u0, true);  // J_X^T.partialPivLu(): row-major
+          lu_solve(lu, w, u0);
           switching(K, s, phi, u1);
           for (int i = 0; i < 6; ++i) tau[i] = u0[i] + u1[i];
           break;
@@ -976,7 +947,7 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
           }
           generalized_force(S.nominal, k_ref, still, still, gq);
           lu_factor(k_ref.JX, true, lu);
-          lu_solve(lu, gq, gff, true);  // J_X^T.partialPivLu(): row-major
+          lu_solve(lu, gq, gff);
           for (int i = 0; i < 6; ++i)
             tau[i] = gff[i] + kp[i] * e[i] + kd[i] * ed[i] + ki[i] * integral[i];
           break;

@@ -15,4 +15,8 @@ void run_one_lane(const Setup& setup, const Gains& gains, void* noise, LaneResul
   one_lane_kernel::run(setup, &gains, engines, 1, &out, observer);
 }
 
+void math_one_lane(const double* x, int n, double* sin, double* cos, double* tanh) {
+  one_lane_kernel::probe_math(x, n, sin, cos, tanh);
+}
+
 }  // namespace ismc::lockstep

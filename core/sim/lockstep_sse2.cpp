@@ -15,4 +15,8 @@ void probe_sse2(const BodyModel& model, double h, const ProbeState* in, int lane
   isa_sse2::probe(model, h, in, lanes, out);
 }
 
+void math_sse2(const double* x, int n, double* sin, double* cos, double* tanh) {
+  isa_sse2::probe_math(x, n, sin, cos, tanh);
+}
+
 }  // namespace ismc::lockstep

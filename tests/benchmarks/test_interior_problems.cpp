@@ -6,6 +6,8 @@
 // (test_bound_diagnostics.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -46,6 +48,25 @@ fs::path best_run(const std::string& problem) {
   return best;
 }
 
+// The fitness results/suites/interior/reevaluation.csv gives the run in `dir`
+// (runs/<problem>/<designer, ':' as '_'>/seed-<k>); NaN if it has no row for it.
+double reevaluated(const fs::path& dir) {
+  const std::string seed = dir.filename().string().substr(5);
+  const std::string designer = dir.parent_path().filename().string();
+  const std::string problem = dir.parent_path().parent_path().filename().string();
+  std::ifstream in("results/suites/interior/reevaluation.csv");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    if (f.size() < 5) continue;
+    std::replace(f[1].begin(), f[1].end(), ':', '_');
+    if (f[0] == problem && f[1] == designer && f[2] == seed) return std::stod(f[4]);
+  }
+  return std::nan("");
+}
+
 class InteriorProblem : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(InteriorProblem, BestCommittedDesignHasFewerThanHalfOnBoundsAndInteriorSliceMaxima) {
@@ -73,8 +94,12 @@ TEST_P(InteriorProblem, BestCommittedDesignHasFewerThanHalfOnBoundsAndInteriorSl
   const BatchEvaluator batch(f, 2);
   const Evaluation e = batch.evaluate_batch({x})[0];
   ASSERT_TRUE(e.ok()) << e.reason;
-  // the committed result is reproduced by its own resolved scenario
-  EXPECT_NEAR(e.fitness, r.at("fitness").get<double>(), 1e-12 * e.fitness) << dir;
+  // the committed result is reproduced by its own resolved scenario: bit for bit as the suite's
+  // re-evaluation by this evaluator recorded it (reevaluation.csv), and to 1e-6 of the fitness the
+  // run recorded (made by evaluator version 1, whose C library sines the kernel's own replaced:
+  // the suite's largest change is 6.9e-9)
+  EXPECT_EQ(e.fitness, reevaluated(dir)) << dir;
+  EXPECT_NEAR(e.fitness, r.at("fitness").get<double>(), 1e-6 * e.fitness) << dir;
   const BoundDiagnostics d = diagnose_bounds(batch, x, e.fitness, true);
   EXPECT_LT(2 * static_cast<int>(d.active.size()), n)
       << dir << ": " << d.active.size() << " on a bound";

@@ -10,6 +10,7 @@
 #include "core/design/scenario.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/lockstep.hpp"
+#include "core/sim/run_controller.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/message_checks.hpp"
 #include "tests/registry_support.hpp"
@@ -137,10 +138,9 @@ struct QuickFitness : ::testing::Test {
 // at the scenario's gains, and explicit weights enter as f = exp(-(c_s/w1)^2 - (u_m/w2)^2).
 TEST_F(QuickFitness, TermsAreTheRunsSlidingVariableSumAndUnmatchedTermWeightedAsStated) {
   const ClosedLoop loop(s);
-  auto c = make_controller(s, loop.nominal(), "task-ismc");
   RunOptions opt;
   opt.log = true;
-  const SimulationResult run = loop.run(*c, opt);
+  const SimulationResult run = run_controller(loop, "task-ismc", opt);
   ASSERT_TRUE(run.ok()) << run.reason();
   ASSERT_EQ(s.simulation.log_every, 1);
   const double dt = s.simulation.step * s.simulation.control_every;

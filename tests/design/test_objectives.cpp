@@ -12,6 +12,7 @@
 #include "core/design/front.hpp"
 #include "core/design/objectives.hpp"
 #include "core/io/scenario.hpp"
+#include "core/sim/run_controller.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/errors.hpp"
 #include "tests/registry_support.hpp"
@@ -34,10 +35,9 @@ TEST(Objectives, U1RmsIsTheRmsOfTheRunsOwnSwitchingPartOverLegsAndTime) {
   const std::vector<double> o = set.of(e);
   // the same run, logged at every control sample: sqrt(sum_k sum_i u1_ki^2 / (6 N))
   const ClosedLoop loop(s);
-  auto controller = make_controller(s, loop.nominal());
   RunOptions opt;
   opt.log = true;
-  const SimulationResult r = loop.run(*controller, opt);
+  const SimulationResult r = run_controller(loop, s.controller, opt);
   ASSERT_TRUE(r.ok());
   double sum = 0;
   for (const Vec6& u : r.series.u1) sum += u.squaredNorm();

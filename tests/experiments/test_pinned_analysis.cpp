@@ -6,6 +6,7 @@
 
 #include "core/control/gains.hpp"
 #include "core/io/scenario.hpp"
+#include "core/sim/run_controller.hpp"
 #include "experiments/reproduction/analysis.hpp"
 
 namespace ismc::repro {
@@ -75,7 +76,7 @@ TEST(PinnedAnalysis, EachPhiStudyRowIsItsOwnControllerAndBoundaryLayer) {
     gains["phi"] = phis[i % 2];
     own.controllers.parse(controller[i], gains, s.source);
     const ClosedLoop loop(own);
-    const SimulationResult r = loop.run(*make_controller(own, loop.nominal(), controller[i]));
+    const SimulationResult r = run_controller(loop, controller[i], {});
     EXPECT_EQ(rows[i].ok, r.ok()) << i;
     EXPECT_EQ(rows[i].m.c_s, r.metrics.c_s) << controller[i] << " phi " << phis[i % 2];
     EXPECT_EQ(rows[i].m.tv_u1, r.metrics.tv_u1) << controller[i] << " phi " << phis[i % 2];

@@ -6,16 +6,19 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "benchmarks/harness/suite.hpp"
 #include "core/design/design_section.hpp"
 #include "core/design/designer_registry.hpp"
+#include "core/design/fitness.hpp"
 #include "core/io/run_folder.hpp"
 #include "core/io/scenario.hpp"
 #include "core/util/errors.hpp"
 #include "core/util/schema.hpp"
+#include "core/util/text_file.hpp"
 
 namespace ismc {
 namespace {
@@ -87,10 +90,17 @@ TEST(TypedConfiguration, AFamilysSubAlgorithmChecksWaitForTheDesignerThatIsBuilt
   }
 }
 
+// The evaluator version a fingerprint.json records ("1" if it predates the key).
+std::string recorded_evaluator_version(const std::string& file) {
+  const auto j = nlohmann::json::parse(read_text_file(file));
+  const auto& v = j.at("values");
+  return v.contains(kEvaluatorVersionKey) ? v.at(kEvaluatorVersionKey).get<std::string>() : "1";
+}
+
 // Every committed design run: its scenario.yaml, typed and written back, is the run its
 // fingerprint.json records (so a resume over the committed suites is accepted as the same run).
 TEST(TypedConfiguration, EveryCommittedRunReadsBackToTheFingerprintItRecorded) {
-  int runs = 0;
+  int runs = 0, older = 0;
   for (const auto& fp : files_under("results", "fingerprint.json")) {
     const std::string dir = fs::path(fp).parent_path().string();
     // compact suites keep no scenario.yaml; the Python suite's runs name designers that only a
@@ -104,11 +114,25 @@ TEST(TypedConfiguration, EveryCommittedRunReadsBackToTheFingerprintItRecorded) {
       ADD_FAILURE() << dir << ": " << e.what();
       continue;
     }
-    EXPECT_EQ(run_folder_conflict(dir, design_fingerprint(s, design_request_of(s.design))), "")
-        << dir;
+    Fingerprint now = design_fingerprint(s, design_request_of(s.design));
+    // a run of an older evaluator (the suites re-evaluated, not re-run, at a re-baselining:
+    // results/suites/README.md) is refused naming both versions, and is otherwise the same run
+    const std::string recorded = recorded_evaluator_version(fp);
+    if (recorded != std::to_string(kEvaluatorVersion)) {
+      EXPECT_EQ(run_folder_conflict(dir, now).rfind("its runs were scored by evaluator version " +
+                                                        recorded + ", this ismc's is " +
+                                                        std::to_string(kEvaluatorVersion),
+                                                    0),
+                0u)
+          << dir;
+      now.values[kEvaluatorVersionKey] = recorded;
+      ++older;
+    }
+    EXPECT_EQ(run_folder_conflict(dir, now), "") << dir;
     ++runs;
   }
   EXPECT_GE(runs, 100);  // 139 when this test was written
+  RecordProperty("runs_of_an_older_evaluator", older);
 }
 
 }  // namespace

@@ -1,12 +1,15 @@
 // run_controller (core/sim/run_controller.hpp): what ismc simulate, ismc reproduce and the Python
-// module run. Where the kernel serves the loop it runs the kernel's plain one-lane instantiation,
-// and its result and its logged time series must be ClosedLoop::run's bit for bit, for every
-// control law, with and without sensor noise, on massless legs, with control held over several
-// steps and with lagging legs; failing runs included. Where the kernel does not serve the loop it
-// must say why and run ClosedLoop::run.
+// module run. Where the kernel serves the loop it runs the kernel's plain one-lane instantiation:
+// its result must be a SIMD pack's lane bit for bit, and on a run that ends its metrics and every
+// logged signal must agree with ClosedLoop::run (the reference implementation, with the C
+// library's sine, cosine and tanh) to test::kScalarTolerance, for every control law, with and
+// without sensor noise, on massless legs, with control held over several steps and with lagging
+// legs. A failing run must fail on both. Where the kernel does not serve the loop it must say why
+// and run ClosedLoop::run.
 #include <gtest/gtest.h>
 
-#include <cstring>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/io/scenario.hpp"
@@ -19,23 +22,42 @@ namespace {
 
 using test::same_run;
 
-bool same_rows(const std::vector<Vec6>& a, const std::vector<Vec6>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::memcmp(a[i].data(), b[i].data(), sizeof(double) * 6) != 0) return false;
-  return true;
-}
-
-// Every logged signal, the same rows with the same bits; the first that differs, if one does.
+// The first logged signal of `a` that is not `b`'s to the tolerance (relative to the signal's
+// largest value), or that has other rows; empty if none.
 std::string series_difference(const TimeSeries& a, const TimeSeries& b) {
   if (a.t != b.t) return "t";
   const std::pair<const char*, const std::vector<Vec6> TimeSeries::*> kSignals[] = {
       {"Xd", &TimeSeries::Xd}, {"X", &TimeSeries::X},     {"X_hat", &TimeSeries::X_hat},
       {"q", &TimeSeries::q},   {"tau", &TimeSeries::tau}, {"s", &TimeSeries::s},
       {"u1", &TimeSeries::u1}};
-  for (const auto& [name, signal] : kSignals)
-    if (!same_rows(a.*signal, b.*signal)) return name;
+  for (const auto& [name, signal] : kSignals) {
+    const std::vector<Vec6>&x = a.*signal, &y = b.*signal;
+    if (x.size() != y.size()) return name;
+    double scale = 0, diff = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      scale = std::max(scale, y[i].cwiseAbs().maxCoeff());
+      diff = std::max(diff, (x[i] - y[i]).cwiseAbs().maxCoeff());
+    }
+    if (!(diff <= test::kScalarTolerance * scale)) return name;
+  }
   return "";
+}
+
+// Every metric within the tolerance of `b`'s, relative to each.
+bool metrics_agree(const SimulationResult& a, const SimulationResult& b) {
+  bool agree = true;
+  struct Compare {
+    bool& agree;
+    void operator()(const char*, bool, const Vec6& x, const Vec6& y) const {
+      for (int i = 0; i < 6; ++i) (*this)("", false, x[i], y[i]);
+    }
+    void operator()(const char*, bool, double x, double y) const {
+      agree = agree && std::abs(x - y) <= test::kScalarTolerance * std::abs(y) + 1e-300;
+    }
+    void operator()(const char*, bool, long x, long y) const { agree = agree && x == y; }
+  };
+  visit_metrics(Compare{agree}, a.metrics, b.metrics);
+  return agree;
 }
 
 SimulationResult closed_loop(const ClosedLoop& loop, const std::string& controller,
@@ -74,7 +96,7 @@ const Variant kVariants[] = {
      }},
 };
 
-TEST(RunController, TheOneLaneKernelLogsClosedLoopRunsSeriesBitForBitForEveryLawAndVariant) {
+TEST(RunController, TheOneLaneKernelIsAPacksLaneAndLogsClosedLoopRunsSeriesToToleranceForEveryLaw) {
   if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
   int runs = 0, failed = 0;
   for (const char* controller : {"task-ismc", "smc", "ctc", "hybrid-ismc", "pid"})
@@ -89,13 +111,21 @@ TEST(RunController, TheOneLaneKernelLogsClosedLoopRunsSeriesBitForBitForEveryLaw
       std::string path;
       const SimulationResult kernel = run_controller(loop, controller, opt, &path);
       EXPECT_EQ(path, "one-lane kernel");
-      const SimulationResult ref = closed_loop(loop, controller, opt);
-      EXPECT_TRUE(same_run(kernel, ref))
-          << "'" << kernel.reason() << "' / '" << ref.reason() << "'";
-      EXPECT_EQ(series_difference(kernel.series, ref.series), "");
+      // the same implementation as a pack's lane
+      const LockstepLoop packs(loop, controller);
+      LaneParameters p;
+      ASSERT_TRUE(packs.parameters(s.controllers.at(controller), {}, nullptr, p));
+      EXPECT_TRUE(same_run(kernel, packs.run({p, p}, simd_set())[1]));
       // every third control sample up to the end of the run
-      EXPECT_EQ(static_cast<long>(ref.series.t.size()), (ref.metrics.samples + 2) / 3);
-      EXPECT_GE(ref.series.t.size(), ref.ok() ? 2u : 1u);
+      EXPECT_EQ(static_cast<long>(kernel.series.t.size()), (kernel.metrics.samples + 2) / 3);
+      EXPECT_GE(kernel.series.t.size(), kernel.ok() ? 2u : 1u);
+      const SimulationResult ref = closed_loop(loop, controller, opt);
+      EXPECT_EQ(kernel.ok(), ref.ok()) << "'" << kernel.reason() << "' / '" << ref.reason() << "'";
+      if (kernel.ok() && ref.ok()) {
+        EXPECT_EQ(kernel.t_end, ref.t_end);
+        EXPECT_TRUE(metrics_agree(kernel, ref));
+        EXPECT_EQ(series_difference(kernel.series, ref.series), "");
+      }
       failed += !ref.ok();
       ++runs;
     }
@@ -116,7 +146,8 @@ TEST(RunController, AShorterDurationEndsTheKernelsRunWhereClosedLoopRunEndsIt) {
   const SimulationResult ref = closed_loop(loop, "hybrid-ismc", opt);
   ASSERT_TRUE(ref.ok()) << ref.reason();
   EXPECT_NEAR(kernel.t_end, 0.1, 1e-12);
-  EXPECT_TRUE(same_run(kernel, ref));
+  EXPECT_EQ(kernel.t_end, ref.t_end);
+  EXPECT_TRUE(metrics_agree(kernel, ref));
   EXPECT_EQ(series_difference(kernel.series, ref.series), "");
 }
 
