@@ -64,11 +64,11 @@ inline B exp_0_40(const B& x) {
               B(2.00000000000000000009e0);
   const B er = B(1.0) + B(2.0) * (p / (q - p));
   B m = n, scale = B(1.0);
-  for (double bit : {32.0, 16.0, 8.0, 4.0, 2.0, 1.0}) {
+  const double kPowers[][2] = {{32, 4294967296.0}, {16, 65536.0}, {8, 256.0},
+                               {4, 16.0},          {2, 4.0},      {1, 2.0}};
+  for (const auto& [bit, power] : kPowers) {
     const auto has = m >= B(bit);
     m = select(has, m - B(bit), m);
-    double power = 1.0;
-    for (int i = 0; i < static_cast<int>(bit); ++i) power *= 2.0;
     scale = select(has, scale * B(power), scale);
   }
   return er * scale;

@@ -70,18 +70,19 @@ bool runs_here(SimdSet s) {
 struct Entries {
   lockstep::Kernel run = nullptr;
   lockstep::Probe probe = nullptr;
+  lockstep::MathProbe math = nullptr;
 };
 Entries entries(SimdSet s) {
 #ifdef ISMC_HAVE_LOCKSTEP
   switch (s) {
     case SimdSet::sse2:
-      return {&lockstep::run_sse2, &lockstep::probe_sse2};
+      return {&lockstep::run_sse2, &lockstep::probe_sse2, &lockstep::math_sse2};
     case SimdSet::avx2:
-      return {&lockstep::run_avx2, &lockstep::probe_avx2};
+      return {&lockstep::run_avx2, &lockstep::probe_avx2, &lockstep::math_avx2};
     case SimdSet::avx512:
-      return {&lockstep::run_avx512, &lockstep::probe_avx512};
-    case SimdSet::none:
-      break;
+      return {&lockstep::run_avx512, &lockstep::probe_avx512, &lockstep::math_avx512};
+    case SimdSet::none:  // the plain one lane's math only (its run is LockstepLoop::run_one)
+      return {nullptr, nullptr, &lockstep::math_one_lane};
   }
 #endif
   (void)s;
@@ -304,23 +305,7 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
 }
 
 LaneMath probe_lane_math(const std::vector<double>& x, SimdSet set) {
-  lockstep::MathProbe probe = nullptr;
-#ifdef ISMC_HAVE_LOCKSTEP
-  switch (set) {
-    case SimdSet::none:
-      probe = &lockstep::math_one_lane;
-      break;
-    case SimdSet::sse2:
-      probe = &lockstep::math_sse2;
-      break;
-    case SimdSet::avx2:
-      probe = &lockstep::math_avx2;
-      break;
-    case SimdSet::avx512:
-      probe = &lockstep::math_avx512;
-      break;
-  }
-#endif
+  const lockstep::MathProbe probe = entries(set).math;
   if (!probe || !runs_here(set))
     throw InputError("the lock-step evaluator is not available (" + to_string(set) + ")");
   LaneMath out;
@@ -431,18 +416,16 @@ SimulationResult LockstepLoop::run_one(const LaneParameters& candidate, long log
 #ifdef ISMC_HAVE_LOCKSTEP
   const lockstep::Gains gains = lane_gains(candidate);
   LaneNoise noise = lane_noise(setup_, noise_seed_);
-  SimulationResult out;
+  TimeSeries series;
   lockstep::Observer log;
   log.every = log_every;
   log.log = &log_sample;
-  log.context = &out.series;
+  log.context = &series;
   if (log_every > 0)
-    out.series.reserve(
-        static_cast<std::size_t>(setup_.steps / setup_.control_every / log_every + 2));
+    series.reserve(static_cast<std::size_t>(setup_.steps / setup_.control_every / log_every + 2));
   lockstep::LaneResult lane;
   lockstep::run_one_lane(setup_, gains, &noise, lane, log_every > 0 ? &log : nullptr);
-  TimeSeries series = std::move(out.series);
-  out = to_result(lane, setup_);
+  SimulationResult out = to_result(lane, setup_);
   out.series = std::move(series);
   return out;
 #else
