@@ -112,7 +112,9 @@ BENCHMARK(BM_PaperOneLane)
 // candidates of BM_PaperBatchOf8 counted on the one-lane kernel (core/sim/one_lane.hpp), then
 // timed as one batch on the widest instruction set. Counters: the floating-point operations
 // (additions, multiplications, divisions, square roots) and the divisions of one lane's control
-// step, the C library calls of a step, and the achieved rate (FLOPS).
+// step, the kernel's own sine, cosine and tanh evaluations of a step (core/sim/lane_math.hpp,
+// whose operations are among the others: evaluator version 2 calls no C library function per
+// lane), and the achieved rate (FLOPS).
 void BM_PaperKernelRoofline(benchmark::State& st) {
   const Scenario s = load_scenario("experiments/scenarios/paper.yaml");
   const DesignSpace space = paper_box("task-ismc");
@@ -144,7 +146,7 @@ void BM_PaperKernelRoofline(benchmark::State& st) {
   st.counters["div_per_lane_step"] = static_cast<double>(n.div) / steps;
   st.counters["sqrt_per_lane_step"] = static_cast<double>(n.sqrt) / steps;
   st.counters["other_per_lane_step"] = static_cast<double>(n.other) / steps;
-  st.counters["libm_per_lane_step"] = static_cast<double>(n.sin + n.cos + n.tanh) / steps;
+  st.counters["lane_math_per_lane_step"] = static_cast<double>(n.sin + n.cos + n.tanh) / steps;
   st.counters["FLOPS"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
   st.SetLabel(f.evaluator());
 }

@@ -12,6 +12,12 @@ kind of work gets the time it would take alone at the measured peak (additions a
 multiplications at BM_PeakAvx2AddMul's rate, divisions and square roots at BM_PeakAvx2Div's, the
 C library's sine-cosine pairs at BM_LibmSinCos's, one lane at a time). Their sum is a bound that
 assumes no overlap between kinds; the largest alone is the bound with perfect overlap.
+
+Evaluator version 1 called the C library's sine and cosine once per lane (the counter
+libm_per_lane_step, timed at the C library's rate). Version 2 computes them on the lanes
+(core/sim/lane_math.hpp): their operations are among the additions, multiplications and divisions,
+and lane_math_per_lane_step only says how many evaluations they are, so they get no time of their
+own.
 """
 import json
 import re
@@ -33,9 +39,12 @@ def main(peak_path, kernel_path):
     kernel, _ = medians(kernel_path)
     r = kernel["BM_PaperKernelRoofline"]
     lanes = int(re.search(r"(\d+) lanes", r["label"]).group(1))
+    own_math = "lane_math_per_lane_step" in r  # evaluator version 2
+    calls = "lane_math_per_lane_step" if own_math else "libm_per_lane_step"
     per_lane = {k: r[k] for k in ("add_per_lane_step", "mul_per_lane_step", "div_per_lane_step",
                                   "sqrt_per_lane_step", "other_per_lane_step",
-                                  "libm_per_lane_step", "flop_per_lane_step")}
+                                  "flop_per_lane_step")}
+    per_lane["calls"] = r[calls]
     achieved = r["FLOPS"]
     step = lanes * per_lane["flop_per_lane_step"] / achieved  # seconds per pack step
     addmul_rate = peak["BM_PeakAvx2AddMul"]["FLOPS"]
@@ -43,17 +52,19 @@ def main(peak_path, kernel_path):
     sincos_rate = peak["BM_LibmSinCos"]["sincos"]
     t_addmul = lanes * (per_lane["add_per_lane_step"] + per_lane["mul_per_lane_step"]) / addmul_rate
     t_div = (per_lane["div_per_lane_step"] + per_lane["sqrt_per_lane_step"]) / vdiv_rate
-    t_libm = lanes * (per_lane["libm_per_lane_step"] / 2) / sincos_rate
+    t_libm = 0.0 if own_math else lanes * (per_lane["calls"] / 2) / sincos_rate
     bound_serial = t_addmul + t_div + t_libm
     bound_overlap = max(t_addmul, t_div, t_libm)
     us = 1e6
     print(f"{ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
           f"{r['label']}\n")
     print("Work of one control step of one lane (paper scenario, task-space ISMC):\n")
+    calls_name = ("sine, cosine, tanh (the kernel's own, in the operations)" if own_math
+                  else "C library calls")
     print("| additions | multiplications | divisions | square roots | other lane ops | "
-          "C library calls | floating-point operations |\n|---|---|---|---|---|---|---|")
+          f"{calls_name} | floating-point operations |\n|---|---|---|---|---|---|---|")
     print("| {add_per_lane_step:.0f} | {mul_per_lane_step:.0f} | {div_per_lane_step:.0f} | "
-          "{sqrt_per_lane_step:.0f} | {other_per_lane_step:.0f} | {libm_per_lane_step:.1f} | "
+          "{sqrt_per_lane_step:.0f} | {other_per_lane_step:.0f} | {calls:.1f} | "
           "{flop_per_lane_step:.0f} |".format(**per_lane))
     mhz = ctx["mhz_per_cpu"]
     print("\nThe core's measured peaks (medians):\n")
@@ -78,11 +89,13 @@ def main(peak_path, kernel_path):
     print(f"\nOne pack step ({lanes} lanes) against the core's measured peaks:\n")
     print("| | time per pack step (us) | share of the measured step |\n|---|---|---|")
     print(f"| measured (BM_PaperKernelRoofline) | {step * us:.2f} | 100 % |")
-    for name, t in (("additions and multiplications at the add/multiply peak", t_addmul),
-                    ("divisions and square roots at the division peak", t_div),
-                    ("sines and cosines at the C library's rate", t_libm),
-                    ("sum (no overlap between kinds)", bound_serial),
-                    ("largest alone (perfect overlap)", bound_overlap)):
+    rows = [("additions and multiplications at the add/multiply peak", t_addmul),
+            ("divisions and square roots at the division peak", t_div)]
+    if not own_math:
+        rows.append(("sines and cosines at the C library's rate", t_libm))
+    rows += [("sum (no overlap between kinds)", bound_serial),
+             ("largest alone (perfect overlap)", bound_overlap)]
+    for name, t in rows:
         print(f"| {name} | {t * us:.2f} | {100 * t / step:.0f} % |")
     print(f"\nAchieved {achieved / 1e9:.2f} GFLOP/s against {addmul_rate / 1e9:.2f} GFLOP/s "
           f"measured add/multiply peak ({100 * achieved / addmul_rate:.0f} %); "

@@ -111,7 +111,7 @@ set_tests_properties(plugin.out_of_tree_design_and_suite PROPERTIES LABELS cli T
 
 # Designs and suites over MPI ranks (label `mpi`; only in a build with MPI).
 if(ISMC_WITH_MPI)
-  ismc_add_test(test_mpi_ranks SOURCES mpi/test_mpi_ranks.cpp LABEL mpi)
+  ismc_add_test(test_mpi_ranks SOURCES mpi/test_mpi_ranks.cpp LABEL mpi LIBS ismc_parallel)
   target_compile_definitions(test_mpi_ranks PRIVATE ISMC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 # pagmo's hypervolume as the second computation of test_pareto's (when pagmo is built)

@@ -41,6 +41,9 @@ class FitnessEvaluator {
   std::vector<Evaluation> evaluate_batch(const std::vector<Point>& xs, int threads) const;
   // Which evaluator evaluate_batch uses: "lock-step (avx512, 8 lanes)" or "scalar (why)".
   std::string evaluator() const;
+  // How many candidates evaluate_batch runs together: the lock-step evaluator's lanes, else 1.
+  // A batch split between workers (MPI ranks) in whole packs wastes no lanes.
+  int pack_width() const { return lockstep_.empty() ? 1 : lanes_of(simd_); }
   // The scenario's own gains (no design variable applied): the weights' reference point.
   Evaluation evaluate_reference() const;
 

@@ -1,5 +1,7 @@
 #include "core/parallel/mpi_batch.hpp"
 
+#include <algorithm>
+
 #include "core/parallel/mpi_wire.hpp"
 
 namespace ismc::mpi {
@@ -13,19 +15,23 @@ enum Command : std::uint64_t { kStop = 0, kEvaluate = 1 };
 bool batch_round(const BatchEvaluator& local, const std::vector<Point>* points,
                  std::vector<Evaluation>* out) {
   const int me = rank(), ranks = size();
-  std::uint64_t head[3] = {kStop, 0, 0};  // command, points, dimension
+  std::uint64_t head[4] = {kStop, 0, 0, 1};  // command, points, dimension, share unit
   if (me == 0 && points) {
     head[0] = kEvaluate;
     head[1] = points->size();
     head[2] = static_cast<std::uint64_t>(local.dimension());
+    // rank 0's pack width decides every rank's share, so that all ranks cut the batch alike
+    const FitnessEvaluator* f = local.fitness_evaluator();
+    head[3] = static_cast<std::uint64_t>(f ? f->pack_width() : 1);
   }
   MPI_Request req;
-  MPI_Ibcast(head, 3, MPI_UINT64_T, 0, MPI_COMM_WORLD, &req);
+  MPI_Ibcast(head, 4, MPI_UINT64_T, 0, MPI_COMM_WORLD, &req);
   wait(req);
   if (head[0] == kStop) return false;
 
   // the points, flattened
   const int n = static_cast<int>(head[1]), dim = static_cast<int>(head[2]);
+  const int unit = static_cast<int>(head[3]);
   std::vector<double> flat(static_cast<std::size_t>(n) * dim);
   if (me == 0)
     for (int i = 0; i < n; ++i) std::copy((*points)[i].begin(), (*points)[i].end(), &flat[i * dim]);
@@ -35,7 +41,7 @@ bool batch_round(const BatchEvaluator& local, const std::vector<Point>* points,
   }
 
   // this rank's share, on its threads
-  const auto [begin, end] = share_of(n, me, ranks);
+  const auto [begin, end] = share_of(n, me, ranks, unit);
   std::vector<Point> mine;
   for (int i = begin; i < end; ++i) mine.emplace_back(&flat[i * dim], &flat[(i + 1) * dim]);
   Packer packed;
@@ -68,9 +74,12 @@ bool batch_round(const BatchEvaluator& local, const std::vector<Point>* points,
 
 }  // namespace
 
-std::pair<int, int> share_of(int n, int rank, int ranks) {
-  const long b = static_cast<long>(n) * rank / ranks, e = static_cast<long>(n) * (rank + 1) / ranks;
-  return {static_cast<int>(b), static_cast<int>(e)};
+std::pair<int, int> share_of(int n, int rank, int ranks, int unit) {
+  if (unit < 1) unit = 1;
+  const long units = (static_cast<long>(n) + unit - 1) / unit;
+  const long b = units * rank / ranks, e = units * (rank + 1) / ranks;
+  return {static_cast<int>(std::min<long>(n, b * unit)),
+          static_cast<int>(std::min<long>(n, e * unit))};
 }
 
 MpiBatchEvaluator::MpiBatchEvaluator(const BatchEvaluator& local) : local_(local) {

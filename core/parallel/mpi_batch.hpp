@@ -1,6 +1,7 @@
 #pragma once
 // The batch evaluator over MPI ranks (docs/parallel.md#design): the designer runs on rank 0; each
-// batch it asks for is cut into one contiguous share per rank (rank 0 evaluates too), every rank
+// batch it asks for is cut into one contiguous share per rank (rank 0 evaluates too), in whole
+// packs of the lock-step evaluator's lanes where it serves the problem, every rank
 // evaluates its share on its own OpenMP threads, and rank 0 gathers the evaluations in input
 // order. An evaluation depends only on its point, so the results are bit-identical to one
 // process's whatever the rank and thread counts.
@@ -38,8 +39,13 @@ class MpiBatchEvaluator : public Objective {
   mutable std::mutex mutex_;  // one batch at a time on the wire
 };
 
-// The share [begin, end) of a batch of n points that `rank` of `ranks` evaluates.
-std::pair<int, int> share_of(int n, int rank, int ranks);
+// The share [begin, end) of a batch of n points that `rank` of `ranks` evaluates: the batch is cut
+// into ceil(n / unit) units of `unit` points (the last one may be short), and each rank gets a
+// contiguous run of whole units, the later ranks one more where they do not divide evenly (rank 0
+// also runs the designer). With unit = the lock-step evaluator's lanes no rank runs a part-filled
+// pack that another rank could have filled: 20 points on 4 lanes go 8 + 12 (2 and 3 full packs),
+// not 10 + 10 (4 + 4 + 2 each).
+std::pair<int, int> share_of(int n, int rank, int ranks, int unit = 1);
 
 // A worker rank: evaluate the shares rank 0 sends until it says stop.
 void serve_batches(const BatchEvaluator& local);

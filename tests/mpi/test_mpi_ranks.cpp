@@ -11,6 +11,7 @@
 #include <chrono>
 #include <thread>
 
+#include "core/parallel/mpi_batch.hpp"
 #include "tests/cli_support.hpp"
 #include "tests/run_files.hpp"
 
@@ -97,6 +98,44 @@ void expect_same_design_on_three_ranks(const std::string& designer, const std::s
   if (designer.rfind("pagmo_mo:", 0) == 0) {
     EXPECT_GE(lines(dir.file("one/front.csv")), 2);  // a design at least
   }
+}
+
+// The shares of a batch (issue 21: hand out packs, not halves). Pinned cases worked by hand, then
+// every batch size up to 70 on 1 to 5 ranks and pack widths 1, 2, 4, 8: the shares tile [0, n) in
+// rank order, each starts on a pack boundary, and the ranks' pack counts differ by at most one.
+TEST(MpiShares, EveryRankGetsWholePacksAndEveryPointOneRank) {
+  using P = std::pair<int, int>;
+  // a GA generation of 20 on 4 lanes: 2 packs on rank 0, 3 on rank 1 (halves would be 4 + 4 + 2)
+  EXPECT_EQ(mpi::share_of(20, 0, 2, 4), P(0, 8));
+  EXPECT_EQ(mpi::share_of(20, 1, 2, 4), P(8, 20));
+  // on 8 lanes: one full pack on rank 0; a full and a half pack on rank 1
+  EXPECT_EQ(mpi::share_of(20, 0, 2, 8), P(0, 8));
+  EXPECT_EQ(mpi::share_of(20, 1, 2, 8), P(8, 20));
+  // one point at a time (the scalar path): halves
+  EXPECT_EQ(mpi::share_of(20, 0, 2, 1), P(0, 10));
+  EXPECT_EQ(mpi::share_of(20, 1, 2, 1), P(10, 20));
+  // fewer packs than ranks: the first ranks idle, the last one runs the pack
+  EXPECT_EQ(mpi::share_of(3, 0, 3, 4), P(0, 0));
+  EXPECT_EQ(mpi::share_of(3, 2, 3, 4), P(0, 3));
+  for (int unit : {1, 2, 4, 8})
+    for (int ranks = 1; ranks <= 5; ++ranks)
+      for (int n = 0; n <= 70; ++n) {
+        SCOPED_TRACE("n " + std::to_string(n) + ", ranks " + std::to_string(ranks) + ", unit " +
+                     std::to_string(unit));
+        int next = 0, fewest = n, most = 0;
+        for (int r = 0; r < ranks; ++r) {
+          const auto [b, e] = mpi::share_of(n, r, ranks, unit);
+          EXPECT_EQ(b, next);
+          EXPECT_LE(b, e);
+          EXPECT_TRUE(b % unit == 0 || b == n);
+          next = e;
+          const int packs = (e - b + unit - 1) / unit;
+          fewest = std::min(fewest, packs);
+          most = std::max(most, packs);
+        }
+        EXPECT_EQ(next, n);
+        EXPECT_LE(most - fewest, 1);
+      }
 }
 
 TEST(MpiDesign, GaOnThreeRanksGivesTheOneProcessHistory) {
