@@ -7,6 +7,7 @@
 #include <initializer_list>
 
 #include "core/sim/failure_kind.hpp"
+#include "core/sim/metrics_fields.hpp"
 
 namespace ismc::lockstep {
 
@@ -65,17 +66,14 @@ struct Gains {
 // how a lane ended: the kinds of the scalar loop's SimulationFailure (core/sim/failure.hpp)
 using Status = FailureKind;
 
-// One candidate's run: the Metrics fields (core/sim/metrics.hpp) and how it ended.
-struct LaneResult {
+// One candidate's run: the fields of Metrics (core/sim/metrics_fields.hpp, with double[6] for
+// Vec6) and how it ended.
+struct LaneResult : MetricsFields<double[6]> {
   Status status = Status::none;
   int leg = 0;        // leg_length: which leg (0-based)
   double value = 0;   // fk residual, leg length or condition number
   double t_fail = 0;  // control time of an fk or force failure
   double t_end = 0;   // simulated time reached
-  double mse[6], rmse[6], max_abs_error[6], iae[6], itae[6], max_abs_s_over_phi[6];
-  double force_rms, force_peak, control_energy, mechanical_work, tv_tau, tv_u1;
-  double c_s, unmatched, effort, deviation, s0_norm, time_outside_layer;
-  long samples;
 };
 
 // The kernel's model functions alone, on given states (tests against StewartModel): per lane a

@@ -4,6 +4,16 @@
 
 namespace ismc {
 
+Metrics::Metrics() {
+  // every per-axis field visit_metrics names (the scalar fields start at 0 in MetricsFields)
+  struct Zero {
+    void operator()(const char*, bool, Vec6& v) const { v.setZero(); }
+    void operator()(const char*, bool, double&) const {}
+    void operator()(const char*, bool, long&) const {}
+  };
+  visit_metrics(Zero{}, *this);
+}
+
 void MetricsAccumulator::add(const Sample& x) {
   Metrics& m = m_;
   const Vec6 ae = x.error.cwiseAbs();

@@ -3,40 +3,19 @@
 // samples (docs/fitness.md#terms).
 #include <nlohmann/json.hpp>
 
+#include "core/sim/metrics_fields.hpp"
 #include "core/util/types.hpp"
 
 namespace ismc {
 
-struct Metrics {
-  // tracking of the true pose, per axis (m or rad)
-  Vec6 mse = Vec6::Zero(), rmse = Vec6::Zero(), max_abs_error = Vec6::Zero();
-  Vec6 iae = Vec6::Zero(), itae = Vec6::Zero();
-  // leg forces
-  double force_rms = 0, force_peak = 0;
-  double control_energy = 0;     // int |tau|^2 dt, N^2 s
-  double mechanical_work = 0;    // int sum |tau_i q_dot_i| dt, J
-  double tv_tau = 0, tv_u1 = 0;  // total variation (chattering), N
-  // fitness terms
-  double c_s = 0;        // sum |s_k| dt
-  double unmatched = 0;  // sum |P_C d_hat_k| dt
-  double effort = 0;     // sum |u1_k|^2 dt
-  double deviation = 0;  // sum |X_k - X_d,k| dt
-  double s0_norm = 0;    // |s(0)|
-  // from the simulator's true plant (core/sim/unmatched.hpp), only when the run is asked for them
-  // (RunOptions::true_perturbation; 0 otherwise): sum |d_k| dt and sum |P_C d_k| dt
-  double perturbation_true = 0;
-  double unmatched_true = 0;
-  // boundary-layer occupancy (controllers with a surface): how far s gets against phi, and the
-  // fraction of control samples with some |s_i| > phi (outside the layer, where the switching
-  // saturates). With the sign law (phi = 0) the ratio is infinite for s != 0 (null in JSON).
-  Vec6 max_abs_s_over_phi = Vec6::Zero();
-  double time_outside_layer = 0;
-  long samples = 0;
+// One run's metrics, with every per-axis field zero at the start.
+struct Metrics : MetricsFields<Vec6> {
+  Metrics();
 };
 
-// Every field of Metrics, once, for the readers that walk them all (its JSON, the copy of a
+// Every field of MetricsFields, once, for the readers that walk them all (its JSON, the copy of a
 // lock-step lane's result): v(name, is_term, field...) with the same field of each struct given
-// (Metrics, or a struct with fields of the same names such as lockstep::LaneResult). `is_term`:
+// (Metrics, or lockstep::LaneResult). `is_term`:
 // a fitness term, written under "terms" in metrics.json.
 template <class V, class... M>
 void visit_metrics(V&& v, M&... m) {

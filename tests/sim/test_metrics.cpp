@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
@@ -183,6 +185,42 @@ TEST(Metrics, JsonHoldsEveryFieldOnceWithTheFitnessTermsUnderTerms) {
   EXPECT_EQ(j["samples"], 8);
   EXPECT_TRUE(nlohmann::json::parse(j.dump())["max_abs_s_over_phi"]["x"].is_null());
   EXPECT_EQ(j["max_abs_s_over_phi"]["y"], 0.5);
+}
+
+}  // namespace
+}  // namespace ismc
+
+namespace ismc {
+namespace {
+
+// Metrics and the kernel's LaneResult share their fields (core/sim/metrics_fields.hpp), so the
+// per-axis fields have no initialiser of their own: Metrics() must zero every one. Built over
+// memory filled with 0xff bytes (NaN in every double), so a field it missed is seen.
+TEST(Metrics, ANewRunStartsAtZeroInEveryField) {
+  alignas(Metrics) unsigned char memory[sizeof(Metrics)];
+  std::memset(memory, 0xff, sizeof memory);
+  const Metrics* m = new (memory) Metrics();
+  int fields = 0;
+  struct IsZero {
+    int& fields;
+    void operator()(const char* name, bool, const Vec6& v) const {
+      EXPECT_EQ(v, Vec6::Zero()) << name;
+      ++fields;
+    }
+    void operator()(const char* name, bool, double v) const {
+      EXPECT_EQ(v, 0.0) << name;
+      ++fields;
+    }
+    void operator()(const char* name, bool, long v) const {
+      EXPECT_EQ(v, 0) << name;
+      ++fields;
+    }
+  };
+  visit_metrics(IsZero{fields}, *m);
+  EXPECT_EQ(m->perturbation_true, 0.0);
+  EXPECT_EQ(m->unmatched_true, 0.0);
+  EXPECT_EQ(fields, 19);
+  m->~Metrics();
 }
 
 }  // namespace
