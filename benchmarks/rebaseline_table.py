@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The before/after table of a re-baselining (an evaluator version change): every headline number.
 
-  rebaseline_table.py OLD_PAPER NEW_PAPER SUITES_DIR > results/REBASELINE.md
+  rebaseline_table.py OLD_PAPER NEW_PAPER SUITES_DIR [OLD_SUITES_DIR] > results/REBASELINE.md
 
 OLD_PAPER and NEW_PAPER are `ismc reproduce` folders of the old and the new evaluator (the old one
 from git, e.g. `git archive REV results/paper | tar -x -C /tmp/old`); SUITES_DIR holds the suite
@@ -9,6 +9,9 @@ folders, each with the reevaluation.csv of `ismc bench suite --reevaluate` (reco
 evaluator's value, reevaluated: the new one's). Prints Markdown: the MSE and effort tables and the
 designed gains cell by cell, the claims' verdicts, each suite's per-designer medians with their
 order, and the largest relative change of each table, saying which verdicts or rankings changed.
+OLD_SUITES_DIR, if given, holds the old evaluator's held_out.csv and full_task.csv of each suite
+(OLD_SUITES_DIR/NAME/held_out.csv, from git): the held-out evaluations, which are not runs'
+records but fresh evaluations of each best design, are compared with the new ones too.
 """
 import csv
 import json
@@ -58,7 +61,67 @@ def numeric_table(old_dir, new_dir, name, keys):
     return worst, where, cells, changed
 
 
-def main(old_dir, new_dir, suites_dir):
+def order_change(med_old, med_new):
+    """'the same', or the pairs of designers whose order by median reverses (medians within 1e-9
+    of each other are a tie, which no reordering of ties counts as a change)."""
+    def order(m, a, b):
+        if abs(m[a] - m[b]) <= 1e-9 * max(abs(m[a]), abs(m[b])):
+            return 0
+        return 1 if m[a] > m[b] else -1
+    names = sorted(med_old)
+    reversed_pairs = [f"{a} / {b}" for i, a in enumerate(names) for b in names[i + 1:]
+                      if order(med_old, a, b) * order(med_new, a, b) < 0]
+    ties = sum(1 for i, a in enumerate(names) for b in names[i + 1:]
+               if (order(med_old, a, b) == 0) != (order(med_new, a, b) == 0))
+    if not reversed_pairs and not ties:
+        return "the same"
+    return (f"{len(reversed_pairs)} pairs reversed ({', '.join(reversed_pairs)}), "
+            f"{ties} ties made or broken")
+
+
+def held_out_tables(p, overall, old_suites, suites_dir):
+    """The held-out and full-task evaluations of each suite, old against new: per problem the
+    largest relative change of a design's or the reference's value, the order of the designers
+    by median, and how many designs fall below the reference gains."""
+    changed = total = 0
+    p("\n## Held-out and full-task evaluations (each best design evaluated afresh)\n")
+    p("| suite | file | problem | designs | largest relative change | where | order of the "
+      "designers by median | designs below the reference, before and after |")
+    p("|---|---|---|---|---|---|---|---|")
+    for suite in sorted(os.listdir(suites_dir)):
+        for name in ("held_out.csv", "full_task.csv"):
+            new_path = os.path.join(suites_dir, suite, name)
+            old_path = os.path.join(old_suites, suite, name)
+            if not (os.path.exists(new_path) and os.path.exists(old_path)):
+                continue
+            old = {(r["problem"], r["designer"], r["seed"]): r for r in rows(old_path)}
+            by_problem = {}
+            for r in rows(new_path):
+                by_problem.setdefault(r["problem"], []).append(r)
+            for problem, rs in by_problem.items():
+                worst, where, per_old, per_new = 0.0, "", {}, {}
+                below = [0, 0]
+                for r in rs:
+                    o = old[(r["problem"], r["designer"], r["seed"])]
+                    for col in ("held_out", "reference_held_out"):
+                        d = rel(float(r[col]), float(o[col]))
+                        if d > worst:
+                            worst, where = d, f"{r['designer']} seed {r['seed']} {col}"
+                    per_old.setdefault(r["designer"], []).append(float(o["held_out"]))
+                    per_new.setdefault(r["designer"], []).append(float(r["held_out"]))
+                    below[0] += o["loses_to_reference"] == "1"
+                    below[1] += r["loses_to_reference"] == "1"
+                same = order_change({d: statistics.median(v) for d, v in per_old.items()},
+                                    {d: statistics.median(v) for d, v in per_new.items()})
+                total += 1
+                changed += same != "the same" or below[0] != below[1]
+                overall.append((worst, f"{suite} {name} {problem}: {where}"))
+                p(f"| {suite} | `{name}` | {problem} | {len(rs)} | {worst:.3g} | {where} | {same} "
+                  f"| {below[0]}, {below[1]} |")
+    return changed, total
+
+
+def main(old_dir, new_dir, suites_dir, old_suites=None):
     out = []
     p = out.append
     p("# Re-baselining: evaluator version 1 to 2\n")
@@ -128,24 +191,15 @@ def main(old_dir, new_dir, suites_dir):
             for d, v in per.items():
                 med_old[d] = statistics.median(x for x, _ in v)
                 med_new[d] = statistics.median(y for _, y in v)
-            # a pair of designers whose order by median reverses (medians within 1e-9 of each
-            # other are a tie, which no reordering of ties counts as a change)
-            def order(m, a, b):
-                if abs(m[a] - m[b]) <= 1e-9 * max(abs(m[a]), abs(m[b])):
-                    return 0
-                return 1 if m[a] > m[b] else -1
-            names = sorted(per)
-            reversed_pairs = [f"{a} / {b}" for i, a in enumerate(names) for b in names[i + 1:]
-                              if order(med_old, a, b) * order(med_new, a, b) < 0]
-            ties = sum(1 for i, a in enumerate(names) for b in names[i + 1:]
-                       if (order(med_old, a, b) == 0) != (order(med_new, a, b) == 0))
-            same = "the same" if not reversed_pairs and not ties else \
-                f"{len(reversed_pairs)} pairs reversed ({', '.join(reversed_pairs)}), " \
-                f"{ties} ties made or broken"
+            same = order_change(med_old, med_new)
             overall.append((worst, f"{suite} {problem}: {where}"))
             rankings += 1
             rankings_changed += same != "the same"
             p(f"| {suite} | {problem} | {len(rs)} | {worst:.3g} | {where} | {same} |")
+    if old_suites:
+        held_changed, held_total = held_out_tables(p, overall, old_suites, suites_dir)
+        rankings += held_total
+        rankings_changed += held_changed
     w = max(overall, key=lambda t: t[0]) if overall else (0, "")
     p(f"\n**Largest relative change of any number above: {w[0]:.3g}** ({w[1]}).")
     out.insert(2, f"**Summary: {len(flips)} of {len(old_c)} claim verdicts changed; "
@@ -158,13 +212,20 @@ def main(old_dir, new_dir, suites_dir):
       "--out results/suites/NAME --reevaluate --threads 2   # every suite")
     p("    PYTHONPATH=build/release/python python3 benchmarks/suites/python/run.py "
       "--out results/suites/python --reevaluate")
+    if old_suites:
+        p("    ./build/release/experiments/ismc bench suite --suite benchmarks/suites/task-designs.yaml "
+          "--out results/suites/task-designs --summary-only --threads 2   # held-out, afresh")
+        p("    PYTHONPATH=build/release/python python3 benchmarks/suites/python/run.py "
+          "--out results/suites/python --summary-only   # full task, afresh")
+        p("    git archive <version-1 commit> results/suites/task-designs/held_out.csv "
+          "results/suites/python/full_task.csv | tar -x -C /tmp/old")
     p("    python3 benchmarks/rebaseline_table.py /tmp/old/results/paper results/paper "
-      "results/suites > results/REBASELINE.md")
+      f"results/suites{' /tmp/old/results/suites' if old_suites else ''} > results/REBASELINE.md")
     print("\n".join(out))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (4, 5):
         print(__doc__.strip(), file=sys.stderr)
         sys.exit(2)
     main(*sys.argv[1:])

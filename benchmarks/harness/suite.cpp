@@ -296,12 +296,13 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
     // the reference gains' fitness (the scenario's own gains, the same in every run of the
     // problem)
     double reference = std::nan("");
-    HeldOutSet held_out(p);  // evaluated only if the problem lists held-out instances
+    // evaluated only if the problem lists held-out instances
+    HeldOutSet held_out(p, "held_out.json", spec.threads);
     std::vector<HeldOutRun> held_out_runs;
     // a problem on a shorter horizon: its best designs on the full task, as one more instance
     SuiteProblem on_full_task = p;
     on_full_task.held_out = p.full_task;
-    HeldOutSet full_task(on_full_task, "full_task.json");
+    HeldOutSet full_task(on_full_task, "full_task.json", spec.threads);
     std::vector<HeldOutRun> full_task_runs;
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
       const std::string& d = spec.designers[di];

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "benchmarks/harness/stats.hpp"
+#include "core/design/batch.hpp"
 #include "core/design/design_run.hpp"
 #include "core/io/scenario.hpp"
 #include "core/sim/outputs.hpp"
@@ -166,24 +167,27 @@ HeldOutEvaluation HeldOutSet::of_run(const std::string& run_dir, const nlohmann:
     std::ifstream in(cache);
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     if (!j.is_discarded() && j.value("instances", nlohmann::json()) == instances &&
-        j.value("best", nlohmann::json()) == result["best"]) {
+        j.value("best", nlohmann::json()) == result["best"] &&
+        j.value("evaluator_version", 1) == kEvaluatorVersion) {
       e.fitness = j["fitness"].get<std::vector<double>>();
       e.reference = j["reference"].get<std::vector<double>>();
     }
   }
   if (e.fitness.empty()) {
     build();
-    for (std::size_t i = 0; i < evaluators_.size(); ++i) {
+    e.fitness.assign(evaluators_.size(), 0.0);
+    e.reference = reference_;
+    parallel_for(static_cast<int>(evaluators_.size()), threads_, [&](int i) {
       const DesignSpace& space = evaluators_[i]->space();
       Point x;
       // (a double default: NAN alone is a float, and value() would round every coordinate to it)
       for (const auto& v : space.variables)
         x.push_back(result["best"].value(v.name, std::numeric_limits<double>::quiet_NaN()));
-      e.fitness.push_back(evaluators_[i]->evaluate(x).fitness);
-      e.reference.push_back(reference_[i]);
-    }
+      e.fitness[i] = evaluators_[i]->evaluate(x).fitness;
+    });
     nlohmann::json j{{"instances", instances},
                      {"best", result["best"]},
+                     {"evaluator_version", kEvaluatorVersion},
                      {"fitness", e.fitness},
                      {"reference", e.reference}};
     write_file_atomic(cache, j.dump(2) + "\n");

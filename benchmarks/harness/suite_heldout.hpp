@@ -48,11 +48,13 @@ struct HeldOutEvaluation {
 // The held-out instances of one problem, their evaluators built once, when first needed.
 class HeldOutSet {
  public:
-  // `cache`: the file in each run's folder that keeps its evaluations
-  explicit HeldOutSet(const SuiteProblem& p, std::string cache = "held_out.json")
-      : p_(p), cache_(std::move(cache)) {}
+  // `cache`: the file in each run's folder that keeps its evaluations; `threads`: OpenMP threads
+  // for the instances of a run (the values do not depend on it)
+  explicit HeldOutSet(const SuiteProblem& p, std::string cache = "held_out.json", int threads = 1)
+      : p_(p), cache_(std::move(cache)), threads_(threads) {}
   // The run's best design (from its result.json) on every instance; cached in the run's folder
-  // and recomputed when the instances differ from the cached ones.
+  // and recomputed when the instances, the design or the evaluator version (kEvaluatorVersion;
+  // a cache without one is version 1's) differ from the cached ones.
   HeldOutEvaluation of_run(const std::string& run_dir, const nlohmann::json& result);
   // The scenario of instance i (the problem's, then the instance's overrides).
   Scenario scenario(std::size_t i) const;
@@ -61,6 +63,7 @@ class HeldOutSet {
   void build();
   const SuiteProblem& p_;
   std::string cache_;
+  int threads_;
   std::vector<std::unique_ptr<FitnessEvaluator>> evaluators_;
   std::vector<double> reference_;
 };

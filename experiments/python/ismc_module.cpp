@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -351,6 +352,18 @@ int run_suite(const std::string& suite, const std::string& out, int max_runs, bo
   return bench::run_suite(spec, out, false, max_runs, {}, force);
 }
 
+// `ismc bench suite --summary-only` from Python: the summary of every finished run, written again
+// (a suite with Python designers loads only here). No run is made, so the runs' evaluator version
+// does not matter; held-out and full-task evaluations of another version are recomputed.
+void summarise_suite(const std::string& suite, const std::string& out) {
+  const bench::SuiteSpec spec = bench::load_suite(suite);
+  if (!std::filesystem::is_directory(out + "/runs"))
+    throw InputError(
+        bad_value("out", "", out, "the out folder of a suite run", "it holds no runs/ folder"));
+  py::gil_scoped_release release;
+  bench::summarise_suite(spec, out);
+}
+
 // `ismc bench suite --reevaluate` from Python (a suite with Python designers loads only here): the
 // counts, and out/reevaluation.csv written.
 py::dict reevaluate_suite(const std::string& suite, const std::string& out, int threads) {
@@ -444,6 +457,9 @@ PYBIND11_MODULE(ismc, m) {
         py::arg("force") = false,
         "Run a suite file's pending runs here (Python designers included) and summarise it, as "
         "`ismc bench suite`; returns the number of runs done now.");
+  m.def("summarise_suite", &summarise_suite, py::arg("suite"), py::arg("out"),
+        "Write the summary of every finished run of a suite again, as `ismc bench suite "
+        "--summary-only`; runs nothing.");
   m.def("reevaluate_suite", &reevaluate_suite, py::arg("suite"), py::arg("out"),
         py::arg("threads") = 1,
         "Evaluate every finished run's best design again, as `ismc bench suite --reevaluate`: "

@@ -100,6 +100,32 @@ TEST(HeldOut, DesignsNeverSeeTheHeldOutInstancesWhichAreReportedPerDesigner) {
         EXPECT_NE(mean, result["fitness"].get<double>());
       }
     }
+  // a cache is kept only for the evaluator version that wrote it: a changed fitness under this
+  // version is read back as it stands (the cache is used), the same file marked version 1 (or
+  // with no version, as version 1 wrote them) is recomputed
+  {
+    const std::string run = out + "/runs/quick/random/seed-1";
+    const auto result = nlohmann::json::parse(test::slurp(run + "/result.json"));
+    auto cached = nlohmann::json::parse(test::slurp(run + "/held_out.json"));
+    EXPECT_EQ(cached["evaluator_version"], kEvaluatorVersion);
+    const std::vector<double> right = cached["fitness"].get<std::vector<double>>();
+    std::vector<double> planted(right.size(), 0.25);
+    cached["fitness"] = planted;
+    std::ofstream(run + "/held_out.json") << cached.dump();
+    EXPECT_EQ(HeldOutSet(p).of_run(run, result).fitness, planted);
+    for (const bool drop : {false, true}) {
+      auto old = cached;
+      if (drop)
+        old.erase("evaluator_version");
+      else
+        old["evaluator_version"] = 1;
+      std::ofstream(run + "/held_out.json") << old.dump();
+      EXPECT_EQ(HeldOutSet(p, "held_out.json", 2).of_run(run, result).fitness, right);
+      const auto rewritten = nlohmann::json::parse(test::slurp(run + "/held_out.json"));
+      EXPECT_EQ(rewritten["evaluator_version"], kEvaluatorVersion);
+      EXPECT_EQ(rewritten["fitness"].get<std::vector<double>>(), right);
+    }
+  }
   // the summary's section names the instances and has a row per designer
   const std::string md = test::slurp(out + "/summary.md");
   EXPECT_NE(md.find("### Held-out validation"), std::string::npos) << md;

@@ -222,6 +222,16 @@ class PythonDesignerInSuite(unittest.TestCase):
                 rows = {r["designer"]: r for r in csv.DictReader(f)}
             self.assertEqual(rows["py_random"]["runs"], "2")
             self.assertEqual(rows["random"]["runs"], "2")
+            # the summary alone, written again from the runs (a suite with a Python designer
+            # loads only here): the same tables, and none without its runs
+            for table in TABLES:
+                os.remove(os.path.join(whole, table))
+            ismc.summarise_suite(suite, whole)
+            for table in TABLES:
+                with open(os.path.join(whole, table)) as a, open(os.path.join(part, table)) as b:
+                    self.assertEqual(a.read(), b.read(), table)
+            with self.assertRaisesRegex(ismc.InputError, "holds no runs/ folder"):
+                ismc.summarise_suite(suite, os.path.join(tmp, "nowhere"))
 
 
 class ScipyDesigner(unittest.TestCase):

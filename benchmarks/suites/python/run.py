@@ -38,8 +38,15 @@ def main():
     p.add_argument("--reevaluate", action="store_true",
                    help="run nothing: evaluate every finished run's best design again "
                         "(as ismc bench suite --reevaluate); exit 1 if one differs")
+    p.add_argument("--summary-only", action="store_true",
+                   help="run nothing: write the summary of the finished runs again "
+                        "(as ismc bench suite --summary-only)")
     a = p.parse_args()
     register()
+    if a.summary_only:
+        ismc.summarise_suite(a.suite, a.out)
+        print(f"suite summary: {a.out}/summary.md")
+        return
     if a.reevaluate:
         r = ismc.reevaluate_suite(a.suite, a.out, threads=2)
         worst = f" ({r['worst']})" if r["worst"] else ""
