@@ -240,8 +240,6 @@ std::string lockstep_unsupported(const LoopScenario& s, const std::string& contr
     return "it serves task-ismc, smc, ctc, hybrid-ismc and pid, not " + controller;
   if (s.plant.engine != "closed-form")
     return "it simulates the closed-form plant, not plant.engine " + s.plant.engine;
-  const MeasurementParams& m = s.measurement;
-  if (m.exact) return "it needs the measurement chain (measurement.exact is true)";
   return {};
 }
 
@@ -282,12 +280,16 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
   u.leg_length_min = sp.leg_length_min;
   u.leg_length_max = sp.leg_length_max;
   u.max_jacobian_condition = sp.max_jacobian_condition;
-  u.quantization = s.measurement.length_quantization;
+  // measurement.exact: the controller sees the true state, no sensor and no estimator
+  // (MeasurementChain::sample)
+  const bool exact = s.measurement.exact;
+  u.exact_measurement = exact;
+  u.quantization = exact ? 0.0 : s.measurement.length_quantization;
   u.fk_iterations = s.measurement.fk_iterations;
   u.fk_tolerance = s.measurement.fk_tolerance;
   u.fk_failure_residual = s.measurement.fk_failure_residual;
-  u.length_noise = s.measurement.length_noise;
-  u.rate_noise = s.measurement.rate_noise;
+  u.length_noise = exact ? 0.0 : s.measurement.length_noise;
+  u.rate_noise = exact ? 0.0 : s.measurement.rate_noise;
   u.draw = &draw;
   // the actuator's constants as LegActuators::step computes them
   const ActuatorParams& act = s.plant.actuator;

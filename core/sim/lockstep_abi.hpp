@@ -35,7 +35,8 @@ struct Setup {
   double control_period;
   double hold;  // hold interval of the controller's model terms (0: at the sample)
   double leg_length_min, leg_length_max, max_jacobian_condition;
-  double quantization;  // 0: none
+  bool exact_measurement;  // measurement.exact: the true state, no sensor or estimator
+  double quantization;     // 0: none
   // sensor noise (standard deviations; 0: none) and one sample's standard normal draws of one
   // lane's engine, in the scalar chain's order (leg by leg, length then rate, each only if on)
   double length_noise, rate_noise;

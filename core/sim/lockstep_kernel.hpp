@@ -843,28 +843,37 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
           qd_meas[i] = qd_meas[i] + B(S.rate_noise) * B::load_aligned(z_rate[i]);
         if (S.quantization > 0) q_m[i] = B(S.quantization) * round(q_m[i] / B(S.quantization));
       }
-      // estimator: warm-started Newton forward kinematics (core/model/kinematics.cpp)
-      if (!warm_ready) kinematics(S.plant, X_hat, k_hat);
-      warm_ready = true;
-      B residual = max_abs_diff(k_hat.q, q_m);
-      Mask going = live;
       Lu lu;
-      for (int it = 0; it < S.fk_iterations; ++it) {
-        going = going & (residual > tol);
-        if (!any(going)) break;
-        B rhs[6], dX[6];
-        for (int i = 0; i < 6; ++i) rhs[i] = q_m[i] - k_hat.q[i];
+      if (S.exact_measurement) {
+        // measurement.exact (MeasurementChain::sample): the true pose, rate and kinematics
+        for (int i = 0; i < 6; ++i) {
+          X_hat[i] = x.X[i];
+          Xd_hat[i] = x.Xd[i];
+        }
+        k_hat = k;
+      } else {
+        // estimator: warm-started Newton forward kinematics (core/model/kinematics.cpp)
+        if (!warm_ready) kinematics(S.plant, X_hat, k_hat);
+        warm_ready = true;
+        B residual = max_abs_diff(k_hat.q, q_m);
+        Mask going = live;
+        for (int it = 0; it < S.fk_iterations; ++it) {
+          going = going & (residual > tol);
+          if (!any(going)) break;
+          B rhs[6], dX[6];
+          for (int i = 0; i < 6; ++i) rhs[i] = q_m[i] - k_hat.q[i];
+          lu_factor(k_hat.JX, false, lu);
+          lu_solve(lu, rhs, dX);
+          going = going & all_finite(dX);
+          for (int i = 0; i < 6; ++i) X_hat[i] = select(going, X_hat[i] + dX[i], X_hat[i]);
+          kinematics(S.plant, X_hat, k_hat);
+          residual = select(going, max_abs_diff(k_hat.q, q_m), residual);
+        }
         lu_factor(k_hat.JX, false, lu);
-        lu_solve(lu, rhs, dX);
-        going = going & all_finite(dX);
-        for (int i = 0; i < 6; ++i) X_hat[i] = select(going, X_hat[i] + dX[i], X_hat[i]);
-        kinematics(S.plant, X_hat, k_hat);
-        residual = select(going, max_abs_diff(k_hat.q, q_m), residual);
+        lu_solve(lu, qd_meas, Xd_hat);
+        const Mask fk_bad = live & ((residual > B(S.fk_failure_residual)) | !all_finite(X_hat));
+        if (any(fk_bad)) fail(fk_bad, Status::fk_failed, residual, t, 0);
       }
-      lu_factor(k_hat.JX, false, lu);
-      lu_solve(lu, qd_meas, Xd_hat);
-      const Mask fk_bad = live & ((residual > B(S.fk_failure_residual)) | !all_finite(X_hat));
-      if (any(fk_bad)) fail(fk_bad, Status::fk_failed, residual, t, 0);
       if (!any(live)) break;
 
       // the control law (core/control/<law>.cpp): one law for every lane of a pack

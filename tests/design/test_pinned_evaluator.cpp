@@ -1,10 +1,10 @@
 // The evaluator's choice of path pinned to its rules (issue 25 item 7): `ismc design` prints
 // FitnessEvaluator::evaluator(), and a suite's timings depend on it. Lock-step serves every
-// controller on the closed-form plant with the measurement chain (sensor noise included) and
-// without actuator dynamics, on every plant of fitness.perturbations, unless a fitness factor
-// needs the true perturbation; anything else is the scalar path with the first reason. Each case
-// sits at the edge a one-line slip would move (the smallest noise is still lock-step, the second
-// plant counts too, an odd batch fills a last partial pack, ISMC_SIMD may name the widest set).
+// controller on the closed-form plant, with the measurement chain (sensor noise included) or the
+// exact measurement, on every plant of fitness.perturbations, unless a fitness factor needs the
+// true perturbation; anything else is the scalar path with the first reason. Each case sits at
+// the edge a one-line slip would move (the smallest noise is still lock-step, the second plant's
+// chain counts too, an odd batch fills a last partial pack, ISMC_SIMD may name the widest set).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -43,16 +43,13 @@ TEST_F(PinnedEvaluator, TheQuickTaskIsmcProblemIsOnTheLockStepPathWithTheSetsLan
   EXPECT_EQ(lanes_of(SimdSet::avx512), 8);
 }
 
-TEST_F(PinnedEvaluator, NoInstructionSetOrTheExactMeasurementIsTheScalarPathWithItsReason) {
+TEST_F(PinnedEvaluator, NoInstructionSetIsTheScalarPathWithItsReasonAndTheExactMeasurementIsNot) {
   EXPECT_EQ(path(SimdSet::none), std::string(kScalar) +
                                      "the instruction set is none (ISMC_SIMD, or asked for the "
                                      "scalar path))");
+  // measurement.exact (the true state for the controller) is the kernel's too
   s.measurement.exact = true;
-  EXPECT_EQ(path(),
-            std::string(kScalar) + "it needs the measurement chain (measurement.exact is true))");
-  // the problem's reason comes before the instruction set's
-  EXPECT_EQ(path(SimdSet::none),
-            std::string(kScalar) + "it needs the measurement chain (measurement.exact is true))");
+  EXPECT_EQ(path(), "lock-step (sse2, 2 lanes)");
 }
 
 // Sensor noise, down to the smallest positive double, stays on the lock-step path, and a noisy
@@ -74,15 +71,29 @@ TEST_F(PinnedEvaluator, SensorNoiseOfAnySizeOnLengthsOrRatesStaysLockStep) {
 
 // Every plant of fitness.perturbations is asked: the second one's exact measurement puts the
 // whole problem on the scalar path; without it, both plants are lock-step.
-TEST_F(PinnedEvaluator, EveryPlantOfThePerturbationListDecidesNotOnlyTheFirst) {
-  s.fitness = fitness_config_from(
-      YAML::Load("{perturbations: [{platform_mass_factor: 1.4}, {platform_mass_factor: 0.8}]}"), s);
-  EXPECT_EQ(path(), "lock-step (sse2, 2 lanes)");
-  s.fitness =
-      fitness_config_from(YAML::Load("{perturbations: [{platform_mass_factor: 1.4}, "
-                                     "{platform_mass_factor: 0.8, measurement: {exact: true}}]}"),
-                          s);
-  EXPECT_EQ(path().rfind(std::string(kScalar) + "it needs the measurement chain", 0), 0u) << path();
+// Each plant of the perturbation list has its own measurement chain on the kernel: the second
+// plant's exact measurement changes the evaluation, which stays lock-step and the one-lane
+// evaluation's bit for bit.
+TEST_F(PinnedEvaluator, EveryPlantOfThePerturbationListKeepsItsOwnMeasurementChain) {
+  const auto evaluate = [&](const char* second) {
+    s.fitness = fitness_config_from(
+        YAML::Load(std::string("{aggregate: worst, perturbations: [{platform_mass_factor: 1.4}, "
+                               "{platform_mass_factor: 0.8, measurement: {length_noise: 1.0e-6, "
+                               "exact: ") +
+                   second + "}}]}"),
+        s);
+    const FitnessEvaluator f(s, paper_box("task-ismc"), SimdSet::sse2);
+    EXPECT_EQ(f.evaluator(), "lock-step (sse2, 2 lanes)");
+    Point x;  // the middle of the paper box
+    for (std::size_t i = 0; i < f.space().lower().size(); ++i)
+      x.push_back(0.5 * (f.space().lower()[i] + f.space().upper()[i]));
+    const Evaluation one = f.evaluate(x);
+    const Evaluation pack = f.evaluate_batch({x, x}, 1)[1];
+    EXPECT_EQ(one.terms, pack.terms);
+    EXPECT_EQ(one.reason, "");
+    return one.terms;
+  };
+  EXPECT_NE(evaluate("false"), evaluate("true"));
 }
 
 // Every controller is lock-step; a factor that needs the true perturbation is scalar, naming it.

@@ -185,8 +185,8 @@ TEST(Lockstep, ServesEveryControllerWithNoiseOnTheClosedFormPlantAndSaysWhyNotOt
   for (const char* c : {"task-ismc", "smc", "ctc", "hybrid-ismc", "pid"})
     EXPECT_EQ(lockstep_unsupported(s, c), "") << c;
   EXPECT_NE(lockstep_unsupported(s, "lqr").find("not lqr"), std::string::npos);
-  s.measurement.exact = true;
-  EXPECT_NE(lockstep_unsupported(s, "pid").find("measurement.exact"), std::string::npos);
+  s.measurement.exact = true;  // the true state for the controller: served too
+  EXPECT_EQ(lockstep_unsupported(s, "pid"), "");
   s = load_scenario("experiments/scenarios/quick.yaml");
   s.design =
       design_section_from(YAML::Load("{space: [{name: K_1, lower: 100, upper: 1.0e5}]}"), s.source);

@@ -65,6 +65,7 @@ struct Config {
   int control_every;
   bool hold;
   bool actuator = false;  // a 60 Hz lag with force and rate limits (plant.actuator)
+  bool exact = false;     // measurement.exact: the true state for the controller
 };
 const Config kConfigs[] = {
     {"full model, no noise", false, false, false, 1, true},
@@ -74,11 +75,13 @@ const Config kConfigs[] = {
     {"control every 4 steps, hold compensation, noise", true, false, false, 4, true},
     {"control every 4 steps, no hold compensation, noise", true, false, false, 4, false},
     {"actuators: 60 Hz lag, force and rate limits, noise", true, false, false, 1, true, true},
+    {"exact measurement", false, false, false, 1, true, false, true},
 };
 
 Scenario scenario_of(const Config& c, const std::string& controller) {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
   s.model.massless_legs = c.massless;
+  s.measurement.exact = c.exact;
   if (c.noise) {
     s.measurement.length_noise = 3e-7;
     s.measurement.rate_noise = 2e-5;
@@ -275,7 +278,7 @@ TEST(LockstepLaws, TheCountedOneLaneKernelGivesEverySimdLanesBitsForEveryLaw) {
         ++compared;
       }
     }
-  EXPECT_EQ(compared, 5 * 6 * 8);
+  EXPECT_EQ(compared, 5 * 7 * 8);
   EXPECT_GE(failed, 1);
 }
 

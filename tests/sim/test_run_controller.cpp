@@ -88,6 +88,7 @@ const Variant kVariants[] = {
        s.simulation.control_every = 4;
        s.simulation.hold_compensation = false;
      }},
+    {"exact measurement", [](Scenario& s) { s.measurement.exact = true; }},
     {"lagging, force-limited legs",
      [](Scenario& s) {
        s.plant.actuator.model = ActuatorModel::first_order;
@@ -129,7 +130,7 @@ TEST(RunController, TheOneLaneKernelIsAPacksLaneAndLogsClosedLoopRunsSeriesToTol
       failed += !ref.ok();
       ++runs;
     }
-  EXPECT_EQ(runs, 25);
+  EXPECT_EQ(runs, 30);
   // pid's scenario gains are unstable at quick.yaml's 1 ms sample, so its runs fail part-way:
   // the series of a failing run are compared too
   EXPECT_GE(failed, 1);
@@ -160,11 +161,11 @@ TEST(RunController, WhereTheKernelDoesNotServeTheLoopItRunsClosedLoopRunAndSaysW
   const SimulationResult r = run_controller(loop, "task-ismc", truth, &path);
   EXPECT_EQ(path, "ClosedLoop::run (the kernel does not compute unmatched_true)");
   EXPECT_GT(r.metrics.unmatched_true, 0.0);  // only ClosedLoop::run computes it
-  s.measurement.exact = true;
-  const ClosedLoop exact(s);
-  run_controller(exact, "smc", {}, &path);
-  EXPECT_EQ(path.rfind("ClosedLoop::run (", 0), 0u) << path;
-  EXPECT_NE(path.find("measurement.exact"), std::string::npos) << path;
+  const Disturbance push = [](double, const PlantState&) { return Vec6::Zero().eval(); };
+  RunOptions pushed;
+  pushed.disturbance = &push;
+  run_controller(loop, "smc", pushed, &path);
+  EXPECT_EQ(path, "ClosedLoop::run (the kernel has no disturbance input)");
 }
 
 }  // namespace
