@@ -130,6 +130,7 @@ target_link_libraries(test_run_folders PRIVATE ismc_bench_harness)
 target_link_libraries(test_typed_configuration PRIVATE ismc_bench_harness)
 target_link_libraries(test_suite_weights PRIVATE ismc_bench_harness)
 target_link_libraries(test_held_out PRIVATE ismc_bench_harness)
+target_link_libraries(test_micro_markdown PRIVATE ismc_bench_harness)
 # the claims and their verdict rules are part of the ismc program, not of a library
 target_sources(test_verdict_rules PRIVATE
   ${PROJECT_SOURCE_DIR}/experiments/reproduction/verdict_rules.cpp

@@ -67,15 +67,21 @@ std::string micro_markdown(const nlohmann::json& j) {
        << "): closed-form " << cf << ", MuJoCo " << mj << "; MuJoCo / closed-form = " << mj / cf
        << "\n";
   }
-  // the scalar and the lock-step evaluator on the same 8 paper-scenario candidates
-  const nlohmann::json* batch[2] = {nullptr, nullptr};
-  for (const auto& b : j) {
-    if (b["name"] == "BM_PaperBatchOf8/lockstep:0/iterations:2") batch[0] = &b;
-    if (b["name"] == "BM_PaperBatchOf8/lockstep:1/iterations:2") batch[1] = &b;
-  }
-  if (batch[0] && batch[1]) {
+  // the scalar and the lock-step evaluator on the same 8 candidates, for each configuration that
+  // was measured on both (the paper scenario, the hybrid, sensor noise)
+  for (const char* config : {"Paper", "Hybrid", "NoisyTask"}) {
+    const std::string name = std::string("BM_") + config + "BatchOf8/lockstep:";
+    const nlohmann::json* batch[2] = {nullptr, nullptr};
+    for (const auto& b : j)
+      for (int path = 0; path < 2; ++path)
+        if (b["name"] == name + std::to_string(path) + "/iterations:2") batch[path] = &b;
+    if (!batch[0] || !batch[1]) continue;
     const double sc = (*batch[0])["median_cpu_time"], ls = (*batch[1])["median_cpu_time"];
-    os << "\n8 paper-scenario evaluations on one core (median CPU time, "
+    const char* what = config == std::string("Paper") ? "paper-scenario evaluations"
+                       : config == std::string("Hybrid")
+                           ? "hybrid ISMC evaluations (paper scenario)"
+                           : "noisy task-space ISMC evaluations";
+    os << "\n8 " << what << " on one core (median CPU time, "
        << (*batch[0])["unit"].get<std::string>() << "): scalar " << sc << ", lock-step " << ls
        << "; scalar / lock-step = " << sc / ls << " (evaluations per second per core)\n";
   }

@@ -41,6 +41,11 @@ TEST_F(PinnedEvaluator, TheQuickTaskIsmcProblemIsOnTheLockStepPathWithTheSetsLan
   EXPECT_EQ(lanes_of(SimdSet::sse2), 2);
   EXPECT_EQ(lanes_of(SimdSet::avx2), 4);
   EXPECT_EQ(lanes_of(SimdSet::avx512), 8);
+  // the unit MPI ranks share a batch in (core/parallel/mpi_batch.hpp): the pack, or one point
+  EXPECT_EQ(FitnessEvaluator(s, paper_box("task-ismc"), SimdSet::sse2).pack_width(), 2);
+  EXPECT_EQ(FitnessEvaluator(s, paper_box("task-ismc"), SimdSet::none).pack_width(), 1);
+  s.fitness = fitness_config_from(YAML::Load("{factors: [c_s, unmatched_true]}"), s);
+  EXPECT_EQ(FitnessEvaluator(s, paper_box("task-ismc"), SimdSet::sse2).pack_width(), 1);
 }
 
 TEST_F(PinnedEvaluator, NoInstructionSetIsTheScalarPathWithItsReasonAndTheExactMeasurementIsNot) {
