@@ -101,6 +101,11 @@ def held_out_tables(p, overall, old_suites, suites_dir):
             for problem, rs in by_problem.items():
                 worst, where, per_old, per_new = 0.0, "", {}, {}
                 below = [0, 0]
+                missing = [r for r in rs if (r["problem"], r["designer"], r["seed"]) not in old]
+                for r in missing:
+                    p(f"| {suite} | `{name}` | {problem} | {r['designer']} seed {r['seed']} | "
+                      "no value before | | | |")
+                rs = [r for r in rs if r not in missing]
                 for r in rs:
                     o = old[(r["problem"], r["designer"], r["seed"])]
                     for col in ("held_out", "reference_held_out"):
@@ -130,6 +135,10 @@ def main(old_dir, new_dir, suites_dir, old_suites=None):
       "sine, cosine and tanh (`core/sim/lane_math.hpp`, within 2 ulp of the C library's) instead "
       "of the C library's. Written by "
       "`benchmarks/rebaseline_table.py`; the commands are at the end.\n")
+    p("Version 3 moved only `measurement.exact` to the kernel, which no committed result uses: "
+      "`results/paper` made again on version 3 is version 2's bit for bit apart from timings "
+      "(`benchmarks/same_reproduction.py`: 37 files, 0 differ), so every number below is "
+      "version 3's too. The held-out caches were recomputed on version 3.\n")
     overall = []
     rankings = rankings_changed = 0
     p("## The paper reproduction (`results/paper`)\n")

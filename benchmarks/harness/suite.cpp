@@ -244,7 +244,8 @@ void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& ru
   if (!o.interrupted) write_file_atomic(dir + "/result.json", o.result_json);  // marks it done
 }
 
-void summarise_suite(const SuiteSpec& spec, const std::string& out) {
+void summarise_suite(const SuiteSpec& spec, const std::string& out, int threads) {
+  const int evaluation_threads = threads > 0 ? threads : spec.threads;
   std::ostringstream md, fixed, ecdf, conv, ranks, timing, held_csv;
   std::ostringstream hv_runs, hv_fixed, hv_ranks, hv_ecdf, attainment;  // fronts (suite_fronts)
   std::ostringstream full_csv;  // the full-task re-evaluation, as held_out.csv
@@ -297,12 +298,12 @@ void summarise_suite(const SuiteSpec& spec, const std::string& out) {
     // problem)
     double reference = std::nan("");
     // evaluated only if the problem lists held-out instances
-    HeldOutSet held_out(p, "held_out.json", spec.threads);
+    HeldOutSet held_out(p, "held_out.json", evaluation_threads);
     std::vector<HeldOutRun> held_out_runs;
     // a problem on a shorter horizon: its best designs on the full task, as one more instance
     SuiteProblem on_full_task = p;
     on_full_task.held_out = p.full_task;
-    HeldOutSet full_task(on_full_task, "full_task.json", spec.threads);
+    HeldOutSet full_task(on_full_task, "full_task.json", evaluation_threads);
     std::vector<HeldOutRun> full_task_runs;
     for (std::size_t di = 0; di < spec.designers.size(); ++di) {
       const std::string& d = spec.designers[di];

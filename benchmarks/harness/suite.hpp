@@ -108,7 +108,9 @@ SuiteRunOutput execute_run(const SuiteSpec& spec, const std::string& out, const 
 // Write a run's files atomically, result.json last: it marks the run done.
 void store_run(const SuiteSpec& spec, const std::string& out, const SuiteRun& run,
                const SuiteRunOutput& o);
-// Summarise the run files (also called by run_suite).
-void summarise_suite(const SuiteSpec& spec, const std::string& out);
+// Summarise the run files (also called by run_suite). `threads` > 0: the threads of the
+// evaluations the summary makes itself (held-out and full-task instances); else the suite's.
+// The summary reports spec.threads as the runs' threads either way.
+void summarise_suite(const SuiteSpec& spec, const std::string& out, int threads = 0);
 
 }  // namespace ismc::bench

@@ -26,7 +26,9 @@ namespace ismc {
 //   1: ClosedLoop::run and the lock-step kernel, bit-identical, with the C library's sin, cos, tanh
 //   2: the kernel everywhere it serves a loop, summing in its own order, with its own sin, cos
 //      and tanh (core/sim/lane_math.hpp); ClosedLoop::run elsewhere
-constexpr int kEvaluatorVersion = 2;
+//   3: measurement.exact on the kernel too (it was on ClosedLoop::run); every other evaluation
+//      has version 2's bits, and no committed result uses the exact measurement
+constexpr int kEvaluatorVersion = 3;
 
 class FitnessEvaluator {
  public:

@@ -1,8 +1,8 @@
 #pragma once
 // One closed-loop run of a scenario's controller, on the implementation that serves it: the
 // kernel's one lane (core/sim/lockstep_kernel.hpp) wherever the kernel has the loop, else
-// ClosedLoop::run (the MuJoCo plant, controllers of plugins, exact measurement, disturbances and
-// the true perturbation). What ismc simulate, ismc reproduce and the Python module run.
+// ClosedLoop::run (the MuJoCo plant, controllers of plugins, disturbances and the true
+// perturbation). What ismc simulate, ismc reproduce and the Python module run.
 #include <string>
 
 #include "core/sim/simulation.hpp"

@@ -55,7 +55,10 @@ Runner add_bench(CLI::App& app) {
   suite->add_option("--shard", a->shard,
                     "K/N: take every N-th run starting at the K-th, so N processes sharing --out "
                     "split the suite (results do not depend on it)");
-  suite->add_option("--threads", a->threads, "threads per run, overriding the suite file's")
+  suite
+      ->add_option("--threads", a->threads,
+                   "threads per run, overriding the suite file's (with --summary-only: the "
+                   "threads of the summary's own held-out evaluations)")
       ->check(CLI::Range(1, 1024));
   suite->add_flag("--force", a->force,
                   "move runs made with another budget, scenario, set list or designer options "
@@ -102,7 +105,9 @@ Runner add_bench(CLI::App& app) {
     } else if (suite->parsed()) {
       bench::SuiteSpec spec = bench::load_suite(a->suite);  // validated before any run
       const bench::SuiteShard shard = bench::parse_shard(a->shard, "option '--shard'");
-      if (a->threads > 0) spec.threads = a->threads;
+      // --summary-only runs nothing: its --threads are the summary's own evaluations', and the
+      // summary still reports the suite file's threads as the runs'
+      if (a->threads > 0 && !a->summary_only) spec.threads = a->threads;
       if (a->reevaluate) {
         if (world().rank != 0) return 0;
         if (!std::filesystem::is_directory(a->out + "/runs"))
@@ -121,7 +126,7 @@ Runner add_bench(CLI::App& app) {
         if (!std::filesystem::is_directory(a->out + "/runs"))
           throw InputError(bad_value("--out", "", a->out, "the --out of a suite run",
                                      "it holds no runs/ folder"));
-        bench::summarise_suite(spec, a->out);
+        bench::summarise_suite(spec, a->out, a->threads);
         if (!a->no_plots) run_plot_script("plot_suite.py", a->out);
         std::cout << "suite summary: " << a->out << "/summary.md\n";
         return 0;

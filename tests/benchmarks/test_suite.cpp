@@ -169,6 +169,15 @@ TEST(Suite, GzipHistoriesDecompressToThePlainHistoryAndGiveTheSameTables) {
     EXPECT_EQ(test::slurp(dir.file(std::string("plain/") + f)),
               test::slurp(dir.file(std::string("packed/") + f)))
         << f;
+  // --summary-only --threads 3 writes the same summary: those threads are only the summary's own
+  // evaluations', and it still reports the suite file's threads as the runs' (a mislabel once)
+  const std::string summary = test::slurp(dir.file("plain/summary.md"));
+  ASSERT_NE(summary.find(" 1 thread(s)."), std::string::npos) << summary;
+  const auto again =
+      test::run_cli("bench suite --quiet --no-plots --summary-only --threads 3 --suite " + plain +
+                    " --out " + dir.file("plain"));
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(test::slurp(dir.file("plain/summary.md")), summary);
   const auto ex_plain = test::run_cli("export " + dir.file("plain"));
   const auto ex_packed = test::run_cli("export " + dir.file("packed"));
   ASSERT_EQ(ex_packed.code, 0) << ex_packed.err;

@@ -74,8 +74,6 @@ TEST_F(PinnedEvaluator, SensorNoiseOfAnySizeOnLengthsOrRatesStaysLockStep) {
   EXPECT_EQ(fast.fitness, ref.fitness);
 }
 
-// Every plant of fitness.perturbations is asked: the second one's exact measurement puts the
-// whole problem on the scalar path; without it, both plants are lock-step.
 // Each plant of the perturbation list has its own measurement chain on the kernel: the second
 // plant's exact measurement changes the evaluation, which stays lock-step and the one-lane
 // evaluation's bit for bit.
