@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "core/util/errors.hpp"
 #include "core/util/messages.hpp"
@@ -69,7 +70,11 @@ std::string micro_markdown(const nlohmann::json& j) {
   }
   // the scalar and the lock-step evaluator on the same 8 candidates, for each configuration that
   // was measured on both (the paper scenario, the hybrid, sensor noise)
-  for (const char* config : {"Paper", "Hybrid", "NoisyTask"}) {
+  const std::pair<const char*, const char*> kBatches[] = {
+      {"Paper", "paper-scenario evaluations"},
+      {"Hybrid", "hybrid ISMC evaluations (paper scenario)"},
+      {"NoisyTask", "noisy task-space ISMC evaluations"}};
+  for (const auto& [config, what] : kBatches) {
     const std::string name = std::string("BM_") + config + "BatchOf8/lockstep:";
     const nlohmann::json* batch[2] = {nullptr, nullptr};
     for (const auto& b : j)
@@ -77,10 +82,6 @@ std::string micro_markdown(const nlohmann::json& j) {
         if (b["name"] == name + std::to_string(path) + "/iterations:2") batch[path] = &b;
     if (!batch[0] || !batch[1]) continue;
     const double sc = (*batch[0])["median_cpu_time"], ls = (*batch[1])["median_cpu_time"];
-    const char* what = config == std::string("Paper") ? "paper-scenario evaluations"
-                       : config == std::string("Hybrid")
-                           ? "hybrid ISMC evaluations (paper scenario)"
-                           : "noisy task-space ISMC evaluations";
     os << "\n8 " << what << " on one core (median CPU time, "
        << (*batch[0])["unit"].get<std::string>() << "): scalar " << sc << ", lock-step " << ls
        << "; scalar / lock-step = " << sc / ls << " (evaluations per second per core)\n";
