@@ -19,6 +19,7 @@
 // (Setup::draw).
 #include <math.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <xsimd/xsimd.hpp>
@@ -148,12 +149,14 @@ inline void world_inertia(const BodyModel& P, const Kin& k, B (&Iw)[3][3]) {
                       k.R[a][2] * P.platform_inertia[2] * k.R[b][2]);
 }
 
-// StewartModel::mass_matrix
-inline void mass_matrix(const BodyModel& P, const Kin& k, B (&M)[6][6]) {
+// StewartModel::mass_matrix; Iw is world_inertia(P, k), which the bias needs too
+inline void mass_matrix(const BodyModel& P, const Kin& k, const B (&Iw)[3][3], B (&M)[6][6]) {
   B TL[3][3], TR[3][3], BR[3][3];
-  world_inertia(P, k, BR);
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) TL[a][b] = TR[a][b] = B(0.0);
+    for (int b = 0; b < 3; ++b) {
+      TL[a][b] = TR[a][b] = B(0.0);
+      BR[a][b] = Iw[a][b];
+    }
   B sum_alpha(0.0);
   if (!P.massless_legs) {
     V3 alpha_r{B(0.0), B(0.0), B(0.0)};
@@ -210,8 +213,8 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, B (&M)[6][6]) {
 }
 
 // StewartModel::generalized_force: M X_ddot + V X_dot + G; Xdd null is X_ddot = 0 (the bias).
-inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Xd)[6], const B* Xdd,
-                              B (&Q)[6]) {
+inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Iw)[3][3],
+                              const B (&Xd)[6], const B* Xdd, B (&Q)[6]) {
   const V3 pd{Xd[0], Xd[1], Xd[2]};
   const V3 er{Xd[3], Xd[4], Xd[5]};
   const V3 omega = mul(k.T, er);
@@ -230,8 +233,6 @@ inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Xd)[6]
   const V3 zero3{B(0.0), B(0.0), B(0.0)};
   const V3 pdd = Xdd ? V3{Xdd[0], Xdd[1], Xdd[2]} : zero3;
   const V3 omegad = Xdd ? mul(k.T, V3{Xdd[3], Xdd[4], Xdd[5]}) + mul(Td, er) : mul(Td, er);
-  B Iw[3][3];
-  world_inertia(P, k, Iw);
   const V3 g{B(0.0), B(0.0), B(-P.gravity)};
   V3 force = B(P.platform_mass) * (pdd - g);
   V3 torque = mul(Iw, omegad) + cross(omega, mul(Iw, omega));
@@ -268,8 +269,9 @@ inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Xd)[6]
   Q[4] = tt.y;
   Q[5] = tt.z;
 }
-inline void bias(const BodyModel& P, const Kin& k, const B (&Xd)[6], B (&Q)[6]) {
-  generalized_force(P, k, Xd, nullptr, Q);
+inline void bias(const BodyModel& P, const Kin& k, const B (&Iw)[3][3], const B (&Xd)[6],
+                 B (&Q)[6]) {
+  generalized_force(P, k, Iw, Xd, nullptr, Q);
 }
 
 inline void matvec(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
@@ -385,6 +387,27 @@ inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6]) {
   }
 }
 
+// An upper bound, to rounding, of the 1-norm condition number ||A||_1 ||A^-1||_1 of each lane's
+// A: the largest column sum of |A| times that of the inverse, from the kernel's LU.
+inline B condition_bound(const B (&A)[6][6]) {
+  B norm(0.0), inverse_norm(0.0);
+  for (int c = 0; c < 6; ++c) {
+    B column[6];
+    for (int r = 0; r < 6; ++r) column[r] = abs(A[r][c]);
+    norm = max(norm, sum6(column));
+  }
+  Lu lu;
+  lu_factor(A, false, lu);
+  for (int c = 0; c < 6; ++c) {
+    B e[6], x[6];
+    for (int r = 0; r < 6; ++r) e[r] = B(r == c ? 1.0 : 0.0);
+    lu_solve(lu, e, x);
+    for (int r = 0; r < 6; ++r) x[r] = abs(x[r]);
+    inverse_norm = max(inverse_norm, sum6(x));
+  }
+  return norm * inverse_norm;
+}
+
 struct State {
   B X[6], Xd[6];
 };
@@ -392,9 +415,10 @@ struct State {
 // StewartModel::forward_dynamics (no external force).
 inline void forward_dynamics(const BodyModel& P, const Kin& k, const B (&Xd)[6], const B (&tau)[6],
                              const Mask& live, B (&Xdd)[6]) {
-  B M[6][6], h[6], qd[6], ff[6], net[6], rhs[6];
-  mass_matrix(P, k, M);
-  bias(P, k, Xd, h);
+  B Iw[3][3], M[6][6], h[6], qd[6], ff[6], net[6], rhs[6];
+  world_inertia(P, k, Iw);
+  mass_matrix(P, k, Iw, M);
+  bias(P, k, Iw, Xd, h);
   matvec(k.JX, Xd, qd);
   friction(P, qd, live, ff);
   for (int i = 0; i < 6; ++i) net[i] = tau[i] - ff[i];
@@ -592,9 +616,10 @@ inline void probe(const BodyModel& P, double step, const ProbeState* in, int lan
   load(&ProbeState::tau, tau);
   Kin k;
   kinematics(P, x.X, k);
-  B M[6][6], hv[6], Xdd[6];
-  mass_matrix(P, k, M);
-  bias(P, k, x.Xd, hv);
+  B Iw[3][3], M[6][6], hv[6], Xdd[6];
+  world_inertia(P, k, Iw);
+  mass_matrix(P, k, Iw, M);
+  bias(P, k, Iw, x.Xd, hv);
   const Mask live = B(0.0) == B(0.0);
   forward_dynamics(P, k, x.Xd, tau, live, Xdd);
   rk4_step(P, x, tau, B(step), k, live);
@@ -696,10 +721,11 @@ inline void task_space_law(const Setup& S, const B (&X_hat)[6], const B (&Xd_hat
   } else {
     for (int i = 0; i < 6; ++i) Xd_mid[i] = Xd_hat[i];
   }
-  B MN[6][6];
-  mass_matrix(S.nominal, *km, MN);
+  B IwN[3][3], MN[6][6];
+  world_inertia(S.nominal, *km, IwN);
+  mass_matrix(S.nominal, *km, IwN, MN);
   matvec(MN, a, Ma);
-  bias(S.nominal, *km, Xd_mid, hN);
+  bias(S.nominal, *km, IwN, Xd_mid, hN);
   for (int i = 0; i < 6; ++i) wrench[i] = Ma[i] + hN[i];
   lu_factor(km->JX, true, lu);
   lu_solve(lu, wrench, u0);
@@ -930,8 +956,10 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
           for (int i = 0; i < 6; ++i) fb[i] = Kp[i] * e[i] + Kd[i] * ed[i];
           lu_factor(k_ref.JX, false, lu);
           lu_solve(lu, fb, task_acc);
-          generalized_force(S.nominal, k_ref, rXd, rXdd, gf);
-          mass_matrix(S.nominal, k_ref, MN);
+          B Iw[3][3];
+          world_inertia(S.nominal, k_ref, Iw);
+          generalized_force(S.nominal, k_ref, Iw, rXd, rXdd, gf);
+          mass_matrix(S.nominal, k_ref, Iw, MN);
           matvec(MN, task_acc, Macc);
           for (int i = 0; i < 6; ++i) w[i] = gf[i] + Macc[i];
           lu_factor(k_ref.JX, true, lu);
@@ -954,7 +982,9 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
             s[i] = zero;
             u1[i] = zero;
           }
-          generalized_force(S.nominal, k_ref, still, still, gq);
+          B Iw[3][3];
+          world_inertia(S.nominal, k_ref, Iw);
+          generalized_force(S.nominal, k_ref, Iw, still, still, gq);
           lu_factor(k_ref.JX, true, lu);
           lu_solve(lu, gq, gff);
           for (int i = 0; i < 6; ++i)
@@ -990,10 +1020,17 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
       if (any(out_of_range)) fail(out_of_range, Status::leg_length, k.q[i], t_end, i);
     }
     if (n % 10 == 0 && any(live)) {
+      // The condition check asks Setup::rcond (the scalar loop's Hager estimate) only of lanes
+      // that condition_bound cannot decide. That estimate of ||A^-1||_1 is the largest of a few
+      // norms ||A^-1 x||_1 with ||x||_1 = 1, so it is at most the norm itself, to a relative
+      // rounding below 1e-4 at a condition below 1e8 (growth 2^5, 6 x 6). A lane whose bound is
+      // below half the limit therefore passes the estimate's check too: the decision, and so
+      // every result, is the estimate's bit for bit. NaN bounds are not below anything.
+      const Mask decided = condition_bound(k.JX) < B(std::min(S.max_jacobian_condition / 2, 1e8));
       alignas(64) double cond[W];
       for (int l = 0; l < W; ++l) {
         cond[l] = 1.0;
-        if (l >= lanes || !live.get(l)) continue;
+        if (l >= lanes || !live.get(l) || decided.get(l)) continue;
         double m[36];
         for (int c = 0; c < 6; ++c)
           for (int r = 0; r < 6; ++r) m[c * 6 + r] = lane(k.JX[r][c], l);
@@ -1001,7 +1038,7 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
         note_calls(B(), &OperationCount::rcond, 1);
       }
       const B rc = B::load_aligned(cond);
-      const Mask bad = live & !(rc > B(1.0 / S.max_jacobian_condition));
+      const Mask bad = live & !decided & !(rc > B(1.0 / S.max_jacobian_condition));
       if (any(bad)) {
         const B c = one / rc;
         fail(bad, Status::condition, c, t_end, 0);

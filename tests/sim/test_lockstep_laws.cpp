@@ -310,8 +310,10 @@ TEST(LockstepLaws, TheCountedKernelsSinesPerStepFollowItsStructure) {
     }
     EXPECT_EQ(n[1].sin - n[0].sin, 100 * 3 * (5 + std::min(iterations, 2)));
     EXPECT_EQ(n[1].cos, n[1].sin);
-    EXPECT_EQ(n[1].rcond - n[0].rcond, 10);  // the condition estimate every 10 steps
-    EXPECT_EQ(n[1].normal, 0);               // no sensor noise
+    // the condition check every 10 steps is decided by the kernel's own bound, far below the
+    // limit of 1e3 here: the scalar estimate is not asked
+    EXPECT_EQ(n[1].rcond, 0);
+    EXPECT_EQ(n[1].normal, 0);  // no sensor noise
     EXPECT_GT(n[1].add - n[0].add, 0);
   }
 }

@@ -152,6 +152,34 @@ TEST(RunController, AShorterDurationEndsTheKernelsRunWhereClosedLoopRunEndsIt) {
   EXPECT_EQ(series_difference(kernel.series, ref.series), "");
 }
 
+// The kernel's condition check asks the scalar loop's estimate only where its own bound cannot
+// decide (lockstep_kernel.hpp, condition_bound): with limits from far above the trajectory's
+// condition numbers to below them, the run must fail by condition where ClosedLoop::run (which
+// asks the estimate every time) fails, at the same step, with its condition number to rounding.
+// Between the limit and half of it the estimate decides; below half, the bound.
+TEST(RunController, AConditionFailureIsClosedLoopRunsAtTheSameStepWithItsConditionNumber) {
+  if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
+  int failed = 0, passed = 0;
+  for (double limit = 1.5; limit < 300; limit *= 1.25) {
+    SCOPED_TRACE("max_jacobian_condition " + std::to_string(limit));
+    Scenario s = load_scenario("experiments/scenarios/quick.yaml");
+    s.simulation.max_jacobian_condition = limit;
+    const ClosedLoop loop(s);
+    const SimulationResult kernel = run_controller(loop, "task-ismc", {});
+    const SimulationResult ref = closed_loop(loop, "task-ismc", {});
+    ASSERT_EQ(kernel.failure.kind, ref.failure.kind)
+        << "'" << kernel.reason() << "' / '" << ref.reason() << "'";
+    if (ref.failure.kind == FailureKind::condition) {
+      EXPECT_EQ(kernel.failure.time, ref.failure.time);
+      EXPECT_NEAR(kernel.failure.value, ref.failure.value, 1e-9 * ref.failure.value);
+      ++failed;
+    }
+    passed += ref.ok();
+  }
+  EXPECT_GE(failed, 3);
+  EXPECT_GE(passed, 3);
+}
+
 TEST(RunController, WhereTheKernelDoesNotServeTheLoopItRunsClosedLoopRunAndSaysWhy) {
   Scenario s = load_scenario("experiments/scenarios/quick.yaml");
   std::string path;
