@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """benchmarks/same_reproduction.py on copies of the committed reproduction: timings changed in one
-copy (REPORT.md's wall time, claim 10's control-step times, history.csv's wall_time column and
-result.json's wall_time_s) leave the two the same; a result changed (one digit of an MSE, one
+copy (REPORT.md's wall time and date, claim 10's control-step times, history.csv's wall_time
+column, result.json's wall_time_s and its evaluator's instruction set) leave the two the same; a result changed (one digit of an MSE, one
 fitness of the GA's history, a byte of a figure) makes them differ, naming the file."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -47,7 +48,10 @@ def main():
         if code != 0:
             failures.append("identical copies differ: " + out)
         # timings only
-        edit(os.path.join(b, "REPORT.md"), lambda t: t.replace(" s wall.", "1 s wall.", 1))
+        edit(os.path.join(b, "REPORT.md"), lambda t: t.replace(" s wall.", ".25 s wall.", 1))
+        edit(os.path.join(b, "REPORT.md"),
+             lambda t: re.sub(r"(ismc \d+\.\d+\.\d+, )\d{4}-\d{2}-\d{2}\)", r"\g<1>2031-01-02)", t,
+                              count=1))
         edit(os.path.join(b, "REPORT.md"),
              lambda t: t.replace("control step, median over 11 repetitions of 5000 steps: 1.",
                                  "control step, median over 11 repetitions of 5000 steps: 7."))
@@ -57,12 +61,27 @@ def main():
         with open(os.path.join(b, "design/result.json")) as f:
             j = json.load(f)
         j["wall_time_s"] = 1.0
+        other = {"avx2": "(avx512, 8 lanes)", "avx512": "(sse2, 2 lanes)", "sse2": "(avx2, 4 lanes)"}
+        set_name = re.match(r"lock-step \((\w+),", j["evaluator"]).group(1)
+        j["evaluator"] = "lock-step " + other[set_name]
         with open(os.path.join(b, "design/result.json"), "w") as f:
             json.dump(j, f, indent=2)
         code, out = compare(a, b)
         if code != 0:
             failures.append("timings alone made them differ: " + out)
-        # results
+        # results, and an evaluator that is not the lock-step one
+        with open(os.path.join(b, "design/result.json")) as f:
+            j = json.load(f)
+        keep = j["evaluator"]
+        j["evaluator"] = "scalar"
+        with open(os.path.join(b, "design/result.json"), "w") as f:
+            json.dump(j, f, indent=2)
+        code, out = compare(a, b)
+        if code != 1 or not out.startswith("design/result.json:"):
+            failures.append(f"another evaluator was not reported: {code} {out}")
+        j["evaluator"] = keep
+        with open(os.path.join(b, "design/result.json"), "w") as f:
+            json.dump(j, f, indent=2)
         for f, change in [
             ("mse.csv", lambda t: t.replace("e-", "1e-", 1)),
             ("design/history.csv", lambda t: t.replace(",0.0", ",0.1", 1)),
