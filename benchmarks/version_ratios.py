@@ -15,8 +15,12 @@ import sys
 
 def medians(path):
     """{(benchmark, 'scalar' | 'lockstep'): median CPU ms} and the run's context."""
-    with open(path) as f:
-        d = json.load(f)
+    try:
+        with open(path) as f:
+            d = json.load(f)
+    except (OSError, ValueError) as e:
+        print(f"version_ratios.py: {path}: not a Google Benchmark JSON file ({e})", file=sys.stderr)
+        sys.exit(2)
     out = {}
     for b in d["benchmarks"]:
         if b.get("aggregate_name") != "median":
