@@ -19,11 +19,12 @@ if(NOT ISMC_BUILD_BENCHMARKS)
 endif()
 find_package(benchmark REQUIRED)
 
-# ismc_add_benchmark(NAME SOURCE): one Google Benchmark binary.
+# ismc_add_benchmark(NAME SOURCE): one Google Benchmark binary, with bench_main.cpp's main (an
+# input error exits 2 with its message instead of aborting).
 function(ismc_add_benchmark name src)
-  add_executable(${name} ${src})
+  add_executable(${name} ${src} bench_main.cpp)
   ismc_target_defaults(${name})
-  target_link_libraries(${name} PRIVATE ismc_all benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE ismc_all benchmark::benchmark)
 endfunction()
 
 ismc_add_benchmark(bench_model bench_model.cpp)

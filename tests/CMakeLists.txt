@@ -167,6 +167,14 @@ add_test(NAME reproduction.same_apart_from_timings
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(reproduction.same_apart_from_timings PROPERTIES LABELS unit)
 
+# A benchmark binary run where it finds no scenario exits 2 with a message (benchmarks/bench_main.cpp).
+if(TARGET bench_fitness)
+  add_test(NAME benchmarks.bad_input_exits_2
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/test_bench_bad_input.py
+                   $<TARGET_FILE:bench_fitness>)
+  set_tests_properties(benchmarks.bad_input_exits_2 PROPERTIES LABELS unit)
+endif()
+
 # One typed configuration (docs/architecture.md): no struct or class in core/ holds YAML after a
 # scenario is loaded, and the checker's self-test (YAML members in a synthetic tree are reported).
 add_test(NAME typed_config.no_yaml_member_in_core
