@@ -175,6 +175,15 @@ if(TARGET bench_fitness)
   set_tests_properties(benchmarks.bad_input_exits_2 PROPERTIES LABELS unit)
 endif()
 
+# pagmo is loaded only when a pagmo designer runs (designers/pagmo/pagmo_module.hpp).
+if(TARGET ismc_pagmo_module)
+  add_test(NAME designers.pagmo_loaded_on_first_use
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_lazy_pagmo.py
+                   $<TARGET_FILE:ismc> experiments/scenarios/quick.yaml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(designers.pagmo_loaded_on_first_use PROPERTIES LABELS cli)
+endif()
+
 # One typed configuration (docs/architecture.md): no struct or class in core/ holds YAML after a
 # scenario is loaded, and the checker's self-test (YAML members in a synthetic tree are reported).
 add_test(NAME typed_config.no_yaml_member_in_core

@@ -1,6 +1,6 @@
 // See pagmo_bridge.hpp: compiled with libpagmo's instruction set; only pagmo and the standard
 // library here.
-#include "designers/pagmo/pagmo_bridge.hpp"
+#include "designers/pagmo/pagmo_module.hpp"
 
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/bee_colony.hpp>
@@ -83,21 +83,9 @@ pagmo::algorithm make_algorithm(const Settings& s) {
 
 }  // namespace
 
-std::vector<std::string> algorithm_names() {
-  return {"sga", "de", "sade", "de1220", "cmaes", "xnes", "pso", "pso_gen", "bee_colony"};
-}
-
-bool generational(const std::string& algorithm) {
-  return algorithm != "pso" && algorithm != "bee_colony";
-}
-
-unsigned evaluations_per_generation(const std::string& algorithm, unsigned population) {
-  // bee_colony: employed bees (or a scout) and onlooker bees, one population each
-  return algorithm == "bee_colony" ? 2 * population : population;
-}
-
-PassResult run_pass(const Settings& settings, unsigned population, unsigned population_seed,
-                    const std::vector<double>& lo, const std::vector<double>& hi, Oracle& oracle) {
+PassResult module_run_pass(const Settings& settings, unsigned population, unsigned population_seed,
+                           const std::vector<double>& lo, const std::vector<double>& hi,
+                           Oracle& oracle) {
   PassResult r;
   pagmo::algorithm algo = make_algorithm(settings);  // same seed every pass: same run
   try {

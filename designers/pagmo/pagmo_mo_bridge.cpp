@@ -1,6 +1,6 @@
 // See pagmo_mo_bridge.hpp: compiled with libpagmo's instruction set; only pagmo and the
 // standard library here.
-#include "designers/pagmo/pagmo_mo_bridge.hpp"
+#include "designers/pagmo/pagmo_module.hpp"
 
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/maco.hpp>
@@ -72,13 +72,9 @@ pagmo::algorithm make_algorithm(const MoSettings& s) {
 
 }  // namespace
 
-std::vector<std::string> mo_algorithm_names() { return {"nsga2", "moead", "nspso", "maco"}; }
-
-bool mo_batched(const std::string& algorithm) { return algorithm != "moead"; }
-
-bool run_mo_pass(const MoSettings& settings, unsigned population, unsigned population_seed,
-                 const std::vector<double>& lo, const std::vector<double>& hi, unsigned objectives,
-                 VectorOracle& oracle) {
+bool module_run_mo_pass(const MoSettings& settings, unsigned population, unsigned population_seed,
+                        const std::vector<double>& lo, const std::vector<double>& hi,
+                        unsigned objectives, VectorOracle& oracle) {
   pagmo::algorithm algo = make_algorithm(settings);
   try {
     pagmo::problem prob{VectorProblem{&oracle, lo, hi, objectives}};
