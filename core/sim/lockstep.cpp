@@ -252,20 +252,19 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
   const double dt_control = h * sp.control_every;
   // the reference of every control sample, as ClosedLoop::run computes it
   const long samples = (steps + sp.control_every - 1) / sp.control_every;
-  reference_.resize(static_cast<std::size_t>(18 * (samples + 1)));
+  // (appended, not zero-filled first; each sample's next point is the following sample's own)
+  reference_.clear();
+  reference_.reserve(static_cast<std::size_t>(18 * (samples + 1)));
+  TrajectoryPoint ref = loop.trajectory().at(0.0);
   for (long k = 0; k <= samples; ++k) {
     const long n = k * sp.control_every;
-    TrajectoryPoint ref = loop.trajectory().at(static_cast<double>(n) * h);
-    if (sp.hold_compensation) {
-      const TrajectoryPoint next =
-          loop.trajectory().at(static_cast<double>(n + sp.control_every) * h);
-      ref.Xdd = (next.Xd - ref.Xd) / dt_control;
-    }
-    for (int i = 0; i < 6; ++i) {
-      reference_[18 * k + i] = ref.X[i];
-      reference_[18 * k + 6 + i] = ref.Xd[i];
-      reference_[18 * k + 12 + i] = ref.Xdd[i];
-    }
+    const TrajectoryPoint next =
+        loop.trajectory().at(static_cast<double>(n + sp.control_every) * h);
+    TrajectoryPoint row = ref;
+    if (sp.hold_compensation) row.Xdd = (next.Xd - ref.Xd) / dt_control;
+    for (const Vec6* v : {&row.X, &row.Xd, &row.Xdd})
+      reference_.insert(reference_.end(), v->data(), v->data() + 6);
+    ref = next;
   }
   lockstep::Setup& u = setup_;
   if (!law_of(controller, u.law))
