@@ -8,8 +8,9 @@ measurements, not results, and so are the day and the machine, so they are maske
 comparing: the wall time, date and output folder of REPORT.md's first lines, the control-step
 times of the claim whose evidence is a timing (its rows say "control step, median over"), the
 wall_time column of history.csv, and result.json's wall_time_s and the instruction set its
-evaluator ran on ("lock-step (avx2, 4 lanes)": a candidate's bits do not depend on it). The folders' README.md (written by hand) is skipped. Prints each file that
-differs beyond that with its first differing line, and exits 1 if one does, 0 if none.
+evaluator ran on ("lock-step (avx2, 4 lanes)": a candidate's bits do not depend on it). The
+folders' README.md (written by hand) is skipped. Prints each file that differs beyond that with
+its first differing line, and exits 1 if one does, 0 if none.
 """
 import json
 import os

@@ -16,10 +16,11 @@ if(ISMC_WITH_PAGMO AND pagmo_FOUND AND TARGET Pagmo::pagmo)
   ismc_add_designer_family(pagmo SOURCES pagmo_designer.cpp pagmo_mo_designer.cpp pagmo_names.cpp
                            pagmo_loader.cpp LIBS ismc_designer_common ${CMAKE_DL_LIBS})
   add_dependencies(ismc_designer_pagmo ismc_pagmo_module)
+  set(module_file "ismc/$<TARGET_FILE_NAME:ismc_pagmo_module>")
   target_compile_definitions(ismc_designer_pagmo PRIVATE
     ISMC_PAGMO_MODULE_BUILD="$<TARGET_FILE:ismc_pagmo_module>"
-    ISMC_PAGMO_MODULE_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/ismc/$<TARGET_FILE_NAME:ismc_pagmo_module>"
-    ISMC_PAGMO_MODULE_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/ismc/$<TARGET_FILE_NAME:ismc_pagmo_module>")
+    ISMC_PAGMO_MODULE_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/${module_file}"
+    ISMC_PAGMO_MODULE_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/${module_file}")
   # pagmo_bridge.cpp is the only file that sees pagmo (and its Eigen members): it is compiled for
   # the baseline instruction set libpagmo was built for, so both agree on Eigen's alignment
   # (pagmo_bridge.hpp). The last -march wins over the project's -march=native.
