@@ -2,14 +2,17 @@
 """What `ismc simulate` of a scenario costs against one fitness evaluation of it, measured in one
 run, interleaved (a repetition of each in turn, so that a change of machine load hits both).
 
-  benchmarks/simulate_cost.py BUILD_DIR [SCENARIO] [REPETITIONS]
+  benchmarks/simulate_cost.py BUILD_DIR [SCENARIO] [REPETITIONS] [CPU]
 
 BUILD_DIR holds experiments/ismc and benchmarks/bench_fitness (e.g. build/release). Simulate is
 timed as a whole process, wall clock, start-up and output writing included (what a user waits
 for); `ismc --version` gives the start-up alone. The evaluation is BM_PaperFitnessEvaluation's
 CPU time per evaluation (the paper scenario). Prints medians, spreads (min to max) and the ratio
-of the medians.
+of the medians. With CPU, every process runs pinned to that CPU (on a virtual machine whose CPUs
+differ in speed, unpinned runs mix them: the AVX-512 machine of results/scaling has one about 25 %
+slower than the other).
 """
+import os
 import json
 import statistics
 import subprocess
@@ -36,7 +39,9 @@ def summary(name, xs):
     return f"| {name} | {statistics.median(xs):.3f} | {min(xs):.3f} to {max(xs):.3f} |"
 
 
-def main(build, scenario="experiments/scenarios/paper.yaml", reps=5):
+def main(build, scenario="experiments/scenarios/paper.yaml", reps=5, cpu=None):
+    if cpu is not None:
+        os.sched_setaffinity(0, {int(cpu)})  # the child processes inherit it
     ismc = f"{build}/experiments/ismc"
     bench = f"{build}/benchmarks/bench_fitness"
     sim, start, ev = [], [], []
@@ -46,7 +51,8 @@ def main(build, scenario="experiments/scenarios/paper.yaml", reps=5):
                              "--quiet", "--force"]))
             start.append(wall([ismc, "--version"]))
             ev.append(evaluation_seconds(bench))
-    print(f"{reps} repetitions each, {scenario}\n")
+    pinned = f", pinned to CPU {cpu}" if cpu is not None else ""
+    print(f"{reps} repetitions each, {scenario}{pinned}\n")
     print("| measured | median (s) | spread (s) |\n|---|---|---|")
     print(summary("`ismc simulate` (process, wall)", sim))
     print(summary("`ismc --version` (start-up)", start))

@@ -15,6 +15,7 @@
 #include "core/control/parameter_binding.hpp"
 #include "core/sim/lockstep_abi.hpp"
 #include "core/sim/simulation.hpp"
+#include "core/util/large_pages.hpp"
 
 namespace ismc {
 
@@ -70,7 +71,7 @@ class LockstepLoop {
  private:
   lockstep::Gains lane_gains(const LaneParameters& p) const;
 
-  std::vector<double> reference_;  // 18 per control sample
+  std::vector<double, LargePageAllocator<double>> reference_;  // 18 per control sample
   lockstep::Setup setup_;
   StewartModel nominal_;  // pid's joint-space gain scaling
   ControlContext context_;

@@ -1,24 +1,28 @@
 #include "core/sim/outputs.hpp"
 
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/util/errors.hpp"
+#include "core/util/g10.hpp"
 
 namespace ismc {
 
-void write_file_atomic(const std::string& path, const std::string& content) {
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& fill) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw RuntimeFailure("cannot write " + tmp);
-    out << content;
+    fill(out);
     out.flush();
     if (!out) throw RuntimeFailure("write to " + tmp + " failed");
   }
   std::filesystem::rename(tmp, path);
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  write_file_atomic(path, [&](std::ostream& out) { out << content; });
 }
 
 void ensure_directory(const std::string& dir) {
@@ -28,12 +32,11 @@ void ensure_directory(const std::string& dir) {
 }
 
 namespace {
-// %.10g, as an ostream with precision 10 writes it, through to_chars (several times faster; the
-// time series is the largest output of `ismc simulate`)
+// %.10g, as an ostream with precision 10 writes it (core/util/g10.hpp; the time series is the
+// largest output of `ismc simulate`)
 void append_number(std::string& out, double v) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-  out.append(buf, r.ptr);
+  out.append(buf, write_g10(buf, v));
 }
 }  // namespace
 
@@ -42,31 +45,41 @@ void write_plant_model(const std::string& dir, const PlantEngine& engine) {
     write_file_atomic(dir + "/" + engine.model_file_name(), engine.model_file());
 }
 
-std::string timeseries_csv(const TimeSeries& ts) {
-  std::string out;
-  out.reserve((ts.t.size() + 1) * 43 * 17);
-  out += "t";
+void write_timeseries_csv(std::ostream& out, const TimeSeries& ts) {
+  // in blocks of about 64 KB: the whole table (5.5 MB for the paper's run) is never in memory
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  std::string block;
+  block.reserve(kBlock + 43 * 32);
+  block += "t";
   const char* groups[] = {"Xd", "X", "Xhat", "q", "tau", "s", "u1"};
   for (const char* g : groups)
     for (int i = 0; i < 6; ++i) {
       const bool task = std::string(g)[0] == 'X';
-      out += ",";
-      out += g;
-      out += "_";
-      out += task ? std::string(kAxisNames[i]) : std::to_string(i + 1);
+      block += ",";
+      block += g;
+      block += "_";
+      block += task ? std::string(kAxisNames[i]) : std::to_string(i + 1);
     }
-  out += "\n";
-  const std::vector<Vec6>* cols[] = {&ts.Xd, &ts.X, &ts.X_hat, &ts.q, &ts.tau, &ts.s, &ts.u1};
+  block += "\n";
+  const TimeSeries::Signal* cols[] = {&ts.Xd, &ts.X, &ts.X_hat, &ts.q, &ts.tau, &ts.s, &ts.u1};
   for (std::size_t r = 0; r < ts.t.size(); ++r) {
-    append_number(out, ts.t[r]);
+    append_number(block, ts.t[r]);
     for (const auto* c : cols)
       for (int i = 0; i < 6; ++i) {
-        out += ',';
-        append_number(out, (*c)[r][i]);
+        block += ',';
+        append_number(block, (*c)[r][i]);
       }
-    out += '\n';
+    block += '\n';
+    if (block.size() >= kBlock) {
+      out.write(block.data(), static_cast<std::streamsize>(block.size()));
+      block.clear();
+    }
   }
-  return out;
+  out.write(block.data(), static_cast<std::streamsize>(block.size()));
+}
+
+void write_timeseries_csv(const std::string& path, const TimeSeries& ts) {
+  write_file_atomic(path, [&](std::ostream& out) { write_timeseries_csv(out, ts); });
 }
 
 }  // namespace ismc

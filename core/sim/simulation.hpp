@@ -12,13 +12,16 @@
 #include "core/sim/metrics.hpp"
 #include "core/sim/plant_engine.hpp"
 #include "core/sim/scenario.hpp"
+#include "core/util/large_pages.hpp"
 
 namespace ismc {
 
 // Logged time series, one row per kept control sample.
 struct TimeSeries {
-  std::vector<double> t;
-  std::vector<Vec6> Xd, X, X_hat, q, tau, s, u1;
+  // on huge pages when large (core/util/large_pages.hpp): logging 10 s fills 3.8 MB
+  using Signal = std::vector<Vec6, LargePageAllocator<Vec6>>;
+  std::vector<double, LargePageAllocator<double>> t;
+  Signal Xd, X, X_hat, q, tau, s, u1;
   void reserve(std::size_t n);
 };
 

@@ -164,7 +164,7 @@ int simulate_into(const Scenario& s, const YAML::Node& resolved, const SimulateA
   j["version"] = kVersion;
   j["wall_time_s"] = wall;
   if (from_design) j["design"] = design_fitness;
-  write_file_atomic(a.out + "/timeseries.csv", timeseries_csv(r.series));
+  write_timeseries_csv(a.out + "/timeseries.csv", r.series);
   write_file_atomic(a.out + "/scenario.yaml", to_yaml(resolved) + "\n");
   write_plant_model(a.out, loop.engine());  // the MuJoCo plant's plant.mjcf.xml
   write_file_atomic(a.out + "/metrics.json", j.dump(2) + "\n");

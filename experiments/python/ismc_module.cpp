@@ -113,7 +113,7 @@ class PyEvaluator {
 
 // ---- simulation -------------------------------------------------------------------------------
 
-py::array_t<double> rows(const std::vector<Vec6>& v) {
+py::array_t<double> rows(const TimeSeries::Signal& v) {
   py::array_t<double> a({static_cast<py::ssize_t>(v.size()), static_cast<py::ssize_t>(6)});
   for (std::size_t i = 0; i < v.size(); ++i)
     for (int c = 0; c < 6; ++c) a.mutable_at(i, c) = v[i][c];

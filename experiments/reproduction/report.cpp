@@ -179,8 +179,7 @@ void tracking_section(std::ostream& md, const Reproduction& r) {
        << " |\n";
     effort << c.label << "," << m.force_rms << "," << m.force_peak << "," << m.control_energy << ","
            << m.mechanical_work << "," << m.tv_tau << "," << m.tv_u1 << "\n";
-    write_file_atomic(out + "/timeseries_" + slug(c.label) + ".csv",
-                      timeseries_csv(c.result.series));
+    write_timeseries_csv(out + "/timeseries_" + slug(c.label) + ".csv", c.result.series);
   }
   md << "\nTV = total variation over the run (sum of |change| per control sample, all legs): the "
         "chattering measure.\n\nThe switching part u1 alone (what the controllers change; the "

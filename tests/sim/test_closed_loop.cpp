@@ -26,7 +26,7 @@ SimulationResult simulate(const Scenario& s, const std::string& controller, bool
   return loop.run(*c, opt);
 }
 
-double max_norm(const std::vector<Vec6>& v) {
+double max_norm(const TimeSeries::Signal& v) {
   double m = 0;
   for (const auto& x : v) m = std::max(m, x.norm());
   return m;

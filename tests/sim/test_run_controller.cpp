@@ -26,12 +26,12 @@ using test::same_run;
 // largest value), or that has other rows; empty if none.
 std::string series_difference(const TimeSeries& a, const TimeSeries& b) {
   if (a.t != b.t) return "t";
-  const std::pair<const char*, const std::vector<Vec6> TimeSeries::*> kSignals[] = {
+  const std::pair<const char*, const TimeSeries::Signal TimeSeries::*> kSignals[] = {
       {"Xd", &TimeSeries::Xd}, {"X", &TimeSeries::X},     {"X_hat", &TimeSeries::X_hat},
       {"q", &TimeSeries::q},   {"tau", &TimeSeries::tau}, {"s", &TimeSeries::s},
       {"u1", &TimeSeries::u1}};
   for (const auto& [name, signal] : kSignals) {
-    const std::vector<Vec6>&x = a.*signal, &y = b.*signal;
+    const TimeSeries::Signal &x = a.*signal, &y = b.*signal;
     if (x.size() != y.size()) return name;
     double scale = 0, diff = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
