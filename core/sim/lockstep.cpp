@@ -398,10 +398,11 @@ std::vector<SimulationResult> LockstepLoop::run(const std::vector<LaneParameters
   std::vector<void*> engines(static_cast<std::size_t>(width));
   for (std::size_t begin = 0; begin < candidates.size(); begin += width) {
     const int n = static_cast<int>(std::min<std::size_t>(width, candidates.size() - begin));
-    // the narrowest set that holds the group (a lane's result does not depend on the set)
+    // a part-filled group on AVX2 when that holds it (a lane's result does not depend on the set):
+    // on the AVX-512 machine of results/scaling a pack costs 380 ms on AVX-512 (8 lanes), 334 on
+    // AVX2 (4) and 458 on SSE2 (2), so SSE2 runs only what is asked of it
     SimdSet use = set;
-    for (SimdSet s : {SimdSet::avx2, SimdSet::sse2})
-      if (lanes_of(s) >= n && static_cast<int>(s) < static_cast<int>(use)) use = s;
+    if (set == SimdSet::avx512 && n <= lanes_of(SimdSet::avx2)) use = SimdSet::avx2;
     for (int i = 0; i < n; ++i) {
       lanes[i] = lane_gains(candidates[begin + i]);
       noise[i] = lane_noise(setup_, noise_seed_);

@@ -55,7 +55,7 @@ class LockstepLoop {
   bool parameters(const ControllerPrototype& proto, const std::vector<int>& bound,
                   const double* values, LaneParameters& out) const;
   // Every candidate's run, in order, as ClosedLoop::run reports it (no time series). Candidates
-  // go in groups of the set's width; the last group uses the narrowest set that holds it.
+  // go in groups of the set's width; on AVX-512 a last group of 4 or fewer runs on AVX2.
   std::vector<SimulationResult> run(const std::vector<LaneParameters>& candidates,
                                     SimdSet set) const;
   std::vector<SimulationResult> run(const std::vector<IsmcGains>& gains, SimdSet set) const;
