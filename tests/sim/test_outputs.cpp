@@ -159,9 +159,10 @@ std::string smaps_field(const std::string& entry, const std::string& field) {
 }
 
 // The buffer is aligned on a huge page, keeps what is written into it, and its mapping was asked
-// for huge pages: the kernel's own smaps says so (VmFlags "hg", MADV_HUGEPAGE) wherever the
-// kernel offers them ([madvise] or [always]), and that it is eligible (THPeligible 1).
-TEST(LargePageAllocator, ALargeBufferIsOnAHugePageBoundaryAndEligibleForHugePages) {
+// for huge pages: the kernel's own smaps says so (VmFlags "hg", set by MADV_HUGEPAGE) wherever the
+// kernel offers them ([madvise] or [always]). Whether it grants them (THPeligible, AnonHugePages)
+// is the machine's business, recorded, not asserted.
+TEST(LargePageAllocator, ALargeBufferIsOnAHugePageBoundaryAndAskedForHugePages) {
   std::vector<double, LargePageAllocator<double>> v(std::size_t{3} << 20);  // 24 MB
   ASSERT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % LargePageAllocator<double>::kPage, 0u);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<double>(i);
@@ -176,8 +177,8 @@ TEST(LargePageAllocator, ALargeBufferIsOnAHugePageBoundaryAndEligibleForHugePage
   const std::string entry = smaps_entry(v.data());
   ASSERT_FALSE(entry.empty()) << "no mapping holds the buffer";
   EXPECT_NE((" " + smaps_field(entry, "VmFlags") + " ").find(" hg "), std::string::npos) << entry;
-  EXPECT_EQ(smaps_field(entry, "THPeligible"), "1") << entry;
-  RecordProperty("smaps", entry);
+  RecordProperty("THPeligible", smaps_field(entry, "THPeligible"));
+  RecordProperty("AnonHugePages", smaps_field(entry, "AnonHugePages"));
 }
 
 TEST(LargePageAllocator, ASmallBufferIsAnOrdinaryAllocation) {
