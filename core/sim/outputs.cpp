@@ -78,6 +78,12 @@ void write_timeseries_csv(std::ostream& out, const TimeSeries& ts) {
   out.write(block.data(), static_cast<std::streamsize>(block.size()));
 }
 
+std::string timeseries_csv(const TimeSeries& ts) {
+  std::ostringstream out;
+  write_timeseries_csv(out, ts);
+  return out.str();
+}
+
 void write_timeseries_csv(const std::string& path, const TimeSeries& ts) {
   write_file_atomic(path, [&](std::ostream& out) { write_timeseries_csv(out, ts); });
 }

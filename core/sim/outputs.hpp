@@ -17,6 +17,8 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 // u1), streamed in blocks.
 void write_timeseries_csv(std::ostream& out, const TimeSeries& ts);
 void write_timeseries_csv(const std::string& path, const TimeSeries& ts);
+// The same CSV as one string.
+std::string timeseries_csv(const TimeSeries& ts);
 void ensure_directory(const std::string& dir);
 // The plant engine's own model file (the MuJoCo plant's MJCF) into dir; nothing for closed-form.
 void write_plant_model(const std::string& dir, const PlantEngine& engine);

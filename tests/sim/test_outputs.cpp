@@ -63,6 +63,7 @@ TEST(TimeSeriesCsv, EveryRowAcrossTheWritersBlocksIsWhatPrintfWrites) {
   }
   std::ostringstream out;
   write_timeseries_csv(out, ts);
+  EXPECT_EQ(out.str(), timeseries_csv(ts));
   std::istringstream in(out.str());
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
