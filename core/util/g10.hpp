@@ -2,13 +2,13 @@
 // printf's "%.10g" of a double, written into a buffer: the number format of the time series CSV
 // (10 significant digits, trailing zeros dropped, fixed notation for exponents -4 to 9).
 //
-// std::to_chars at a precision is exact but slow (54 ns a number on the AVX-512 machine of
+// std::to_chars at a precision is exact but slow (49 ns a number on the AVX-512 machine of
 // results/scaling), and the 430,000 numbers of the paper run's time series were a quarter of what
 // `ismc simulate` spent outside its run. For values from 1e-5 to 1e15 a scaling by an exact power
-// of ten and one rounding give the ten digits 1.8x faster.
-// The scaled value carries at most half an ulp of error (below 4e-6 in units of the last digit),
-// so the rounding is certain unless the fraction is within 1e-4 of one half; there, and outside
-// the fast range, std::to_chars writes the number.
+// of ten and one rounding give the ten digits in 23 ns (benchmarks/bench_outputs.cpp).
+// The scaled value (below 2^34) carries at most half an ulp of error, below 1e-6 in units of the
+// last digit, so the rounding is certain unless the fraction is within 1e-4 of one half; there,
+// and outside the fast range, std::to_chars writes the number.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
