@@ -1,7 +1,7 @@
 #pragma once
 // An allocator for large buffers that are filled once and read often (the loop's reference
 // trajectory, the logged time series): on Linux it asks for transparent huge pages, so that filling
-// the paper run's 14 MB reference costs 7 page faults instead of 3,500. On a virtual machine each
+// the paper run's 14.4 MB reference costs 8 page faults instead of 3,500. On a virtual machine each
 // fault is dear (about 9 us a page measured on the AVX-512 machine of results/scaling, against
 // 0.3 ms for 4 MB on huge pages), and `ismc simulate` fills such buffers once per run. The price:
 // a buffer takes whole 2 MB pages (eight signals of 10,001 rows, 3.8 MB, take 16 MB). Elsewhere,
@@ -20,7 +20,7 @@ template <typename T>
 class LargePageAllocator {
  public:
   using value_type = T;
-  // A huge page on x86-64 Linux, and the smallest buffer worth one.
+  // a huge page on x86-64 Linux, and the smallest buffer put on huge pages
   static constexpr std::size_t kPage = std::size_t{2} << 20;
   static constexpr std::size_t kThreshold = std::size_t{256} << 10;
 
