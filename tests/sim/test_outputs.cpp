@@ -89,14 +89,26 @@ TEST(WriteG10, EveryValueIsWrittenAsPrintfWritesIt) {
   std::uniform_int_distribution<std::uint64_t> bits;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> decade(-40, 40);
-  std::vector<double> values = {1e-5,         std::nextafter(1e-5, 0.0),
-                                1e15,         std::nextafter(1e15, 0.0),
-                                1e10,         9999999999.5,
-                                9999999999.4, 999999999.95,
-                                0.5e-4,       9.9999999995e-5,
-                                1.0,          -1.0,
-                                5e-324,       1.7976931348623157e308,
-                                0.1,          123456789012.0};
+  std::vector<double> values = {1e-5,
+                                std::nextafter(1e-5, 0.0),
+                                1e15,
+                                std::nextafter(1e15, 0.0),
+                                1e10,
+                                9999999999.5,
+                                9999999999.4,
+                                999999999.95,
+                                0.5e-4,
+                                9.9999999995e-5,
+                                1.0,
+                                -1.0,
+                                5e-324,
+                                1.7976931348623157e308,
+                                0.1,
+                                123456789012.0,
+                                9.9999999996,
+                                -9999999999.7,
+                                9.99999999997e-5,
+                                99999.9999996e7};
   for (int i = 0; i < 2000000; ++i) {
     double x = 0.0;
     switch (i % 4) {
