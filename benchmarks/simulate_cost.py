@@ -9,7 +9,7 @@ timed as a whole process, wall clock, start-up and output writing included (what
 for); `ismc --version` gives the start-up alone. The evaluation is BM_PaperFitnessEvaluation's
 CPU time per evaluation (the paper scenario). Prints medians, spreads (min to max) and the ratio
 of the medians. With CPU, every process runs pinned to that CPU (on a virtual machine whose CPUs
-differ in speed, unpinned runs mix them: the AVX-512 machine of results/scaling has one about 25 %
+differ in speed, unpinned runs mix them: the AVX-512 machine of results/scaling has one about 20 %
 slower than the other).
 """
 import os
