@@ -217,8 +217,10 @@ TEST(MpiSuite, KilledAndResumedOnThreeRanksGivesTheTablesOfAnUninterruptedProces
   ASSERT_EQ(first.code, 0) << first.err;
   EXPECT_EQ(count_results(part + "/runs"), 3);
   const pid_t pid = spawn(mpirun(3) + " " + args + part);
-  for (int i = 0; i < 6000 && count_results(part + "/runs") < 5; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // killed at the first run it stores: the later 7 runs take long enough that a loaded machine (3
+  // ranks on 2 cores) cannot finish them between two looks (at 5 runs and 5 ms a look it once did)
+  for (int i = 0; i < 30000 && count_results(part + "/runs") < 4; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   kill(-pid, SIGKILL);  // mpirun and every rank, at once
   int status = 0;
   waitpid(pid, &status, 0);
