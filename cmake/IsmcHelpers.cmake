@@ -23,6 +23,28 @@ function(ismc_add_designer_family name)
   set_property(GLOBAL APPEND PROPERTY ISMC_DESIGNER_FAMILIES ${target})
 endfunction()
 
+# ismc_add_designer_module(NAME SOURCES ... LIBS ...): the family NAME's module, ismc_NAME_module,
+# a MODULE library holding the family's solver library, which the family loads on first use
+# (designers/common/module_loader.hpp). Installed in lib/ismc/; the family's library gets the
+# places to look for it as ISMC_<NAME>_MODULE_BUILD, _FROM_BIN and _INSTALL. Call it after
+# ismc_add_designer_family(NAME ...).
+function(ismc_add_designer_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  set(module ismc_${name}_module)
+  add_library(${module} MODULE ${ARG_SOURCES})
+  ismc_target_defaults(${module})
+  target_include_directories(${module} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${module} PRIVATE ${ARG_LIBS})
+  install(TARGETS ${module} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ismc)
+  add_dependencies(ismc_designer_${name} ${module})
+  string(TOUPPER ${name} upper)
+  set(file "ismc/$<TARGET_FILE_NAME:${module}>")
+  target_compile_definitions(ismc_designer_${name} PRIVATE
+    ISMC_${upper}_MODULE_BUILD="$<TARGET_FILE:${module}>"
+    ISMC_${upper}_MODULE_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/${file}"
+    ISMC_${upper}_MODULE_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/${file}")
+endfunction()
+
 # ismc_unavailable_designer_family(NAME PACKAGE OPTION): a family whose library was not found.
 function(ismc_unavailable_designer_family name package option)
   set_property(GLOBAL APPEND PROPERTY ISMC_UNAVAILABLE_FAMILIES "${name}|${package}|${option}")

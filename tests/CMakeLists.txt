@@ -175,13 +175,22 @@ if(TARGET bench_fitness)
   set_tests_properties(benchmarks.bad_input_exits_2 PROPERTIES LABELS unit)
 endif()
 
-# pagmo is loaded only when a pagmo designer runs (designers/pagmo/pagmo_module.hpp).
+# pagmo and Ipopt are loaded only when one of their designers runs (designers/common/module_loader.hpp).
 if(TARGET ismc_pagmo_module)
   add_test(NAME designers.pagmo_loaded_on_first_use
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_lazy_pagmo.py
-                   $<TARGET_FILE:ismc> experiments/scenarios/quick.yaml
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_lazy_module.py
+                   $<TARGET_FILE:ismc> experiments/scenarios/quick.yaml libpagmo
+                   libismc_pagmo_module pagmo:ALG pagmo:de
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(designers.pagmo_loaded_on_first_use PROPERTIES LABELS cli)
+endif()
+if(TARGET ismc_ipopt_module)
+  add_test(NAME designers.ipopt_loaded_on_first_use
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_lazy_module.py
+                   $<TARGET_FILE:ismc> experiments/scenarios/quick.yaml libipopt
+                   libismc_ipopt_module ipopt ipopt
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(designers.ipopt_loaded_on_first_use PROPERTIES LABELS cli)
 endif()
 
 # One typed configuration (docs/architecture.md): no struct or class in core/ holds YAML after a

@@ -7,8 +7,11 @@ if(ISMC_WITH_IPOPT)
   endif()
 endif()
 if(ISMC_WITH_IPOPT AND IPOPT_FOUND)
-  ismc_add_designer_family(ipopt SOURCES ipopt_designer.cpp
-                           LIBS PkgConfig::IPOPT ismc_designer_common)
+  # Ipopt itself is in a module loaded on the first solve (ipopt_bridge.hpp): Ipopt and the
+  # libraries only it brings (MUMPS, METIS, Scotch...) would otherwise be loaded by every ismc run.
+  ismc_add_designer_family(ipopt SOURCES ipopt_designer.cpp ipopt_loader.cpp
+                           LIBS ismc_designer_common)
+  ismc_add_designer_module(ipopt SOURCES ipopt_module.cpp LIBS PkgConfig::IPOPT)
 else()
   ismc_unavailable_designer_family(ipopt coinor-libipopt-dev ISMC_WITH_IPOPT)
 endif()

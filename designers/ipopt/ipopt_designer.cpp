@@ -7,12 +7,10 @@
 // through ctx.evaluate: it runs in parallel and counts against the budget. Every point evaluated is
 // cached, so the objective and the gradient at the same point share one evaluation, and the last
 // gradient is kept (Ipopt may ask for it again at the same point).
-// When the budget (or the wall time) runs out, eval_f / eval_grad_f return false and
-// intermediate_callback returns false, so Ipopt stops cleanly; the wrapper keeps the best point
-// seen. Ipopt's status is reported in the message and in details.
-#include <IpIpoptApplication.hpp>
-#include <IpTNLP.hpp>
-
+// When the budget (or the wall time) runs out, the objective, gradient and iteration callbacks
+// return false, so Ipopt stops cleanly; the wrapper keeps the best point seen. Ipopt's status is
+// reported in the message and in details. Ipopt itself is in a module loaded on the first solve
+// (ipopt_bridge.hpp), so that no other ismc run loads it.
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -24,6 +22,7 @@
 #include "designers/common/finite_differences.hpp"
 #include "designers/common/objective_values.hpp"
 #include "designers/common/start_options.hpp"
+#include "designers/ipopt/ipopt_bridge.hpp"
 
 namespace ismc {
 namespace {
@@ -58,52 +57,9 @@ void visit(V& v, IpoptOptions& o) {
   v.field("mu_strategy", o.mu_strategy, {"monotone", "adaptive"});
 }
 
-std::string status_name(Ipopt::ApplicationReturnStatus s) {
-  switch (s) {
-    case Ipopt::Solve_Succeeded:
-      return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level:
-      return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected:
-      return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small:
-      return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates:
-      return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop:
-      return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found:
-      return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded:
-      return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed:
-      return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation:
-      return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded:
-      return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom:
-      return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition:
-      return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option:
-      return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected:
-      return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception:
-      return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown:
-      return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory:
-      return "Insufficient_Memory";
-    case Ipopt::Internal_Error:
-      return "Internal_Error";
-  }
-  return "status " + std::to_string(static_cast<int>(s));
-}
-
-// The NLP: minimise -ln f(lo + u (hi - lo)) over u in [0, 1]^n, no constraints.
-class Nlp : public Ipopt::TNLP {
+// The NLP: minimise -ln f(lo + u (hi - lo)) over u in [0, 1]^n, no constraints, as Ipopt's module
+// asks for it (ipopt_bridge.hpp).
+class Nlp : public ipopt_bridge::Problem {
  public:
   Nlp(DesignContext& ctx, const IpoptOptions& o, Point x0) : ctx_(ctx), o_(o), x0_(std::move(x0)) {
     fd_.scheme = o.fd_scheme;
@@ -115,42 +71,22 @@ class Nlp : public Ipopt::TNLP {
   std::exception_ptr error;
   int iterations = 0;
   long gradients = 0;
-  double final_objective = NAN;
 
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
-                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = ctx_.dimension();
-    m = 0;
-    nnz_jac_g = 0;
-    nnz_h_lag = 0;
-    index_style = C_STYLE;
-    return true;
+  int dimension() const override { return ctx_.dimension(); }
+  double upper(int i) const override { return range(i) > 0 ? 1.0 : 0.0; }
+  double start(int i) const override {
+    return range(i) > 0 ? (x0_[i] - ctx_.lower()[i]) / range(i) : 0.0;
   }
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
-                       Ipopt::Number*, Ipopt::Number*) override {
-    for (Ipopt::Index i = 0; i < n; ++i) {
-      x_l[i] = 0.0;
-      x_u[i] = range(i) > 0 ? 1.0 : 0.0;
-    }
-    return true;
-  }
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* u, bool init_z,
-                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                          Ipopt::Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
-    for (Ipopt::Index i = 0; i < n; ++i)
-      u[i] = range(i) > 0 ? (x0_[i] - ctx_.lower()[i]) / range(i) : 0.0;
-    return true;
-  }
-  bool eval_f(Ipopt::Index n, const Ipopt::Number* u, bool, Ipopt::Number& obj) override {
-    const Evaluation* e = evaluation(to_x(u, n));
+  bool objective(const double* u, double& obj) override {
+    const Evaluation* e = evaluation(to_x(u));
     if (e == nullptr) return false;
     obj = designers::capped_neg_log_fitness(*e);
     return true;
   }
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* u, bool, Ipopt::Number* grad) override {
+  bool gradient(const double* u, double* grad) override {
     if (stopped || error) return false;
-    const Point x = to_x(u, n);
+    const Point x = to_x(u);
+    const int n = dimension();
     const auto it = cache_.find(x);
     try {
       if (x != gradient_x_ || gradient_.empty()) {
@@ -162,7 +98,7 @@ class Nlp : public Ipopt::TNLP {
         gradient_ = d.jacobian;
         ++gradients;
       }
-      for (Ipopt::Index i = 0; i < n; ++i) grad[i] = gradient_[i] * range(i);  // d/du = d/dx dx/du
+      for (int i = 0; i < n; ++i) grad[i] = gradient_[i] * range(i);  // d/du = d/dx dx/du
       return true;
     } catch (const BudgetExhausted& b) {
       stop(b);
@@ -171,33 +107,17 @@ class Nlp : public Ipopt::TNLP {
     }
     return false;
   }
-  bool eval_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Number*) override {
-    return true;
-  }
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index,
-                  Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
-    return true;
-  }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+  bool iteration(int iter) override {
     iterations = iter;
     ctx_.end_iteration(iter);
     return !stopped && !error;
   }
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number*,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number obj_value,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    final_objective = obj_value;
-  }
 
  private:
   double range(int i) const { return ctx_.upper()[i] - ctx_.lower()[i]; }
-  Point to_x(const Ipopt::Number* u, Ipopt::Index n) const {
-    Point x(n);
-    for (Ipopt::Index i = 0; i < n; ++i) x[i] = ctx_.lower()[i] + u[i] * range(i);
+  Point to_x(const double* u) const {
+    Point x(dimension());
+    for (int i = 0; i < dimension(); ++i) x[i] = ctx_.lower()[i] + u[i] * range(i);
     return designers::clip_to_box(x, ctx_.lower(), ctx_.upper());
   }
   // The evaluation at x (cached, or one new evaluation); null once the budget is spent.
@@ -244,67 +164,53 @@ class IpoptDesigner : public Designer {
  private:
   DesignReport run(DesignContext& ctx) override {
     const Point x0 = o_.start.point(ctx, o_.file, o_.path);
-    Ipopt::SmartPtr<Nlp> nlp = new Nlp(ctx, o_, x0);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    auto opts = app->Options();
-    opts->SetStringValue("hessian_approximation", "limited-memory");
-    opts->SetIntegerValue("limited_memory_max_history", o_.limited_memory_max_history);
-    const bool checking = o_.derivative_test != "none";
-    opts->SetIntegerValue("print_level", checking ? std::max(4, o_.print_level) : o_.print_level);
-    opts->SetStringValue("sb", "yes");  // no banner
-    opts->SetNumericValue("tol", o_.tol);
-    opts->SetIntegerValue("max_iter", o_.max_iter);
-    opts->SetStringValue("mu_strategy", o_.mu_strategy);
-    // iterates strictly inside the original bounds: no point outside the box is ever evaluated
-    opts->SetNumericValue("bound_relax_factor", 0.0);
-    opts->SetStringValue("honor_original_bounds", "yes");
-    opts->SetStringValue("derivative_test", o_.derivative_test);
-    if (o_.derivative_test != "none") {
-      opts->SetStringValue("derivative_test_print_all", "yes");
-      // Ipopt's own perturbation, relative; its extra evaluations count against the budget
-      opts->SetNumericValue("derivative_test_perturbation", 1e-6);
-    }
-    std::istringstream no_options_file;  // never read ./ipopt.opt
-    Ipopt::ApplicationReturnStatus status = app->Initialize(no_options_file);
-    if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
-    if (nlp->error) std::rethrow_exception(nlp->error);
+    Nlp nlp(ctx, o_, x0);
+    ipopt_bridge::Settings settings;
+    settings.limited_memory_max_history = o_.limited_memory_max_history;
+    settings.print_level = o_.print_level;
+    settings.tol = o_.tol;
+    settings.max_iter = o_.max_iter;
+    settings.mu_strategy = o_.mu_strategy;
+    settings.derivative_test = o_.derivative_test;
+    const ipopt_bridge::Outcome status = ipopt_bridge::solve(settings, nlp);
+    if (nlp.error) std::rethrow_exception(nlp.error);
 
-    const std::string sname = status_name(status);
+    const std::string& sname = status.status_name;
     DesignReport r;
     r.details["ipopt_status"] = sname;
-    r.details["ipopt_status_code"] = static_cast<int>(status);
-    r.details["ipopt_iterations"] = nlp->iterations;
-    r.details["gradient_evaluations"] = nlp->gradients;
+    r.details["ipopt_status_code"] = status.status;
+    r.details["ipopt_iterations"] = nlp.iterations;
+    r.details["gradient_evaluations"] = nlp.gradients;
     r.details["fd_scheme"] = o_.fd_scheme;
     r.details["fd_step"] = o_.fd_step;
     r.details["derivative_test"] = o_.derivative_test;
     r.details["neg_log_fitness_cap"] = kNegLogFitnessCap;
-    if (std::isfinite(nlp->final_objective)) r.details["ipopt_objective"] = nlp->final_objective;
-    if (nlp->stopped) {
-      r.termination = nlp->why;
+    if (status.finalised && std::isfinite(status.final_objective))
+      r.details["ipopt_objective"] = status.final_objective;
+    if (nlp.stopped) {
+      r.termination = nlp.why;
     } else {
-      switch (status) {
-        case Ipopt::Solve_Succeeded:
-        case Ipopt::Solved_To_Acceptable_Level:
+      switch (status.end) {
+        case ipopt_bridge::End::converged:
           r.termination = Termination::converged;
           break;
-        case Ipopt::Maximum_Iterations_Exceeded:
+        case ipopt_bridge::End::max_iterations:
           r.termination = Termination::max_iterations;
           break;
-        case Ipopt::Search_Direction_Becomes_Too_Small:
+        case ipopt_bridge::End::stalled:
           r.termination = Termination::stalled;
           break;
-        default:
+        case ipopt_bridge::End::failed:
           r.termination = Termination::failed;
           break;
       }
     }
-    const std::string counts = std::to_string(nlp->iterations) + " Ipopt iterations and " +
+    const std::string counts = std::to_string(nlp.iterations) + " Ipopt iterations and " +
                                std::to_string(ctx.used()) + " evaluations";
     // a budget stop is not a solver failure: the status Ipopt gives when its callbacks refuse
     // to evaluate only says that it was cut off
-    r.message = nlp->stopped ? designers::budget_stop_message(nlp->why, counts, "Ipopt", sname)
-                             : "Ipopt returned " + sname + " after " + counts;
+    r.message = nlp.stopped ? designers::budget_stop_message(nlp.why, counts, "Ipopt", sname)
+                            : "Ipopt returned " + sname + " after " + counts;
     return r;
   }
   IpoptOptions o_;

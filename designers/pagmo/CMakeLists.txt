@@ -8,19 +8,10 @@ endif()
 if(ISMC_WITH_PAGMO AND pagmo_FOUND AND TARGET Pagmo::pagmo)
   # pagmo itself is in a module loaded when a pagmo designer first runs a pass (pagmo_module.hpp):
   # libpagmo's static initialisers would otherwise be most of every ismc run's start-up.
-  add_library(ismc_pagmo_module MODULE pagmo_bridge.cpp pagmo_mo_bridge.cpp pagmo_module_entry.cpp)
-  ismc_target_defaults(ismc_pagmo_module)
-  target_include_directories(ismc_pagmo_module PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(ismc_pagmo_module PRIVATE Pagmo::pagmo)
-  install(TARGETS ismc_pagmo_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ismc)
   ismc_add_designer_family(pagmo SOURCES pagmo_designer.cpp pagmo_mo_designer.cpp pagmo_names.cpp
-                           pagmo_loader.cpp LIBS ismc_designer_common ${CMAKE_DL_LIBS})
-  add_dependencies(ismc_designer_pagmo ismc_pagmo_module)
-  set(module_file "ismc/$<TARGET_FILE_NAME:ismc_pagmo_module>")
-  target_compile_definitions(ismc_designer_pagmo PRIVATE
-    ISMC_PAGMO_MODULE_BUILD="$<TARGET_FILE:ismc_pagmo_module>"
-    ISMC_PAGMO_MODULE_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/${module_file}"
-    ISMC_PAGMO_MODULE_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/${module_file}")
+                           pagmo_loader.cpp LIBS ismc_designer_common)
+  ismc_add_designer_module(pagmo SOURCES pagmo_bridge.cpp pagmo_mo_bridge.cpp pagmo_module_entry.cpp
+                           LIBS Pagmo::pagmo)
   # pagmo_bridge.cpp is the only file that sees pagmo (and its Eigen members): it is compiled for
   # the baseline instruction set libpagmo was built for, so both agree on Eigen's alignment
   # (pagmo_bridge.hpp). The last -march wins over the project's -march=native.
