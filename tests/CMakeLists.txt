@@ -176,22 +176,22 @@ if(TARGET bench_fitness)
 endif()
 
 # pagmo and Ipopt are loaded only when one of their designers runs (designers/common/module_loader.hpp).
-if(TARGET ismc_pagmo_module)
-  add_test(NAME designers.pagmo_loaded_on_first_use
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_lazy_module.py
-                   $<TARGET_FILE:ismc> experiments/scenarios/quick.yaml libpagmo
-                   libismc_pagmo_module pagmo:ALG pagmo:de
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(designers.pagmo_loaded_on_first_use PROPERTIES LABELS cli)
-endif()
-if(TARGET ismc_ipopt_module)
-  add_test(NAME designers.ipopt_loaded_on_first_use
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_lazy_module.py
-                   $<TARGET_FILE:ismc> experiments/scenarios/quick.yaml libipopt
-                   libismc_ipopt_module ipopt ipopt
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(designers.ipopt_loaded_on_first_use PROPERTIES LABELS cli)
-endif()
+# Each entry: family|solver library|what `ismc designers` lists|a designer that loads it.
+foreach(entry "pagmo|libpagmo|pagmo:ALG|pagmo:de" "ipopt|libipopt|ipopt|ipopt")
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 family)
+  list(GET fields 1 library)
+  list(GET fields 2 listed)
+  list(GET fields 3 designer)
+  if(TARGET ismc_${family}_module)
+    add_test(NAME designers.${family}_loaded_on_first_use
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_lazy_module.py
+                     $<TARGET_FILE:ismc> experiments/scenarios/quick.yaml ${library}
+                     libismc_${family}_module ${listed} ${designer}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(designers.${family}_loaded_on_first_use PROPERTIES LABELS cli)
+  endif()
+endforeach()
 
 # One typed configuration (docs/architecture.md): no struct or class in core/ holds YAML after a
 # scenario is loaded, and the checker's self-test (YAML members in a synthetic tree are reported).

@@ -11,11 +11,9 @@
 // return false, so Ipopt stops cleanly; the wrapper keeps the best point seen. Ipopt's status is
 // reported in the message and in details. Ipopt itself is in a module loaded on the first solve
 // (ipopt_bridge.hpp), so that no other ismc run loads it.
-#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <map>
-#include <sstream>
 
 #include "core/design/designer_registry.hpp"
 #include "designers/common/budget_stop.hpp"

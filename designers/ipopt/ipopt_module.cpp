@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "designers/ipopt/ipopt_bridge.hpp"
