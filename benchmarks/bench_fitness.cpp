@@ -138,11 +138,13 @@ void BM_PaperKernelRoofline(benchmark::State& st) {
     n += packs.count_operations(p, nullptr);
   }
   for (auto _ : st) benchmark::DoNotOptimize(f.evaluate_batch(xs, 1));
-  const double flops = static_cast<double>(n.add + n.mul + n.div + n.sqrt);
+  // a fused multiply-add is two floating-point operations (one instruction)
+  const double flops = static_cast<double>(n.add + n.mul + 2 * n.fma + n.div + n.sqrt);
   const double steps = static_cast<double>(n.steps);
   st.counters["flop_per_lane_step"] = flops / steps;
   st.counters["add_per_lane_step"] = static_cast<double>(n.add) / steps;
   st.counters["mul_per_lane_step"] = static_cast<double>(n.mul) / steps;
+  st.counters["fma_per_lane_step"] = static_cast<double>(n.fma) / steps;
   st.counters["div_per_lane_step"] = static_cast<double>(n.div) / steps;
   st.counters["sqrt_per_lane_step"] = static_cast<double>(n.sqrt) / steps;
   st.counters["other_per_lane_step"] = static_cast<double>(n.other) / steps;

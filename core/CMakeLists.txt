@@ -32,10 +32,11 @@ ismc_add_layer(sim SOURCES sim/scenario.cpp sim/failure.cpp sim/metrics.cpp sim/
 # result must not depend on the instruction set.
 if(ISMC_HAVE_LOCKSTEP)
   target_sources(ismc_sim PRIVATE sim/lockstep_sse2.cpp sim/lockstep_avx2.cpp sim/lockstep_avx512.cpp
-    sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp)
+    sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp sim/lockstep_one_lane_fma.cpp)
   set_source_files_properties(sim/lockstep_sse2.cpp sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-  set_source_files_properties(sim/lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
-  set_source_files_properties(sim/lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-uninitialized")
+  set_source_files_properties(sim/lockstep_one_lane_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma;-ffp-contract=off")
+  set_source_files_properties(sim/lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+  set_source_files_properties(sim/lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off;-Wno-uninitialized")
   target_compile_definitions(ismc_sim PRIVATE ISMC_HAVE_LOCKSTEP)
   target_include_directories(ismc_sim PRIVATE ${ISMC_XSIMD_INCLUDE})
 endif()

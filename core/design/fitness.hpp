@@ -28,7 +28,9 @@ namespace ismc {
 //      and tanh (core/sim/lane_math.hpp); ClosedLoop::run elsewhere
 //   3: measurement.exact on the kernel too (it was on ClosedLoop::run); every other evaluation
 //      has version 2's bits, and no committed result uses the exact measurement
-constexpr int kEvaluatorVersion = 3;
+//   4: the kernel with fused multiply-adds written out (mul_add, each rounded once) and repeated
+//      divisions as multiplications by one reciprocal; it runs on AVX2 and AVX-512 only with FMA
+constexpr int kEvaluatorVersion = 4;
 
 class FitnessEvaluator {
  public:

@@ -57,10 +57,11 @@ bool runs_here(SimdSet s) {
       return true;
     case SimdSet::sse2:
       return true;  // every x86-64 processor
+    // the AVX2 and AVX-512 kernels use FMA instructions (lockstep_kernel.hpp's mul_add)
     case SimdSet::avx2:
-      return __builtin_cpu_supports("avx2");
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case SimdSet::avx512:
-      return __builtin_cpu_supports("avx512f");
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");
   }
   return false;
 }

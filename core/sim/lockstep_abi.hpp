@@ -101,6 +101,8 @@ void math_sse2(const double* x, int n, double* sin, double* cos, double* tanh);
 void math_avx2(const double* x, int n, double* sin, double* cos, double* tanh);
 void math_avx512(const double* x, int n, double* sin, double* cos, double* tanh);
 void math_one_lane(const double* x, int n, double* sin, double* cos, double* tanh);
+void math_one_lane_generic(const double* x, int n, double* sin, double* cos, double* tanh);
+void math_one_lane_fma(const double* x, int n, double* sin, double* cos, double* tanh);
 
 // One kernel per instruction set: `lanes` candidates (at most the kernel's width) in lock-step;
 // noise[i] is lane i's noise engine (used only with sensor noise).
@@ -126,9 +128,14 @@ struct Observer {
   void* context = nullptr;
 };
 // One candidate on the plain one-lane kernel (core/sim/one_lane.hpp): what single evaluations
-// and ismc simulate run; `observer` (may be null) gets its time series.
+// and ismc simulate run; `observer` (may be null) gets its time series. It runs the build with
+// FMA instructions where the processor has them, else the generic one (the same bits).
 void run_one_lane(const Setup& setup, const Gains& gains, void* noise, LaneResult& out,
                   const Observer* observer);
+void run_one_lane_generic(const Setup& setup, const Gains& gains, void* noise, LaneResult& out,
+                          const Observer* observer);
+void run_one_lane_fma(const Setup& setup, const Gains& gains, void* noise, LaneResult& out,
+                      const Observer* observer);
 
 // The operations of one lane's run, counted by the kernel compiled on core/sim/one_lane.hpp:
 // IEEE additions (and subtractions), multiplications, divisions and square roots; the other lane
@@ -136,15 +143,15 @@ void run_one_lane(const Setup& setup, const Gains& gains, void* noise, LaneResul
 // per lane (the kernel's sine, cosine and tanh evaluations, whose operations are counted in the
 // others too; standard normal draws and condition estimates).
 struct OperationCount {
-  long add = 0, mul = 0, div = 0, sqrt = 0, other = 0;
+  long add = 0, mul = 0, fma = 0, div = 0, sqrt = 0, other = 0;  // fma: a * b + c rounded once
   long sin = 0, cos = 0, tanh = 0, normal = 0, rcond = 0;
   long steps = 0, samples = 0;  // RK4 steps and control samples the run took
   OperationCount& operator+=(const OperationCount& o) {
     for (long OperationCount::*f :
-         {&OperationCount::add, &OperationCount::mul, &OperationCount::div, &OperationCount::sqrt,
-          &OperationCount::other, &OperationCount::sin, &OperationCount::cos, &OperationCount::tanh,
-          &OperationCount::normal, &OperationCount::rcond, &OperationCount::steps,
-          &OperationCount::samples})
+         {&OperationCount::add, &OperationCount::mul, &OperationCount::fma, &OperationCount::div,
+          &OperationCount::sqrt, &OperationCount::other, &OperationCount::sin, &OperationCount::cos,
+          &OperationCount::tanh, &OperationCount::normal, &OperationCount::rcond,
+          &OperationCount::steps, &OperationCount::samples})
       this->*f += o.*f;
     return *this;
   }

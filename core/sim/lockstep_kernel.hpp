@@ -12,11 +12,11 @@
 // shared between instruction sets), and by core/sim/lockstep_one_lane.cpp and
 // lockstep_counted.cpp, which define ISMC_LOCKSTEP_LANE instead (a one-lane type of
 // core/sim/one_lane.hpp). Operations
-// are IEEE additions, multiplications, divisions and square roots in a fixed order, compiled with
-// -ffp-contract=off, so a lane's result does not depend on the lane, the pack width or the
-// instruction set. Sines, cosines and tanh are the kernel's own (core/sim/lane_math.hpp), built
-// from those operations; the normal draws of the sensor noise come from each lane's own engine
-// (Setup::draw).
+// are IEEE additions, multiplications, fused multiply-adds (mul_add, each rounded once), divisions
+// and square roots in a fixed order, compiled with -ffp-contract=off, so a lane's result does not
+// depend on the lane, the pack width or the instruction set. Sines, cosines and tanh are the
+// kernel's own (core/sim/lane_math.hpp), built from those operations; the normal draws of the
+// sensor noise come from each lane's own engine (Setup::draw).
 #include <math.h>
 
 #include <algorithm>
@@ -35,11 +35,65 @@ namespace ismc::lockstep::ISMC_LOCKSTEP_NS {
 #ifdef ISMC_LOCKSTEP_ARCH
 using B = xsimd::batch<double, xsimd::ISMC_LOCKSTEP_ARCH>;
 using Mask = xsimd::batch_bool<double, xsimd::ISMC_LOCKSTEP_ARCH>;
+// Kind 0: a b + c, 1: a b - c, 2: c - a b.
+template <int Kind, class T>
+inline T fused(const T& a, const T& b, const T& c) {
+  using Arch = typename T::arch_type;
+  if constexpr (std::is_same_v<Arch, xsimd::avx512f>) {
+    if constexpr (Kind == 0) return _mm512_fmadd_pd(a, b, c);
+    if constexpr (Kind == 1) return _mm512_fmsub_pd(a, b, c);
+    if constexpr (Kind == 2) return _mm512_fnmadd_pd(a, b, c);
+  } else if constexpr (std::is_same_v<Arch, xsimd::avx2>) {
+    if constexpr (Kind == 0) return _mm256_fmadd_pd(a, b, c);
+    if constexpr (Kind == 1) return _mm256_fmsub_pd(a, b, c);
+    if constexpr (Kind == 2) return _mm256_fnmadd_pd(a, b, c);
+  } else {
+    alignas(64) double x[T::size], y[T::size], z[T::size];
+    a.store_aligned(x);
+    b.store_aligned(y);
+    c.store_aligned(z);
+    for (std::size_t i = 0; i < T::size; ++i)
+      x[i] = Kind == 0   ? std::fma(x[i], y[i], z[i])
+             : Kind == 1 ? std::fma(x[i], y[i], -z[i])
+                         : std::fma(-x[i], y[i], z[i]);
+    return T::load_aligned(x);
+  }
+}
 #else
 using B = ISMC_LOCKSTEP_LANE;
 using Mask = decltype(B() < B());
 #endif
 constexpr int W = static_cast<int>(B::size);
+}  // namespace ismc::lockstep::ISMC_LOCKSTEP_NS
+
+// Fused multiply-adds, each rounded once on every lane: the instruction set's (the kernel runs on
+// AVX2 and AVX-512 only where the processor has FMA), the C library's fma per lane on SSE2, the
+// one-lane type's on one lane. Every fused operation of the kernel is written out (mul_add,
+// mul_sub, neg_mul_add); the compiler fuses nothing else (-ffp-contract=off).
+template <>
+struct ismc::lockstep::lane_math::FusedOps<ismc::lockstep::ISMC_LOCKSTEP_NS::B> {
+  using B = ismc::lockstep::ISMC_LOCKSTEP_NS::B;
+#ifdef ISMC_LOCKSTEP_ARCH
+  static B mul_add(const B& a, const B& b, const B& c) {
+    return ismc::lockstep::ISMC_LOCKSTEP_NS::fused<0>(a, b, c);
+  }
+  static B mul_sub(const B& a, const B& b, const B& c) {
+    return ismc::lockstep::ISMC_LOCKSTEP_NS::fused<1>(a, b, c);
+  }
+  static B neg_mul_add(const B& a, const B& b, const B& c) {
+    return ismc::lockstep::ISMC_LOCKSTEP_NS::fused<2>(a, b, c);
+  }
+#else
+  static B mul_add(const B& a, const B& b, const B& c) { return fused_mul_add(a, b, c); }
+  static B mul_sub(const B& a, const B& b, const B& c) { return fused_mul_sub(a, b, c); }
+  static B neg_mul_add(const B& a, const B& b, const B& c) { return fused_neg_mul_add(a, b, c); }
+#endif
+};
+
+namespace ismc::lockstep::ISMC_LOCKSTEP_NS {
+using lane_math::mul_add;
+using lane_math::mul_sub;
+using lane_math::neg_mul_add;
 // calls made per lane, counted on the counted lane only
 template <class T, class A>
 inline void note_calls(const xsimd::batch<T, A>&, long OperationCount::*, long) {}
@@ -50,29 +104,43 @@ struct V3 {
 inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline V3 operator*(const B& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
-inline V3 operator/(const V3& a, const B& s) { return {a.x / s, a.y / s, a.z / s}; }
-inline B dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+// a / s as a times one reciprocal of s
+inline V3 operator/(const V3& a, const B& s) {
+  const B r = B(1.0) / s;
+  return {a.x * r, a.y * r, a.z * r};
+}
+// s a + c and c - s a
+inline V3 mul_add(const B& s, const V3& a, const V3& c) {
+  return {mul_add(s, a.x, c.x), mul_add(s, a.y, c.y), mul_add(s, a.z, c.z)};
+}
+inline V3 neg_mul_add(const B& s, const V3& a, const V3& c) {
+  return {neg_mul_add(s, a.x, c.x), neg_mul_add(s, a.y, c.y), neg_mul_add(s, a.z, c.z)};
+}
+// a0 b0 + a1 b1 + a2 b2, fused from the left
+inline B dot3(const B& a0, const B& b0, const B& a1, const B& b1, const B& a2, const B& b2) {
+  return mul_add(a2, b2, mul_add(a1, b1, a0 * b0));
+}
+inline B dot(const V3& a, const V3& b) { return dot3(a.x, b.x, a.y, b.y, a.z, b.z); }
+// a b - c d
+inline B diff_of_products(const B& a, const B& b, const B& c, const B& d) {
+  return mul_sub(a, b, c * d);
+}
 inline V3 cross(const V3& a, const V3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  return {diff_of_products(a.y, b.z, a.z, b.y), diff_of_products(a.z, b.x, a.x, b.z),
+          diff_of_products(a.x, b.y, a.y, b.x)};
 }
 inline B norm(const V3& a) { return sqrt(dot(a, a)); }
 // Sums left to right, the kernel's one order (no other implementation's order is copied).
-inline B sum3(const B& a, const B& b, const B& c) { return a + b + c; }
 inline B sum6(const B (&x)[6]) { return x[0] + x[1] + x[2] + x[3] + x[4] + x[5]; }
-inline B sum(const B* x, int n) {
-  B s = x[0];
-  for (int i = 1; i < n; ++i) s = s + x[i];
-  return s;
-}
 inline V3 mul(const B (&m)[3][3], const V3& v) {
-  return {sum3(m[0][0] * v.x, m[0][1] * v.y, m[0][2] * v.z),
-          sum3(m[1][0] * v.x, m[1][1] * v.y, m[1][2] * v.z),
-          sum3(m[2][0] * v.x, m[2][1] * v.y, m[2][2] * v.z)};
+  return {dot3(m[0][0], v.x, m[0][1], v.y, m[0][2], v.z),
+          dot3(m[1][0], v.x, m[1][1], v.y, m[1][2], v.z),
+          dot3(m[2][0], v.x, m[2][1], v.y, m[2][2], v.z)};
 }
 inline V3 mul_transposed(const B (&m)[3][3], const V3& v) {
-  return {sum3(m[0][0] * v.x, m[1][0] * v.y, m[2][0] * v.z),
-          sum3(m[0][1] * v.x, m[1][1] * v.y, m[2][1] * v.z),
-          sum3(m[0][2] * v.x, m[1][2] * v.y, m[2][2] * v.z)};
+  return {dot3(m[0][0], v.x, m[1][0], v.y, m[2][0], v.z),
+          dot3(m[0][1], v.x, m[1][1], v.y, m[2][1], v.z),
+          dot3(m[0][2], v.x, m[1][2], v.y, m[2][2], v.z)};
 }
 inline V3 constant(const double (&v)[3]) { return {B(v[0]), B(v[1]), B(v[2])}; }
 inline Mask finite(const B& x) { return abs(x) <= B(std::numeric_limits<double>::max()); }
@@ -106,11 +174,12 @@ inline void kinematics(const BodyModel& g, const B (&X)[6], Kin& k) {
   sincos_lanes(X[5], k.sg, k.cg);
   const B &ca = k.ca, &sa = k.sa, &cb = k.cb, &sb = k.sb, &cg = k.cg, &sg = k.sg;
   k.R[0][0] = cg * cb;
-  k.R[0][1] = cg * sb * sa - sg * ca;
-  k.R[0][2] = cg * sb * ca + sg * sa;
+  const B cgsb = cg * sb, sgsb = sg * sb;
+  k.R[0][1] = diff_of_products(cgsb, sa, sg, ca);
+  k.R[0][2] = mul_add(cgsb, ca, sg * sa);
   k.R[1][0] = sg * cb;
-  k.R[1][1] = sg * sb * sa + cg * ca;
-  k.R[1][2] = sg * sb * ca - cg * sa;
+  k.R[1][1] = mul_add(sgsb, sa, cg * ca);
+  k.R[1][2] = diff_of_products(sgsb, ca, cg, sa);
   k.R[2][0] = -sb;
   k.R[2][1] = cb * sa;
   k.R[2][2] = cb * ca;
@@ -140,13 +209,14 @@ inline void kinematics(const BodyModel& g, const B (&X)[6], Kin& k) {
   }
 }
 
-// Iw = R diag(I) R^T
+// Iw = R diag(I) R^T, the upper triangle mirrored
 inline void world_inertia(const BodyModel& P, const Kin& k, B (&Iw)[3][3]) {
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      Iw[a][b] = sum3(k.R[a][0] * P.platform_inertia[0] * k.R[b][0],
-                      k.R[a][1] * P.platform_inertia[1] * k.R[b][1],
-                      k.R[a][2] * P.platform_inertia[2] * k.R[b][2]);
+  for (int a = 0; a < 3; ++a) {
+    const B RI[3] = {k.R[a][0] * P.platform_inertia[0], k.R[a][1] * P.platform_inertia[1],
+                     k.R[a][2] * P.platform_inertia[2]};
+    for (int b = a; b < 3; ++b)
+      Iw[b][a] = Iw[a][b] = dot3(RI[0], k.R[b][0], RI[1], k.R[b][1], RI[2], k.R[b][2]);
+  }
 }
 
 // StewartModel::mass_matrix; Iw is world_inertia(P, k), which the bias needs too
@@ -163,8 +233,9 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, const B (&Iw)[3][3], B
     const double m1c1 = P.m1 * P.c1 * P.c1 + P.inertia_transverse;
     for (int i = 0; i < 6; ++i) {
       const B q = k.q[i];
-      const B w = B(1.0) - B(P.c2) / q;
-      const B alpha = B(m1c1) / (q * q) + B(P.m2) * w * w;
+      const B iq = B(1.0) / q;
+      const B w = neg_mul_add(B(P.c2), iq, B(1.0));
+      const B alpha = mul_add(B(P.m2) * w, w, B(m1c1) * (iq * iq));
       const B beta = B(P.m2) - alpha;
       const V3& n = k.n[i];
       const V3& r = k.r[i];
@@ -177,15 +248,21 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, const B (&Iw)[3][3], B
       const B nv[3] = {n.x, n.y, n.z}, uv[3] = {u.x, u.y, u.z}, rv[3] = {r.x, r.y, r.z};
       const B bnv[3] = {bn.x, bn.y, bn.z}, buv[3] = {bu.x, bu.y, bu.z}, arv[3] = {ar.x, ar.y, ar.z};
       const B rr = dot(r, r);
+      // TL and BR are symmetric: their upper triangles, mirrored below
       for (int a = 0; a < 3; ++a) {
-        for (int b = 0; b < 3; ++b) {
-          TL[a][b] = TL[a][b] + bnv[a] * nv[b];
-          TR[a][b] = TR[a][b] + bnv[a] * uv[b];
-          BR[a][b] = BR[a][b] + (buv[a] * uv[b] - arv[a] * rv[b]);
+        for (int b = 0; b < 3; ++b) TR[a][b] = mul_add(bnv[a], uv[b], TR[a][b]);
+        for (int b = a; b < 3; ++b) {
+          TL[a][b] = mul_add(bnv[a], nv[b], TL[a][b]);
+          BR[a][b] = mul_add(buv[a], uv[b], neg_mul_add(arv[a], rv[b], BR[a][b]));
         }
-        BR[a][a] = BR[a][a] + alpha * rr;
+        BR[a][a] = mul_add(alpha, rr, BR[a][a]);
       }
     }
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < a; ++b) {
+        TL[a][b] = TL[b][a];
+        BR[a][b] = BR[b][a];
+      }
     // TR -= [alpha_r]x
     TR[0][1] = TR[0][1] + alpha_r.z;
     TR[0][2] = TR[0][2] - alpha_r.y;
@@ -201,15 +278,16 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, const B (&Iw)[3][3], B
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       M[a][b] = TL[a][b];
-      const B trt = sum3(TR[a][0] * k.T[0][b], TR[a][1] * k.T[1][b], TR[a][2] * k.T[2][b]);
+      const B trt = dot3(TR[a][0], k.T[0][b], TR[a][1], k.T[1][b], TR[a][2], k.T[2][b]);
       M[a][3 + b] = trt;
       M[3 + b][a] = trt;
-      TtBR[a][b] = sum3(k.T[0][a] * BR[0][b], k.T[1][a] * BR[1][b], k.T[2][a] * BR[2][b]);
+      TtBR[a][b] = dot3(k.T[0][a], BR[0][b], k.T[1][a], BR[1][b], k.T[2][a], BR[2][b]);
     }
+  // T^T BR T is symmetric: its upper triangle, mirrored
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      M[3 + a][3 + b] =
-          sum3(TtBR[a][0] * k.T[0][b], TtBR[a][1] * k.T[1][b], TtBR[a][2] * k.T[2][b]);
+    for (int b = a; b < 3; ++b)
+      M[3 + b][3 + a] = M[3 + a][3 + b] =
+          dot3(TtBR[a][0], k.T[0][b], TtBR[a][1], k.T[1][b], TtBR[a][2], k.T[2][b]);
 }
 
 // StewartModel::generalized_force: M X_ddot + V X_dot + G; Xdd null is X_ddot = 0 (the bias).
@@ -246,17 +324,19 @@ inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Iw)[3]
       const V3 aA = Xdd ? pdd + cross(omegad, r) + cross(omega, cross(omega, r))
                         : cross(omegad, r) + cross(omega, cross(omega, r));
       const B qd = dot(n, vA);
-      const V3 wL = cross(n, vA) / q;
-      const V3 wLd = (cross(n, aA) - (two * qd) * wL) / q;
+      const B iq = B(1.0) / q;
+      const V3 wL = iq * cross(n, vA);
+      const V3 wLd = iq * neg_mul_add(two * qd, wL, cross(n, aA));
       const V3 nd = cross(wL, n);
       const V3 ndd = cross(wLd, n) + cross(wL, nd);
       const V3 a1 = c1 * ndd;
-      const V3 a2 = aA - c2 * ndd;
+      const V3 a2 = neg_mul_add(c2, ndd, aA);
       const V3 F1 = m1 * (a1 - g);
       const V3 F2 = m2 * (a2 - g);
-      const V3 F1p = F1 - dot(n, F1) * n;
-      const V3 F2p = F2 - dot(n, F2) * n;
-      const V3 fA = (c1 / q) * F1p + F2 - (c2 / q) * F2p + cross(It * wLd, n) / q;
+      const V3 F1p = neg_mul_add(dot(n, F1), n, F1);
+      const V3 F2p = neg_mul_add(dot(n, F2), n, F2);
+      const V3 fA =
+          mul_add(iq, cross(It * wLd, n), neg_mul_add(c2 * iq, F2p, mul_add(c1 * iq, F1p, F2)));
       force = force + fA;
       torque = torque + cross(r, fA);
     }
@@ -275,16 +355,16 @@ inline void bias(const BodyModel& P, const Kin& k, const B (&Iw)[3][3], const B 
 }
 
 inline void matvec(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
-  for (int i = 0; i < 6; ++i)
-    y[i] = A[i][0] * x[0] + A[i][1] * x[1] + A[i][2] * x[2] + A[i][3] * x[3] + A[i][4] * x[4] +
-           A[i][5] * x[5];
+  for (int i = 0; i < 6; ++i) {
+    y[i] = A[i][0] * x[0];
+    for (int j = 1; j < 6; ++j) y[i] = mul_add(A[i][j], x[j], y[i]);
+  }
 }
 // A^T x
 inline void matvec_transposed(const B (&A)[6][6], const B (&x)[6], B (&y)[6]) {
   for (int i = 0; i < 6; ++i) {
-    const B p[6] = {A[0][i] * x[0], A[1][i] * x[1], A[2][i] * x[2],
-                    A[3][i] * x[3], A[4][i] * x[4], A[5][i] * x[5]};
-    y[i] = sum6(p);
+    y[i] = A[0][i] * x[0];
+    for (int j = 1; j < 6; ++j) y[i] = mul_add(A[j][i], x[j], y[i]);
   }
 }
 
@@ -297,35 +377,36 @@ inline void friction(const BodyModel& P, const B (&qd)[6], const Mask& live, B (
     const Mask saturated = abs(x) > B(19.1);
     B t = copysign(B(1.0), x);
     if (any(live & !saturated)) t = select(saturated, t, tanh_lanes(x));
-    ff[i] = ff[i] + B(P.coulomb) * t;
+    ff[i] = mul_add(B(P.coulomb), t, ff[i]);
   }
 }
 
 // M x = b for symmetric positive definite M (the scalar path's unrolled Cholesky).
 inline void solve_spd(const B (&M)[6][6], const B (&b)[6], B (&x)[6]) {
-  B L[6][6];
+  B L[6][6], inv_diag[6];
   for (int j = 0; j < 6; ++j) {
     B d = M[j][j];
-    for (int p = 0; p < j; ++p) d = d - L[j][p] * L[j][p];
+    for (int p = 0; p < j; ++p) d = neg_mul_add(L[j][p], L[j][p], d);
     const B ljj = sqrt(d);
     L[j][j] = ljj;
     const B inv = B(1.0) / ljj;
+    inv_diag[j] = inv;
     for (int i = j + 1; i < 6; ++i) {
       B v = M[i][j];
-      for (int p = 0; p < j; ++p) v = v - L[i][p] * L[j][p];
+      for (int p = 0; p < j; ++p) v = neg_mul_add(L[i][p], L[j][p], v);
       L[i][j] = v * inv;
     }
   }
   B y[6];
   for (int i = 0; i < 6; ++i) {
     B v = b[i];
-    for (int p = 0; p < i; ++p) v = v - L[i][p] * y[p];
-    y[i] = v / L[i][i];
+    for (int p = 0; p < i; ++p) v = neg_mul_add(L[i][p], y[p], v);
+    y[i] = v * inv_diag[i];
   }
   for (int i = 5; i >= 0; --i) {
     B v = y[i];
-    for (int p = i + 1; p < 6; ++p) v = v - L[p][i] * x[p];
-    x[i] = v / L[i][i];
+    for (int p = i + 1; p < 6; ++p) v = neg_mul_add(L[p][i], x[p], v);
+    x[i] = v * inv_diag[i];
   }
 }
 
@@ -333,6 +414,7 @@ inline void solve_spd(const B (&M)[6][6], const B (&b)[6], B (&x)[6]) {
 struct Lu {
   B a[6][6];
   B pivot[6];  // row swapped with row k, per lane
+  B inv_diag[6];
 };
 inline void lu_factor(const B (&A)[6][6], bool transpose, Lu& lu) {
   for (int i = 0; i < 6; ++i)
@@ -356,9 +438,11 @@ inline void lu_factor(const B (&A)[6][6], bool transpose, Lu& lu) {
         lu.a[i][j] = select(swap, t, lu.a[i][j]);
       }
     }
+    const B inv_pivot = B(1.0) / lu.a[k][k];
+    lu.inv_diag[k] = inv_pivot;
     for (int i = k + 1; i < 6; ++i) {
-      lu.a[i][k] = lu.a[i][k] / lu.a[k][k];
-      for (int j = k + 1; j < 6; ++j) lu.a[i][j] = lu.a[i][j] - lu.a[i][k] * lu.a[k][j];
+      lu.a[i][k] = lu.a[i][k] * inv_pivot;
+      for (int j = k + 1; j < 6; ++j) lu.a[i][j] = neg_mul_add(lu.a[i][k], lu.a[k][j], lu.a[i][j]);
     }
   }
 }
@@ -372,18 +456,12 @@ inline void lu_solve(const Lu& lu, const B (&b)[6], B (&x)[6]) {
       x[k] = select(swap, x[i], t);
       x[i] = select(swap, t, x[i]);
     }
-  // substitutions: x_i -= (row segment . x segment)
-  B p[6];
-  for (int i = 1; i < 6; ++i) {
-    for (int j = 0; j < i; ++j) p[j] = lu.a[i][j] * x[j];
-    x[i] = x[i] - sum(p, i);
-  }
+  // substitutions: x_i -= a_ij x_j, one fused step per j
+  for (int i = 1; i < 6; ++i)
+    for (int j = 0; j < i; ++j) x[i] = neg_mul_add(lu.a[i][j], x[j], x[i]);
   for (int i = 5; i >= 0; --i) {
-    if (i < 5) {
-      for (int j = i + 1; j < 6; ++j) p[j - i - 1] = lu.a[i][j] * x[j];
-      x[i] = x[i] - sum(p, 5 - i);
-    }
-    x[i] = x[i] / lu.a[i][i];
+    for (int j = i + 1; j < 6; ++j) x[i] = neg_mul_add(lu.a[i][j], x[j], x[i]);
+    x[i] = x[i] * lu.inv_diag[i];
   }
 }
 
@@ -431,8 +509,8 @@ inline void forward_dynamics(const BodyModel& P, const Kin& k, const B (&Xd)[6],
 inline State advance(const State& s, const B (&dX)[6], const B (&dXd)[6], const B& step) {
   State out;
   for (int i = 0; i < 6; ++i) {
-    out.X[i] = s.X[i] + step * dX[i];
-    out.Xd[i] = s.Xd[i] + step * dXd[i];
+    out.X[i] = mul_add(step, dX[i], s.X[i]);
+    out.Xd[i] = mul_add(step, dXd[i], s.Xd[i]);
   }
   return out;
 }
@@ -454,8 +532,9 @@ inline void rk4_step(const BodyModel& P, State& s, const B (&tau)[6], const B& h
   kinematics(P, s4.X, k);
   forward_dynamics(P, k, s4.Xd, tau, live, d4);
   for (int i = 0; i < 6; ++i) {
-    s.X[i] = s.X[i] + sixth * (s.Xd[i] + two * s2.Xd[i] + two * s3.Xd[i] + s4.Xd[i]);
-    s.Xd[i] = s.Xd[i] + sixth * (d1[i] + two * d2[i] + two * d3[i] + d4[i]);
+    s.X[i] =
+        mul_add(sixth, mul_add(two, s3.Xd[i], mul_add(two, s2.Xd[i], s.Xd[i])) + s4.Xd[i], s.X[i]);
+    s.Xd[i] = mul_add(sixth, mul_add(two, d3[i], mul_add(two, d2[i], d1[i])) + d4[i], s.Xd[i]);
   }
   kinematics(P, s.X, k);
 }
@@ -476,8 +555,9 @@ struct Accumulator {
 };
 
 inline B squared_norm(const B (&v)[6]) {
-  const B p[6] = {v[0] * v[0], v[1] * v[1], v[2] * v[2], v[3] * v[3], v[4] * v[4], v[5] * v[5]};
-  return sum6(p);
+  B r = v[0] * v[0];
+  for (int i = 1; i < 6; ++i) r = mul_add(v[i], v[i], r);
+  return r;
 }
 
 inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6], const B (&tau)[6],
@@ -488,24 +568,24 @@ inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6],
   for (int i = 0; i < 6; ++i) {
     ae[i] = abs(err[i]);
     as[i] = abs(s[i]);
-    m.sq_sum[i] = m.sq_sum[i] + err[i] * err[i];
+    m.sq_sum[i] = mul_add(err[i], err[i], m.sq_sum[i]);
     m.max_abs_error[i] = max(m.max_abs_error[i], ae[i]);
-    m.iae[i] = m.iae[i] + dt * ae[i];
-    m.itae[i] = m.itae[i] + (dt * B(t)) * ae[i];
+    m.iae[i] = mul_add(dt, ae[i], m.iae[i]);
+    m.itae[i] = mul_add(dt * B(t), ae[i], m.itae[i]);
   }
   const B tau2 = squared_norm(tau);
   m.force_sq_sum = m.force_sq_sum + tau2 / B(6.0);
   B peak = abs(tau[0]);
   for (int i = 1; i < 6; ++i) peak = max(peak, abs(tau[i]));
   m.force_peak = max(m.force_peak, peak);
-  m.control_energy = m.control_energy + dt * tau2;
+  m.control_energy = mul_add(dt, tau2, m.control_energy);
   B work[6];
   for (int i = 0; i < 6; ++i) work[i] = abs(tau[i] * qd[i]);
-  m.mechanical_work = m.mechanical_work + dt * sum6(work);
-  m.effort = m.effort + dt * squared_norm(u1);
-  m.deviation = m.deviation + dt * sqrt(squared_norm(err));
+  m.mechanical_work = mul_add(dt, sum6(work), m.mechanical_work);
+  m.effort = mul_add(dt, squared_norm(u1), m.effort);
+  m.deviation = mul_add(dt, sqrt(squared_norm(err)), m.deviation);
   const B s_norm = sqrt(squared_norm(s));
-  m.c_s = m.c_s + dt * s_norm;
+  m.c_s = mul_add(dt, s_norm, m.c_s);
   if (m.samples == 0) m.s0_norm = s_norm;
   if (has_surface) {
     const B inf(std::numeric_limits<double>::infinity());
@@ -531,7 +611,7 @@ inline void accumulate(Accumulator& m, const B& dt, double t, const B (&err)[6],
       d1[i] = (e[i] - m.prev_e[i]) / dt - m.prev_ed[i];
       d2[i] = -(C1[i] / C2[i]) * d1[i];
     }
-    m.unmatched = m.unmatched + dt * sqrt(squared_norm(d1) + squared_norm(d2));
+    m.unmatched = mul_add(dt, sqrt(squared_norm(d1) + squared_norm(d2)), m.unmatched);
   }
   for (int i = 0; i < 6; ++i) {
     m.prev_tau[i] = tau[i];

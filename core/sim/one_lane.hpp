@@ -2,7 +2,9 @@
 // One-lane stand-ins for an xsimd batch that the lock-step kernel (core/sim/lockstep_kernel.hpp)
 // can be compiled with: every operation is the same IEEE operation on one double.
 //  - one_lane::Plain runs single candidates (ismc simulate, single evaluations): the kernel's one
-//    lane, with no SIMD register wider than a double and nothing counted.
+//    lane, with no SIMD register wider than a double and nothing counted; one_lane::PlainFma is
+//    the same lane in the translation unit built with FMA instructions, which runs where the
+//    processor has them.
 //  - one_lane::Counted counts each operation (lockstep_abi.hpp's OperationCount): the kernel
 //    compiled with it gives the floating-point work of a control step exactly, for the roofline
 //    estimate of results/scaling, without hardware counters.
@@ -36,8 +38,10 @@ inline Mask operator!(Mask a) { return {!a.v}; }
 inline bool any(Mask m) { return m.v; }
 
 // The operations are hidden friends: found by argument-dependent lookup, as the kernel calls them,
-// and a double converts to a lane where an xsimd batch would broadcast it.
-template <bool Count>
+// and a double converts to a lane where an xsimd batch would broadcast it. Build tells apart the
+// plain lanes of the translation units compiled with and without FMA instructions, so that no
+// inline function is shared between them.
+template <bool Count, int Build = 0>
 struct Lane {
   static constexpr int size = 1;
   double v = 0.0;
@@ -51,6 +55,18 @@ struct Lane {
   friend Lane operator-(Lane a) { return counted(&OperationCount::other, -a.v); }
   friend Lane operator*(Lane a, Lane b) { return counted(&OperationCount::mul, a.v * b.v); }
   friend Lane operator/(Lane a, Lane b) { return counted(&OperationCount::div, a.v / b.v); }
+  // a * b + c rounded once: the FMA instruction where the translation unit has it, else the C
+  // library's fma, which rounds once too
+  friend Lane fused_mul_add(Lane a, Lane b, Lane c) {
+    return counted(&OperationCount::fma, std::fma(a.v, b.v, c.v));
+  }
+  // a * b - c and c - a * b, one instruction each (the negation is exact and folded in)
+  friend Lane fused_mul_sub(Lane a, Lane b, Lane c) {
+    return counted(&OperationCount::fma, std::fma(a.v, b.v, -c.v));
+  }
+  friend Lane fused_neg_mul_add(Lane a, Lane b, Lane c) {
+    return counted(&OperationCount::fma, std::fma(-a.v, b.v, c.v));
+  }
   friend Mask operator<(Lane a, Lane b) { return compared(a.v < b.v); }
   friend Mask operator<=(Lane a, Lane b) { return compared(a.v <= b.v); }
   friend Mask operator>(Lane a, Lane b) { return compared(a.v > b.v); }
@@ -83,8 +99,9 @@ struct Lane {
   }
 };
 
-// The two lanes (their masks are one type).
+// The lanes (their masks are one type).
 using Counted = Lane<true>;
 using Plain = Lane<false>;
+using PlainFma = Lane<false, 1>;  // core/sim/lockstep_one_lane_fma.cpp's
 
 }  // namespace ismc::lockstep::one_lane
