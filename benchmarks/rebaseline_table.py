@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The before/after table of a re-baselining (an evaluator version change): every headline number.
 
-  rebaseline_table.py OLD_PAPER NEW_PAPER SUITES_DIR [OLD_SUITES_DIR] > results/REBASELINE.md
+  rebaseline_table.py [--from A --to B] OLD_PAPER NEW_PAPER SUITES_DIR [OLD_SUITES_DIR] > results/REBASELINE.md
 
 OLD_PAPER and NEW_PAPER are `ismc reproduce` folders of the old and the new evaluator (the old one
 from git, e.g. `git archive REV results/paper | tar -x -C /tmp/old`); SUITES_DIR holds the suite
@@ -11,7 +11,10 @@ designed gains cell by cell, the claims' verdicts, each suite's per-designer med
 order, and the largest relative change of each table, saying which verdicts or rankings changed.
 OLD_SUITES_DIR, if given, holds the old evaluator's held_out.csv and full_task.csv of each suite
 (OLD_SUITES_DIR/NAME/held_out.csv, from git): the held-out evaluations, which are not runs'
-records but fresh evaluations of each best design, are compared with the new ones too.
+records but fresh evaluations of each best design, are compared with the new ones too. Where it
+holds a suite's reevaluation.csv too (the old evaluator's re-evaluation), the suites' "before" is
+that file's re-evaluated value instead of the runs' own record. --from and --to name the two
+evaluator versions (default 3 and 4).
 """
 import csv
 import json
@@ -126,19 +129,31 @@ def held_out_tables(p, overall, old_suites, suites_dir):
     return changed, total
 
 
-def main(old_dir, new_dir, suites_dir, old_suites=None):
+INTRODUCTIONS = {
+    (1, 2): ["Version 2 runs the lock-step kernel for every loop it serves (single evaluations and "
+             "simulations included), summing in its own order instead of a copy of Eigen's, with "
+             "its own sine, cosine and tanh (`core/sim/lane_math.hpp`, within 2 ulp of the C "
+             "library's) instead of the C library's.",
+             "Version 3 moved only `measurement.exact` to the kernel, which no committed result "
+             "uses: `results/paper` made again on version 3 is version 2's bit for bit apart from "
+             "timings (`benchmarks/same_reproduction.py`: 37 files, 0 differ), so every number "
+             "below is version 3's too. The held-out caches were recomputed on version 3."],
+    (3, 4): ["Version 4 writes the kernel's fused multiply-adds out (`mul_add`, `mul_sub`, "
+             "`neg_mul_add` in `core/sim/lockstep_kernel.hpp` and `lane_math.hpp`, each rounded "
+             "once on every lane type), turns repeated divisions into multiplications by one "
+             "reciprocal and computes the symmetric blocks of the mass matrix once. Every "
+             "evaluation changes in its last bits; the question is whether any verdict, ranking or "
+             "headline number moves."],
+}
+
+
+def main(old_dir, new_dir, suites_dir, old_suites=None, versions=(3, 4)):
     out = []
     p = out.append
-    p("# Re-baselining: evaluator version 1 to 2\n")
-    p("Version 2 runs the lock-step kernel for every loop it serves (single evaluations and "
-      "simulations included), summing in its own order instead of a copy of Eigen's, with its own "
-      "sine, cosine and tanh (`core/sim/lane_math.hpp`, within 2 ulp of the C library's) instead "
-      "of the C library's. Written by "
-      "`benchmarks/rebaseline_table.py`; the commands are at the end.\n")
-    p("Version 3 moved only `measurement.exact` to the kernel, which no committed result uses: "
-      "`results/paper` made again on version 3 is version 2's bit for bit apart from timings "
-      "(`benchmarks/same_reproduction.py`: 37 files, 0 differ), so every number below is "
-      "version 3's too. The held-out caches were recomputed on version 3.\n")
+    p(f"# Re-baselining: evaluator version {versions[0]} to {versions[1]}\n")
+    for line in INTRODUCTIONS.get(tuple(versions), []):
+        p(line + "\n")
+    p("Written by `benchmarks/rebaseline_table.py`; the commands are at the end.\n")
     overall = []
     rankings = rankings_changed = 0
     p("## The paper reproduction (`results/paper`)\n")
@@ -176,14 +191,20 @@ def main(old_dir, new_dir, suites_dir, old_suites=None):
     p(f"\nClaims: {len(old_c)} before, {len(new_c)} after; verdicts changed: "
       f"{len(flips)}{' (' + '; '.join(flips) + ')' if flips else ''}.\n")
     p("## The suites (each run's best design re-evaluated)\n")
-    p("Medians over each designer's runs of the recorded best fitness (version 1, the runs' own) "
-      "and of the same designs re-evaluated by version 2.\n")
+    p(f"Medians over each designer's runs of the best fitness as version {versions[0]} evaluated it "
+      f"(its re-evaluation where the old suite folder has one, else the runs' own record) and of "
+      f"the same designs re-evaluated by version {versions[1]}.\n")
     p("| suite | problem | runs | largest relative change | where | order of the designers by median |")
     p("|---|---|---|---|---|---|")
     for suite in sorted(os.listdir(suites_dir)):
         path = os.path.join(suites_dir, suite, "reevaluation.csv")
         if not os.path.exists(path):
             continue
+        before = {}
+        old_path = os.path.join(old_suites, suite, "reevaluation.csv") if old_suites else ""
+        if old_path and os.path.exists(old_path):
+            before = {(r["problem"], r["designer"], r["seed"]): r["reevaluated"]
+                      for r in rows(old_path)}
         by_problem = {}
         for r in rows(path):
             by_problem.setdefault(r["problem"], []).append(r)
@@ -192,7 +213,8 @@ def main(old_dir, new_dir, suites_dir, old_suites=None):
             med_old, med_new = {}, {}
             per = {}
             for r in rs:
-                a, b = float(r["recorded"]), float(r["reevaluated"])
+                a = float(before.get((r["problem"], r["designer"], r["seed"]), r["recorded"]))
+                b = float(r["reevaluated"])
                 d = rel(b, a)
                 if d > worst:
                     worst, where = d, f"{r['designer']} seed {r['seed']}"
@@ -215,7 +237,7 @@ def main(old_dir, new_dir, suites_dir, old_suites=None):
                   f"{rankings_changed} of {rankings} suite rankings changed; the largest relative "
                   f"change of any number is {w[0]:.3g} ({w[1]}).**\n")
     p("\n## Commands\n")
-    p("    git archive <version-1 commit> results/paper | tar -x -C /tmp/old")
+    p(f"    git archive <version-{versions[0]} commit> results/paper | tar -x -C /tmp/old")
     p("    ./build/release/experiments/ismc reproduce --out results/paper --threads 2")
     p("    ./build/release/experiments/ismc bench suite --suite benchmarks/suites/NAME.yaml "
       "--out results/suites/NAME --reevaluate --threads 2   # every suite")
@@ -226,15 +248,26 @@ def main(old_dir, new_dir, suites_dir, old_suites=None):
           "--out results/suites/task-designs --summary-only --threads 2   # held-out, afresh")
         p("    PYTHONPATH=build/release/python python3 benchmarks/suites/python/run.py "
           "--out results/suites/python --summary-only   # full task, afresh")
-        p("    git archive <version-1 commit> results/suites/task-designs/held_out.csv "
-          "results/suites/python/full_task.csv | tar -x -C /tmp/old")
-    p("    python3 benchmarks/rebaseline_table.py /tmp/old/results/paper results/paper "
+        p(f"    git archive <version-{versions[0]} commit> results/suites/task-designs/held_out.csv "
+          "results/suites/python/full_task.csv results/suites/*/reevaluation.csv | tar -x -C /tmp/old")
+    p(f"    python3 benchmarks/rebaseline_table.py --from {versions[0]} --to {versions[1]} "
+      "/tmp/old/results/paper results/paper "
       f"results/suites{' /tmp/old/results/suites' if old_suites else ''} > results/REBASELINE.md")
     print("\n".join(out))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (4, 5):
+    args = sys.argv[1:]
+    versions = [3, 4]
+    for i, flag in enumerate(("--from", "--to")):
+        if flag in args:
+            k = args.index(flag)
+            if k + 1 >= len(args) or not args[k + 1].isdigit():
+                print(f"rebaseline_table.py: {flag} needs a version number", file=sys.stderr)
+                sys.exit(2)
+            versions[i] = int(args[k + 1])
+            del args[k:k + 2]
+    if len(args) not in (3, 4):
         print(__doc__.strip(), file=sys.stderr)
         sys.exit(2)
-    main(*sys.argv[1:])
+    main(*args, versions=tuple(versions))

@@ -77,7 +77,7 @@ def source_pool(root, folders=None, runs=False):
     if "scaling" in folders:
         files += glob.glob(os.path.join(root, "results/scaling/*.md"))
     # the re-baselining table and each suite's re-evaluation (results/REBASELINE.md)
-    files += glob.glob(os.path.join(root, "results/REBASELINE.md"))
+    files += glob.glob(os.path.join(root, "results/REBASELINE*.md"))
     for suite in [os.path.join(root, "results", f) + "/" for f in folders if f.startswith("suites/")]:
         files += glob.glob(os.path.join(suite, "reevaluation.csv"))
     for f in folders:

@@ -438,6 +438,19 @@ SimulationResult LockstepLoop::run_one(const LaneParameters& candidate, long log
 #endif
 }
 
+SimulationResult LockstepLoop::run_one_without_fma(const LaneParameters& candidate) const {
+#ifdef ISMC_HAVE_LOCKSTEP
+  const lockstep::Gains gains = lane_gains(candidate);
+  LaneNoise noise = lane_noise(setup_, noise_seed_);
+  lockstep::LaneResult lane;
+  lockstep::run_one_lane_generic(setup_, gains, &noise, lane, nullptr);
+  return to_result(lane, setup_);
+#else
+  (void)candidate;
+  throw InputError("the lock-step evaluator is not available in this build");
+#endif
+}
+
 lockstep::OperationCount LockstepLoop::count_operations(const LaneParameters& candidate,
                                                         SimulationResult* result) const {
   lockstep::OperationCount count;

@@ -63,6 +63,9 @@ class LockstepLoop {
   // with log_every > 0 its time series too, every log_every-th control sample, as ClosedLoop::run
   // logs it. The same result as on any instruction set's lanes.
   SimulationResult run_one(const LaneParameters& candidate, long log_every = 0) const;
+  // The same on the one lane built without FMA instructions (its fused multiply-adds the C
+  // library's fma): what run_one runs on a processor without FMA.
+  SimulationResult run_one_without_fma(const LaneParameters& candidate) const;
   // One candidate's run on the counted one-lane kernel (core/sim/one_lane.hpp): its
   // operations, and its result (the same as on any instruction set's lanes).
   lockstep::OperationCount count_operations(const LaneParameters& candidate,

@@ -53,8 +53,8 @@ def main():
              lambda t: re.sub(r"(ismc \d+\.\d+\.\d+, )\d{4}-\d{2}-\d{2}\)", r"\g<1>2031-01-02)", t,
                               count=1))
         edit(os.path.join(b, "REPORT.md"),
-             lambda t: t.replace("control step, median over 11 repetitions of 5000 steps: 1.",
-                                 "control step, median over 11 repetitions of 5000 steps: 7."))
+             lambda t: re.sub(r"(control step, median over 11 repetitions of 5000 steps: )[0-9.]+",
+                              r"\g<1>7.77", t, count=1))
         edit(os.path.join(b, "design/history.csv"),
              lambda t: "\n".join(line.rsplit(",", 1)[0] + ",9.5" if i else line
                                  for i, line in enumerate(t.split("\n")) if line) + "\n")

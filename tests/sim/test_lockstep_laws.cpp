@@ -240,7 +240,10 @@ TEST(LockstepLaws, EveryParameterOfEveryLawChangesTheKernelsResult) {
 // The counted one-lane kernel (core/sim/one_lane.hpp) shares no lane code with xsimd: a
 // plain double per operation. Its result equal to a SIMD lane's, bit for bit, for every law in
 // every single-plant configuration, shows that the kernel computes a lane from its values alone
-// (no operation depends on the lane type); and its count shows the work each law does.
+// (no operation depends on the lane type); and its count shows the work each law does. The
+// counted kernel and the plain one lane without FMA instructions (what a processor without FMA
+// runs) are built without them: their fused multiply-adds are the C library's fma, the SIMD
+// lanes' the FMA instructions, and single evaluations' (run_one) the FMA build of the one lane.
 TEST(LockstepLaws, TheCountedOneLaneKernelGivesEverySimdLanesBitsForEveryLaw) {
   if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
   int compared = 0, failed = 0;
@@ -269,7 +272,11 @@ TEST(LockstepLaws, TheCountedOneLaneKernelGivesEverySimdLanesBitsForEveryLaw) {
         const lockstep::OperationCount n = packs.count_operations(lanes[i], &one);
         EXPECT_TRUE(same_run(one, simd[i])) << "candidate " << i << ": '" << one.reason()
                                             << "' against '" << simd[i].reason() << "'";
+        const SimulationResult generic = packs.run_one_without_fma(lanes[i]);
+        EXPECT_TRUE(same_run(generic, simd[i])) << "candidate " << i << " without FMA";
+        EXPECT_TRUE(same_run(packs.run_one(lanes[i]), simd[i])) << "candidate " << i;
         EXPECT_GT(n.add, 0);
+        EXPECT_GT(n.fma, n.mul);  // most multiplications are fused with an addition
         EXPECT_EQ(n.samples, simd[i].metrics.samples);
         // sensor noise: 12 normal draws per control sample (a length and a rate per leg); a
         // run that fails at a sample has drawn for it without counting it
