@@ -1,10 +1,11 @@
 // The core's floating-point throughput, for the roofline estimate of results/scaling/README.md:
-// what the lock-step kernel's operations (4-wide AVX2 additions, multiplications, divisions and
-// square roots, and the C library's sine and cosine per lane) cost at best on this machine,
-// measured in the same run as the kernel. Independent chains, so that throughput and not latency
-// limits; no contraction into FMA (the kernel has none). AVX2 is a run-time choice: without it the
-// vector benchmarks are skipped.
+// what the lock-step kernel's operations (4-wide AVX2 additions, multiplications, fused
+// multiply-adds, divisions and square roots, and the C library's sine and cosine per lane) cost at
+// best on this machine, measured in the same run as the kernel. Independent chains, so that
+// throughput and not latency limits; no contraction into FMA (-ffp-contract=off) but where an FMA
+// is asked for. AVX2 and FMA are run-time choices: without them the vector benchmarks are skipped.
 #include <benchmark/benchmark.h>
+#include <immintrin.h>
 
 #include <cmath>
 #include <vector>
@@ -27,6 +28,17 @@ __attribute__((target("avx2"), noinline)) double add_mul_rounds(long rounds) {
     }
   double sum = 0;
   for (int c = 0; c < kChains; ++c) sum += acc[c][0];
+  return sum;
+}
+// kChains independent fused a * m + c chains: one FMA instruction of 4 lanes per chain and round.
+__attribute__((target("avx2,fma"), noinline)) double fma_rounds(long rounds) {
+  __m256d acc[kChains];
+  for (int c = 0; c < kChains; ++c) acc[c] = _mm256_set1_pd(1.0 + c * 1e-3);
+  const __m256d m = _mm256_set1_pd(0.999999), a = _mm256_set1_pd(1e-9);
+  for (long r = 0; r < rounds; ++r)
+    for (int c = 0; c < kChains; ++c) acc[c] = _mm256_fmadd_pd(acc[c], m, a);
+  double sum = 0;
+  for (int c = 0; c < kChains; ++c) sum += _mm256_cvtsd_f64(acc[c]);
   return sum;
 }
 // kChains independent chains of divisions x -> k / x (the values alternate, stay finite).
@@ -58,6 +70,23 @@ void BM_PeakAvx2AddMul(benchmark::State& st) {
       benchmark::Counter(2.0 * 4 * kChains * rounds, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_PeakAvx2AddMul)->Unit(benchmark::kMillisecond);
+
+void BM_PeakAvx2Fma(benchmark::State& st) {
+  if (!has_avx2() || !__builtin_cpu_supports("fma")) {
+    st.SkipWithError("no AVX2 and FMA on this machine");
+    return;
+  }
+  const long rounds = 1 << 20;
+  for (auto _ : st) {
+    long r = rounds;
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(fma_rounds(r));
+  }
+  // two floating-point operations per lane and instruction
+  st.counters["FLOPS"] =
+      benchmark::Counter(2.0 * 4 * kChains * rounds, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PeakAvx2Fma)->Unit(benchmark::kMillisecond);
 
 void BM_PeakAvx2Div(benchmark::State& st) {
   if (!has_avx2()) {

@@ -17,7 +17,8 @@ Evaluator version 1 called the C library's sine and cosine once per lane (the co
 libm_per_lane_step, timed at the C library's rate). Version 2 computes them on the lanes
 (core/sim/lane_math.hpp): their operations are among the additions, multiplications and divisions,
 and lane_math_per_lane_step only says how many evaluations they are, so they get no time of their
-own.
+own. Version 4 fuses multiplications with additions (fma_per_lane_step, two floating-point
+operations each): they get the time of FMA instructions at BM_PeakAvx2Fma's rate.
 """
 import json
 import re
@@ -44,6 +45,7 @@ def main(peak_path, kernel_path):
     per_lane = {k: r[k] for k in ("add_per_lane_step", "mul_per_lane_step", "div_per_lane_step",
                                   "sqrt_per_lane_step", "other_per_lane_step",
                                   "flop_per_lane_step")}
+    per_lane["fma_per_lane_step"] = r.get("fma_per_lane_step", 0.0)  # version 4
     per_lane["calls"] = r[calls]
     achieved = r["FLOPS"]
     step = lanes * per_lane["flop_per_lane_step"] / achieved  # seconds per pack step
@@ -51,26 +53,32 @@ def main(peak_path, kernel_path):
     vdiv_rate = peak["BM_PeakAvx2Div"]["vdiv"]
     sincos_rate = peak["BM_LibmSinCos"]["sincos"]
     t_addmul = lanes * (per_lane["add_per_lane_step"] + per_lane["mul_per_lane_step"]) / addmul_rate
+    fma_rate = peak["BM_PeakAvx2Fma"]["FLOPS"] / 2 if "BM_PeakAvx2Fma" in peak else None
+    t_fma = lanes * per_lane["fma_per_lane_step"] / fma_rate if fma_rate else 0.0
     t_div = (per_lane["div_per_lane_step"] + per_lane["sqrt_per_lane_step"]) / vdiv_rate
     t_libm = 0.0 if own_math else lanes * (per_lane["calls"] / 2) / sincos_rate
-    bound_serial = t_addmul + t_div + t_libm
-    bound_overlap = max(t_addmul, t_div, t_libm)
+    bound_serial = t_addmul + t_fma + t_div + t_libm
+    bound_overlap = max(t_addmul, t_fma, t_div, t_libm)
     us = 1e6
     print(f"{ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
           f"{r['label']}\n")
     print("Work of one control step of one lane (paper scenario, task-space ISMC):\n")
     calls_name = ("sine, cosine, tanh (the kernel's own, in the operations)" if own_math
                   else "C library calls")
-    print("| additions | multiplications | divisions | square roots | other lane ops | "
-          f"{calls_name} | floating-point operations |\n|---|---|---|---|---|---|---|")
-    print("| {add_per_lane_step:.0f} | {mul_per_lane_step:.0f} | {div_per_lane_step:.0f} | "
-          "{sqrt_per_lane_step:.0f} | {other_per_lane_step:.0f} | {calls:.1f} | "
-          "{flop_per_lane_step:.0f} |".format(**per_lane))
+    print("| additions | multiplications | fused multiply-adds | divisions | square roots | "
+          f"other lane ops | {calls_name} | floating-point operations |\n"
+          "|---|---|---|---|---|---|---|---|")
+    print("| {add_per_lane_step:.0f} | {mul_per_lane_step:.0f} | {fma_per_lane_step:.0f} | "
+          "{div_per_lane_step:.0f} | {sqrt_per_lane_step:.0f} | {other_per_lane_step:.0f} | "
+          "{calls:.1f} | {flop_per_lane_step:.0f} |".format(**per_lane))
     mhz = ctx["mhz_per_cpu"]
     print("\nThe core's measured peaks (medians):\n")
     print("| operation | rate | per cycle or call |\n|---|---|---|")
     print(f"| 4-wide additions and multiplications (no FMA) | {addmul_rate / 1e9:.2f} GFLOP/s | "
           f"{addmul_rate / (mhz * 1e6):.2f} flops per cycle at {mhz} MHz |")
+    if fma_rate:
+        print(f"| 4-wide fused multiply-adds | {2 * fma_rate / 1e9:.2f} GFLOP/s | "
+              f"{2 * fma_rate / (mhz * 1e6):.2f} flops per cycle at {mhz} MHz |")
     print(f"| 4-wide divisions | {vdiv_rate / 1e6:.1f} M/s | "
           f"{mhz * 1e6 / vdiv_rate:.2f} cycles each |")
     print(f"| C library sine and cosine of one double | {sincos_rate / 1e6:.1f} M pairs/s | "
@@ -89,16 +97,20 @@ def main(peak_path, kernel_path):
     print(f"\nOne pack step ({lanes} lanes) against the core's measured peaks:\n")
     print("| | time per pack step (us) | share of the measured step |\n|---|---|---|")
     print(f"| measured (BM_PaperKernelRoofline) | {step * us:.2f} | 100 % |")
-    rows = [("additions and multiplications at the add/multiply peak", t_addmul),
-            ("divisions and square roots at the division peak", t_div)]
+    rows = [("additions and multiplications at the add/multiply peak", t_addmul)]
+    if fma_rate:
+        rows.append(("fused multiply-adds at the FMA peak", t_fma))
+    rows.append(("divisions and square roots at the division peak", t_div))
     if not own_math:
         rows.append(("sines and cosines at the C library's rate", t_libm))
     rows += [("sum (no overlap between kinds)", bound_serial),
              ("largest alone (perfect overlap)", bound_overlap)]
     for name, t in rows:
         print(f"| {name} | {t * us:.2f} | {100 * t / step:.0f} % |")
-    print(f"\nAchieved {achieved / 1e9:.2f} GFLOP/s against {addmul_rate / 1e9:.2f} GFLOP/s "
-          f"measured add/multiply peak ({100 * achieved / addmul_rate:.0f} %); "
+    top = max(addmul_rate, 2 * fma_rate) if fma_rate else addmul_rate
+    print(f"\nAchieved {achieved / 1e9:.2f} GFLOP/s against {top / 1e9:.2f} GFLOP/s "
+          f"measured {'FMA' if fma_rate and 2 * fma_rate > addmul_rate else 'add/multiply'} peak "
+          f"({100 * achieved / top:.0f} %); "
           f"the kernel runs at {100 * bound_serial / step:.0f} % of the no-overlap bound "
           f"(at most {step / bound_serial:.2f}x left without removing work).")
 

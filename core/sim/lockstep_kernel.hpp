@@ -129,6 +129,12 @@ inline V3 cross(const V3& a, const V3& b) {
   return {diff_of_products(a.y, b.z, a.z, b.y), diff_of_products(a.z, b.x, a.x, b.z),
           diff_of_products(a.x, b.y, a.y, b.x)};
 }
+// c + a x b, two fused steps per component
+inline V3 cross_add(const V3& a, const V3& b, const V3& c) {
+  return {mul_add(a.y, b.z, neg_mul_add(a.z, b.y, c.x)),
+          mul_add(a.z, b.x, neg_mul_add(a.x, b.z, c.y)),
+          mul_add(a.x, b.y, neg_mul_add(a.y, b.x, c.z))};
+}
 inline B norm(const V3& a) { return sqrt(dot(a, a)); }
 // Sums left to right, the kernel's one order (no other implementation's order is copied).
 inline B sum6(const B (&x)[6]) { return x[0] + x[1] + x[2] + x[3] + x[4] + x[5]; }
@@ -137,10 +143,20 @@ inline V3 mul(const B (&m)[3][3], const V3& v) {
           dot3(m[1][0], v.x, m[1][1], v.y, m[1][2], v.z),
           dot3(m[2][0], v.x, m[2][1], v.y, m[2][2], v.z)};
 }
-inline V3 mul_transposed(const B (&m)[3][3], const V3& v) {
-  return {dot3(m[0][0], v.x, m[1][0], v.y, m[2][0], v.z),
-          dot3(m[0][1], v.x, m[1][1], v.y, m[2][1], v.z),
-          dot3(m[0][2], v.x, m[1][2], v.y, m[2][2], v.z)};
+// The Euler-rate matrix T (kinematics) is [[T00, T01, 0], [T10, T11, 0], [T20, 0, 1]] and its rate
+// T_dot [[., ., 0], [., ., 0], [., 0, 0]]: their products skip the structural zeros and ones.
+inline V3 mul_T(const B (&T)[3][3], const V3& v) {
+  return {mul_add(T[0][1], v.y, T[0][0] * v.x), mul_add(T[1][1], v.y, T[1][0] * v.x),
+          mul_add(T[2][0], v.x, v.z)};
+}
+inline V3 mul_T_dot(const B (&Td)[3][3], const V3& v) {
+  return {mul_add(Td[0][1], v.y, Td[0][0] * v.x), mul_add(Td[1][1], v.y, Td[1][0] * v.x),
+          Td[2][0] * v.x};
+}
+// T^T v
+inline V3 mul_T_transposed(const B (&T)[3][3], const V3& v) {
+  return {dot3(T[0][0], v.x, T[1][0], v.y, T[2][0], v.z), mul_add(T[1][1], v.y, T[0][1] * v.x),
+          v.z};
 }
 inline V3 constant(const double (&v)[3]) { return {B(v[0]), B(v[1]), B(v[2])}; }
 inline Mask finite(const B& x) { return abs(x) <= B(std::numeric_limits<double>::max()); }
@@ -202,7 +218,7 @@ inline void kinematics(const BodyModel& g, const B (&X)[6], Kin& k) {
     k.JX[i][0] = k.n[i].x;
     k.JX[i][1] = k.n[i].y;
     k.JX[i][2] = k.n[i].z;
-    const V3 mt = mul_transposed(k.T, m);
+    const V3 mt = mul_T_transposed(k.T, m);
     k.JX[i][3] = mt.x;
     k.JX[i][4] = mt.y;
     k.JX[i][5] = mt.z;
@@ -274,20 +290,33 @@ inline void mass_matrix(const BodyModel& P, const Kin& k, const B (&Iw)[3][3], B
   const B mass = B(P.platform_mass) + sum_alpha;
   for (int a = 0; a < 3; ++a) TL[a][a] = TL[a][a] + mass;
   // Euler-rate coordinates: M = B^T Mn B, B = blkdiag(I, T)
-  B TtBR[3][3];  // T^T BR, then times T
-  for (int a = 0; a < 3; ++a)
+  // with T's structural zeros and ones (mul_T): column b of A T is A's rows times column b of T
+  const B(&T)[3][3] = k.T;
+  for (int a = 0; a < 3; ++a) {
+    const B trt[3] = {dot3(TR[a][0], T[0][0], TR[a][1], T[1][0], TR[a][2], T[2][0]),
+                      mul_add(TR[a][1], T[1][1], TR[a][0] * T[0][1]), TR[a][2]};
     for (int b = 0; b < 3; ++b) {
       M[a][b] = TL[a][b];
-      const B trt = dot3(TR[a][0], k.T[0][b], TR[a][1], k.T[1][b], TR[a][2], k.T[2][b]);
-      M[a][3 + b] = trt;
-      M[3 + b][a] = trt;
-      TtBR[a][b] = dot3(k.T[0][a], BR[0][b], k.T[1][a], BR[1][b], k.T[2][a], BR[2][b]);
+      M[a][3 + b] = trt[b];
+      M[3 + b][a] = trt[b];
     }
+  }
+  B TtBR[3][3];  // T^T BR
+  for (int b = 0; b < 3; ++b) {
+    TtBR[0][b] = dot3(T[0][0], BR[0][b], T[1][0], BR[1][b], T[2][0], BR[2][b]);
+    TtBR[1][b] = mul_add(T[1][1], BR[1][b], T[0][1] * BR[0][b]);
+    TtBR[2][b] = BR[2][b];
+  }
   // T^T BR T is symmetric: its upper triangle, mirrored
-  for (int a = 0; a < 3; ++a)
-    for (int b = a; b < 3; ++b)
-      M[3 + b][3 + a] = M[3 + a][3 + b] =
-          dot3(TtBR[a][0], k.T[0][b], TtBR[a][1], k.T[1][b], TtBR[a][2], k.T[2][b]);
+  M[3][3] = dot3(TtBR[0][0], T[0][0], TtBR[0][1], T[1][0], TtBR[0][2], T[2][0]);
+  M[3][4] = mul_add(TtBR[0][1], T[1][1], TtBR[0][0] * T[0][1]);
+  M[4][4] = mul_add(TtBR[1][1], T[1][1], TtBR[1][0] * T[0][1]);
+  M[3][5] = TtBR[0][2];
+  M[4][5] = TtBR[1][2];
+  M[5][5] = TtBR[2][2];
+  M[4][3] = M[3][4];
+  M[5][3] = M[3][5];
+  M[5][4] = M[4][5];
 }
 
 // StewartModel::generalized_force: M X_ddot + V X_dot + G; Xdd null is X_ddot = 0 (the bias).
@@ -295,7 +324,7 @@ inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Iw)[3]
                               const B (&Xd)[6], const B* Xdd, B (&Q)[6]) {
   const V3 pd{Xd[0], Xd[1], Xd[2]};
   const V3 er{Xd[3], Xd[4], Xd[5]};
-  const V3 omega = mul(k.T, er);
+  const V3 omega = mul_T(k.T, er);
   // omega_dot = T Theta_ddot + T_dot Theta_dot
   const B db = er.y, dg = er.z;
   B Td[3][3];
@@ -310,25 +339,26 @@ inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Iw)[3]
   Td[2][2] = B(0.0);
   const V3 zero3{B(0.0), B(0.0), B(0.0)};
   const V3 pdd = Xdd ? V3{Xdd[0], Xdd[1], Xdd[2]} : zero3;
-  const V3 omegad = Xdd ? mul(k.T, V3{Xdd[3], Xdd[4], Xdd[5]}) + mul(Td, er) : mul(Td, er);
+  const V3 omegad =
+      Xdd ? mul_T(k.T, V3{Xdd[3], Xdd[4], Xdd[5]}) + mul_T_dot(Td, er) : mul_T_dot(Td, er);
   const V3 g{B(0.0), B(0.0), B(-P.gravity)};
   V3 force = B(P.platform_mass) * (pdd - g);
-  V3 torque = mul(Iw, omegad) + cross(omega, mul(Iw, omega));
+  V3 torque = cross_add(omega, mul(Iw, omega), mul(Iw, omegad));
   if (!P.massless_legs) {
     const B m1(P.m1), c1(P.c1), m2(P.m2), c2(P.c2), It(P.inertia_transverse), two(2.0);
     for (int i = 0; i < 6; ++i) {
       const V3& r = k.r[i];
       const V3& n = k.n[i];
       const B q = k.q[i];
-      const V3 vA = pd + cross(omega, r);
-      const V3 aA = Xdd ? pdd + cross(omegad, r) + cross(omega, cross(omega, r))
-                        : cross(omegad, r) + cross(omega, cross(omega, r));
+      const V3 wr = cross(omega, r);
+      const V3 vA = pd + wr;
+      const V3 aA = cross_add(omega, wr, Xdd ? cross_add(omegad, r, pdd) : cross(omegad, r));
       const B qd = dot(n, vA);
       const B iq = B(1.0) / q;
       const V3 wL = iq * cross(n, vA);
       const V3 wLd = iq * neg_mul_add(two * qd, wL, cross(n, aA));
       const V3 nd = cross(wL, n);
-      const V3 ndd = cross(wLd, n) + cross(wL, nd);
+      const V3 ndd = cross_add(wL, nd, cross(wLd, n));
       const V3 a1 = c1 * ndd;
       const V3 a2 = neg_mul_add(c2, ndd, aA);
       const V3 F1 = m1 * (a1 - g);
@@ -338,10 +368,10 @@ inline void generalized_force(const BodyModel& P, const Kin& k, const B (&Iw)[3]
       const V3 fA =
           mul_add(iq, cross(It * wLd, n), neg_mul_add(c2 * iq, F2p, mul_add(c1 * iq, F1p, F2)));
       force = force + fA;
-      torque = torque + cross(r, fA);
+      torque = cross_add(r, fA, torque);
     }
   }
-  const V3 tt = mul_transposed(k.T, torque);
+  const V3 tt = mul_T_transposed(k.T, torque);
   Q[0] = force.x;
   Q[1] = force.y;
   Q[2] = force.z;
@@ -778,8 +808,8 @@ inline void joint_reference(const BodyModel& g, const B (&X)[6], const B (&Xd)[6
                             B (&qd)[6]) {
   kinematics(g, X, k);
   const V3 pd{Xd[0], Xd[1], Xd[2]};
-  const V3 w = mul(k.T, V3{Xd[3], Xd[4], Xd[5]});
-  for (int i = 0; i < 6; ++i) qd[i] = dot(k.n[i], pd + cross(w, k.r[i]));
+  const V3 w = mul_T(k.T, V3{Xd[3], Xd[4], Xd[5]});
+  for (int i = 0; i < 6; ++i) qd[i] = dot(k.n[i], cross_add(w, k.r[i], pd));
 }
 
 // task_space_law (core/control/task_space.hpp): the nominal wrench for a_cmd at the model terms

@@ -48,7 +48,8 @@ def main():
         if code != 0:
             failures.append("identical copies differ: " + out)
         # timings only
-        edit(os.path.join(b, "REPORT.md"), lambda t: t.replace(" s wall.", ".25 s wall.", 1))
+        edit(os.path.join(b, "REPORT.md"),
+             lambda t: re.sub(r"[0-9.]+ s wall\.", "123.25 s wall.", t, count=1))
         edit(os.path.join(b, "REPORT.md"),
              lambda t: re.sub(r"(ismc \d+\.\d+\.\d+, )\d{4}-\d{2}-\d{2}\)", r"\g<1>2031-01-02)", t,
                               count=1))
