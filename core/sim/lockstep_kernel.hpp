@@ -9,14 +9,14 @@
 //
 // Included by one translation unit per instruction set, which defines ISMC_LOCKSTEP_ARCH (an
 // xsimd architecture) and ISMC_LOCKSTEP_NS (a namespace of its own, so that no function here is
-// shared between instruction sets), and by core/sim/lockstep_one_lane.cpp and
-// lockstep_counted.cpp, which define ISMC_LOCKSTEP_LANE instead (a one-lane type of
-// core/sim/one_lane.hpp). Operations
-// are IEEE additions, multiplications, fused multiply-adds (mul_add, each rounded once), divisions
-// and square roots in a fixed order, compiled with -ffp-contract=off, so a lane's result does not
-// depend on the lane, the pack width or the instruction set. Sines, cosines and tanh are the
-// kernel's own (core/sim/lane_math.hpp), built from those operations; the normal draws of the
-// sensor noise come from each lane's own engine (Setup::draw).
+// shared between instruction sets), and by core/sim/lockstep_one_lane.cpp,
+// lockstep_one_lane_fma.cpp and lockstep_counted.cpp, which define ISMC_LOCKSTEP_LANE instead (a
+// one-lane type of core/sim/one_lane.hpp). Operations are IEEE additions, multiplications, fused
+// multiply-adds (mul_add, each rounded once), divisions and square roots in a fixed order, compiled
+// with -ffp-contract=off, so a lane's result does not depend on the lane, the pack width or the
+// instruction set. Sines, cosines and tanh are the kernel's own (core/sim/lane_math.hpp), built
+// from those operations; the normal draws of the sensor noise come from each lane's own engine
+// (Setup::draw).
 #include <math.h>
 
 #include <algorithm>
