@@ -55,53 +55,40 @@ __attribute__((target("avx2"), noinline)) double div_rounds(long rounds) {
 
 bool has_avx2() { return __builtin_cpu_supports("avx2"); }
 
-void BM_PeakAvx2AddMul(benchmark::State& st) {
-  if (!has_avx2()) {
-    st.SkipWithError("no AVX2 on this machine");
+// Times `chains(rounds)` per iteration and reports `per_round` of counter `name` per round as a
+// rate; skipped where the processor lacks what the chains need.
+void time_chains(benchmark::State& st, bool runs_here, const char* missing, double (*chains)(long),
+                 long rounds, const char* name, double per_round) {
+  if (!runs_here) {
+    st.SkipWithError(missing);
     return;
   }
-  const long rounds = 1 << 20;
   for (auto _ : st) {
     long r = rounds;
     benchmark::DoNotOptimize(r);  // opaque: the call is not hoisted out of the loop
-    benchmark::DoNotOptimize(add_mul_rounds(r));
+    benchmark::DoNotOptimize(chains(r));
   }
-  st.counters["FLOPS"] =
-      benchmark::Counter(2.0 * 4 * kChains * rounds, benchmark::Counter::kIsIterationInvariantRate);
+  st.counters[name] =
+      benchmark::Counter(per_round * rounds, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// two floating-point operations per lane and chain (a multiplication and an addition, or one FMA)
+void BM_PeakAvx2AddMul(benchmark::State& st) {
+  time_chains(st, has_avx2(), "no AVX2 on this machine", add_mul_rounds, 1 << 20, "FLOPS",
+              2.0 * 4 * kChains);
 }
 BENCHMARK(BM_PeakAvx2AddMul)->Unit(benchmark::kMillisecond);
 
 void BM_PeakAvx2Fma(benchmark::State& st) {
-  if (!has_avx2() || !__builtin_cpu_supports("fma")) {
-    st.SkipWithError("no AVX2 and FMA on this machine");
-    return;
-  }
-  const long rounds = 1 << 20;
-  for (auto _ : st) {
-    long r = rounds;
-    benchmark::DoNotOptimize(r);
-    benchmark::DoNotOptimize(fma_rounds(r));
-  }
-  // two floating-point operations per lane and instruction
-  st.counters["FLOPS"] =
-      benchmark::Counter(2.0 * 4 * kChains * rounds, benchmark::Counter::kIsIterationInvariantRate);
+  time_chains(st, has_avx2() && __builtin_cpu_supports("fma"), "no AVX2 and FMA on this machine",
+              fma_rounds, 1 << 20, "FLOPS", 2.0 * 4 * kChains);
 }
 BENCHMARK(BM_PeakAvx2Fma)->Unit(benchmark::kMillisecond);
 
+// per 4-wide division instruction
 void BM_PeakAvx2Div(benchmark::State& st) {
-  if (!has_avx2()) {
-    st.SkipWithError("no AVX2 on this machine");
-    return;
-  }
-  const long rounds = 1 << 18;
-  for (auto _ : st) {
-    long r = rounds;
-    benchmark::DoNotOptimize(r);
-    benchmark::DoNotOptimize(div_rounds(r));
-  }
-  // per 4-wide division instruction
-  st.counters["vdiv"] =
-      benchmark::Counter(1.0 * kChains * rounds, benchmark::Counter::kIsIterationInvariantRate);
+  time_chains(st, has_avx2(), "no AVX2 on this machine", div_rounds, 1 << 18, "vdiv",
+              1.0 * kChains);
 }
 BENCHMARK(BM_PeakAvx2Div)->Unit(benchmark::kMillisecond);
 
