@@ -35,7 +35,8 @@ namespace ismc::lockstep::ISMC_LOCKSTEP_NS {
 #ifdef ISMC_LOCKSTEP_ARCH
 using B = xsimd::batch<double, xsimd::ISMC_LOCKSTEP_ARCH>;
 using Mask = xsimd::batch_bool<double, xsimd::ISMC_LOCKSTEP_ARCH>;
-// Kind 0: a b + c, 1: a b - c, 2: c - a b.
+// Kind 0: a b + c, 1: a b - c, 2: c - a b. Intrinsics, not xsimd::fma: for the plain avx2
+// architecture (not fma3<avx2>) xsimd computes a b + c with two roundings.
 template <int Kind, class T>
 inline T fused(const T& a, const T& b, const T& c) {
   using Arch = typename T::arch_type;
