@@ -175,9 +175,10 @@ if(TARGET bench_fitness)
   set_tests_properties(benchmarks.bad_input_exits_2 PROPERTIES LABELS unit)
 endif()
 
-# pagmo and Ipopt are loaded only when one of their designers runs (designers/common/module_loader.hpp).
-# Each entry: family|solver library|what `ismc designers` lists|a designer that loads it.
-foreach(entry "pagmo|libpagmo|pagmo:ALG|pagmo:de" "ipopt|libipopt|ipopt|ipopt")
+# pagmo, Ipopt and Ceres are loaded only when one of their designers runs (designers/common/module_loader.hpp).
+# Each entry: family|a library only the family loads|what `ismc designers` lists|a designer that
+# loads it (Ceres is linked statically into its module: glog is what it brings).
+foreach(entry "pagmo|libpagmo|pagmo:ALG|pagmo:de" "ipopt|libipopt|ipopt|ipopt" "ceres|libglog|ceres|ceres")
   string(REPLACE "|" ";" fields "${entry}")
   list(GET fields 0 family)
   list(GET fields 1 library)

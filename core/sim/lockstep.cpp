@@ -1,7 +1,10 @@
 #include "core/sim/lockstep.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
+#include <memory>
 #include <random>
 
 #include "core/control/joint_pid.hpp"
@@ -244,7 +247,48 @@ std::string lockstep_unsupported(const LoopScenario& s, const std::string& contr
   return {};
 }
 
-LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller, double duration)
+// What the reference rows are computed from.
+struct ReferenceSource {
+  PaperTrajectory trajectory;
+  double h, dt_control;
+  long control_every, samples;
+  bool hold_compensation;
+
+  // rows first to first + count - 1 (of 0 to samples), 18 doubles each, as ClosedLoop::run
+  // computes them: a sample's next point is the following sample's own, at the same time
+  template <typename Out>
+  void rows(long first, long count, Out out) const {
+    TrajectoryPoint ref = trajectory.at(static_cast<double>(first * control_every) * h);
+    for (long k = first; k < first + count && k <= samples; ++k) {
+      const long n = k * control_every;
+      const TrajectoryPoint next = trajectory.at(static_cast<double>(n + control_every) * h);
+      TrajectoryPoint row = ref;
+      if (hold_compensation) row.Xdd = (next.Xd - ref.Xd) / dt_control;
+      for (const Vec6* v : {&row.X, &row.Xd, &row.Xdd}) out = std::copy_n(v->data(), 6, out);
+      ref = next;
+    }
+  }
+};
+
+// One run's block of reference rows (lockstep::Setup::reference_row), refilled as it goes.
+struct ReferenceBlocks {
+  static constexpr long kRows = 1024;  // 144 KB: stays in the cache beside the kernel's state
+  const ReferenceSource* source = nullptr;
+  long first = -1;
+  std::vector<double> rows = std::vector<double>(18 * kRows);
+
+  static const double* row(void* context, long k) {
+    auto& b = *static_cast<ReferenceBlocks*>(context);
+    if (b.first < 0 || k < b.first || k >= b.first + kRows) {
+      b.first = k - k % kRows;
+      b.source->rows(b.first, kRows, b.rows.data());
+    }
+    return b.rows.data() + 18 * (k - b.first);
+  }
+};
+
+LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller, double duration,
+                           Reference reference)
     : nominal_(loop.nominal()), context_(control_context(loop.scenario())) {
   const LoopScenario& s = loop.scenario();
   const SimulationParams& sp = s.simulation;
@@ -253,19 +297,14 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
   const double dt_control = h * sp.control_every;
   // the reference of every control sample, as ClosedLoop::run computes it
   const long samples = (steps + sp.control_every - 1) / sp.control_every;
-  // (appended, not zero-filled first; each sample's next point is the following sample's own)
-  reference_.clear();
-  reference_.reserve(static_cast<std::size_t>(18 * (samples + 1)));
-  TrajectoryPoint ref = loop.trajectory().at(0.0);
-  for (long k = 0; k <= samples; ++k) {
-    const long n = k * sp.control_every;
-    const TrajectoryPoint next =
-        loop.trajectory().at(static_cast<double>(n + sp.control_every) * h);
-    TrajectoryPoint row = ref;
-    if (sp.hold_compensation) row.Xdd = (next.Xd - ref.Xd) / dt_control;
-    for (const Vec6* v : {&row.X, &row.Xd, &row.Xdd})
-      reference_.insert(reference_.end(), v->data(), v->data() + 6);
-    ref = next;
+  auto source = std::make_shared<const ReferenceSource>(ReferenceSource{
+      loop.trajectory(), h, dt_control, sp.control_every, samples, sp.hold_compensation});
+  if (reference == Reference::whole) {
+    // appended, not zero-filled first (fresh memory is dear: core/util/large_pages.hpp)
+    reference_.reserve(static_cast<std::size_t>(18 * (samples + 1)));
+    source->rows(0, samples + 1, std::back_inserter(reference_));
+  } else {
+    source_ = std::move(source);
   }
   lockstep::Setup& u = setup_;
   if (!law_of(controller, u.law))
@@ -301,7 +340,7 @@ LockstepLoop::LockstepLoop(const ClosedLoop& loop, const std::string& controller
   u.force_limit = act.force_limit;
   u.rate_change_limit = act.rate_limit * h;
   noise_seed_ = s.measurement.seed;
-  u.reference = reference_.data();
+  u.reference = source_ ? nullptr : reference_.data();
   for (int i = 0; i < 6; ++i) u.initial_offset[i] = sp.initial_offset[i];
   u.rcond = &rcond;
 }
@@ -409,10 +448,21 @@ std::vector<SimulationResult> LockstepLoop::run(const std::vector<LaneParameters
       noise[i] = lane_noise(setup_, noise_seed_);
       engines[i] = &noise[i];
     }
-    kernel(use)(setup_, lanes.data(), engines.data(), n, results.data());
+    ReferenceBlocks blocks;
+    kernel(use)(run_setup(blocks), lanes.data(), engines.data(), n, results.data());
     for (int i = 0; i < n; ++i) out.push_back(to_result(results[i], setup_));
   }
   return out;
+}
+
+lockstep::Setup LockstepLoop::run_setup(ReferenceBlocks& blocks) const {
+  lockstep::Setup u = setup_;
+  if (source_) {
+    blocks.source = source_.get();
+    u.reference_row = &ReferenceBlocks::row;
+    u.reference_context = &blocks;
+  }
+  return u;
 }
 
 SimulationResult LockstepLoop::run_one(const LaneParameters& candidate, long log_every) const {
@@ -427,7 +477,8 @@ SimulationResult LockstepLoop::run_one(const LaneParameters& candidate, long log
   if (log_every > 0)
     series.reserve(static_cast<std::size_t>(setup_.steps / setup_.control_every / log_every + 2));
   lockstep::LaneResult lane;
-  lockstep::run_one_lane(setup_, gains, &noise, lane, log_every > 0 ? &log : nullptr);
+  ReferenceBlocks blocks;
+  lockstep::run_one_lane(run_setup(blocks), gains, &noise, lane, log_every > 0 ? &log : nullptr);
   SimulationResult out = to_result(lane, setup_);
   out.series = std::move(series);
   return out;
@@ -443,7 +494,8 @@ SimulationResult LockstepLoop::run_one_without_fma(const LaneParameters& candida
   const lockstep::Gains gains = lane_gains(candidate);
   LaneNoise noise = lane_noise(setup_, noise_seed_);
   lockstep::LaneResult lane;
-  lockstep::run_one_lane_generic(setup_, gains, &noise, lane, nullptr);
+  ReferenceBlocks blocks;
+  lockstep::run_one_lane_generic(run_setup(blocks), gains, &noise, lane, nullptr);
   return to_result(lane, setup_);
 #else
   (void)candidate;
@@ -458,7 +510,8 @@ lockstep::OperationCount LockstepLoop::count_operations(const LaneParameters& ca
   const lockstep::Gains gains = lane_gains(candidate);
   LaneNoise noise = lane_noise(setup_, noise_seed_);
   lockstep::LaneResult lane;
-  lockstep::run_counted(setup_, gains, &noise, lane, count);
+  ReferenceBlocks blocks;
+  lockstep::run_counted(run_setup(blocks), gains, &noise, lane, count);
   if (result) *result = to_result(lane, setup_);
 #else
   (void)candidate;

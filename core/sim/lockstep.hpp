@@ -45,11 +45,19 @@ LaneMath probe_lane_math(const std::vector<double>& x, SimdSet set);
 // A candidate's parameters, as its controller's own struct (ctc: PdGains).
 using LaneParameters = std::variant<IsmcGains, SmcGains, PdGains, PidGains>;
 
+struct ReferenceSource;  // lockstep.cpp
+struct ReferenceBlocks;
+
 class LockstepLoop {
  public:
+  // How the reference trajectory of the control samples is computed: once, for the many runs
+  // of an evaluator, or by each run as it goes, in blocks (one run, as `ismc simulate`'s: the
+  // paper run's whole reference is 14.4 MB of fresh memory). The same values either way.
+  enum class Reference { whole, in_blocks };
   // `loop` and `controller` must be ones lockstep_unsupported accepts; `duration` as
   // RunOptions::duration (<= 0: the trajectory's).
-  LockstepLoop(const ClosedLoop& loop, const std::string& controller, double duration = -1.0);
+  LockstepLoop(const ClosedLoop& loop, const std::string& controller, double duration = -1.0,
+               Reference reference = Reference::whole);
   // The controller's parameter struct with the bound values written; false if a value is
   // outside its parameter's range (that candidate is not run).
   bool parameters(const ControllerPrototype& proto, const std::vector<int>& bound,
@@ -73,8 +81,11 @@ class LockstepLoop {
 
  private:
   lockstep::Gains lane_gains(const LaneParameters& p) const;
+  // setup_ for one run: with Reference::in_blocks, reading blocks of `blocks`
+  lockstep::Setup run_setup(ReferenceBlocks& blocks) const;
 
   std::vector<double, LargePageAllocator<double>> reference_;  // 18 per control sample
+  std::shared_ptr<const ReferenceSource> source_;              // Reference::in_blocks
   lockstep::Setup setup_;
   StewartModel nominal_;  // pid's joint-space gain scaling
   ControlContext context_;

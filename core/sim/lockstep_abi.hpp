@@ -48,8 +48,12 @@ struct Setup {
   double force_limit, rate_change_limit;  // N, and N per step (rate limit times h)
   int fk_iterations;
   double fk_tolerance, fk_failure_residual;
-  // per control sample k (t = k control_every step): X_d, X_dot_d, X_ddot_d (hold-compensated)
+  // per control sample k (t = k control_every step): X_d, X_dot_d, X_ddot_d (hold-compensated),
+  // 18 doubles a sample: all of them at `reference`, or, if reference_row is set, sample k's at
+  // reference_row(reference_context, k), asked for in increasing k (a run's own blocks)
   const double* reference;
+  const double* (*reference_row)(void* context, long sample) = nullptr;
+  void* reference_context = nullptr;
   double initial_offset[6];
   // reciprocal 1-norm condition of a 6x6 column-major matrix, as the scalar loop estimates it
   double (*rcond)(const double* matrix);

@@ -925,7 +925,10 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
 
   // the plant starts on the trajectory (plus the offset), the estimator at the known pose
   State x;
-  const double* ref0 = S.reference;
+  const auto reference = [&S](long k) {
+    return S.reference_row ? S.reference_row(S.reference_context, k) : S.reference + 18 * k;
+  };
+  const double* ref0 = reference(0);
   for (int i = 0; i < 6; ++i) {
     x.X[i] = B(ref0[i] + S.initial_offset[i]);
     x.Xd[i] = B(ref0[6 + i]);
@@ -948,7 +951,7 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
   for (long n = 0; n < S.steps; ++n) {
     const double t = static_cast<double>(n) * S.step;
     if (n % S.control_every == 0) {
-      const double* ref = S.reference + 18 * sample;
+      const double* ref = reference(sample);
       B rX[6], rXd[6], rXdd[6];
       for (int i = 0; i < 6; ++i) {
         rX[i] = B(ref[i]);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/util/errors.hpp"
 #include "core/util/g10.hpp"
@@ -31,51 +32,48 @@ void ensure_directory(const std::string& dir) {
   if (ec) throw InputError("--out '" + dir + "': cannot create directory (" + ec.message() + ")");
 }
 
-namespace {
-// %.10g, as an ostream with precision 10 writes it (core/util/g10.hpp; the time series is the
-// largest output of `ismc simulate`)
-void append_number(std::string& out, double v) {
-  char buf[32];
-  out.append(buf, write_g10(buf, v));
-}
-}  // namespace
-
 void write_plant_model(const std::string& dir, const PlantEngine& engine) {
   if (!engine.model_file_name().empty())
     write_file_atomic(dir + "/" + engine.model_file_name(), engine.model_file());
 }
 
 void write_timeseries_csv(std::ostream& out, const TimeSeries& ts) {
-  // in blocks of about 64 KB: the whole table (5.5 MB for the paper's run) is never in memory
-  constexpr std::size_t kBlock = std::size_t{1} << 16;
-  std::string block;
-  block.reserve(kBlock + 43 * 32);
-  block += "t";
+  std::string header = "t";
   const char* groups[] = {"Xd", "X", "Xhat", "q", "tau", "s", "u1"};
   for (const char* g : groups)
     for (int i = 0; i < 6; ++i) {
       const bool task = std::string(g)[0] == 'X';
-      block += ",";
-      block += g;
-      block += "_";
-      block += task ? std::string(kAxisNames[i]) : std::to_string(i + 1);
+      header +=
+          std::string(",") + g + "_" + (task ? std::string(kAxisNames[i]) : std::to_string(i + 1));
     }
-  block += "\n";
+  header += "\n";
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  // The numbers are formatted (%.10g, core/util/g10.hpp) straight into a block of about 64 KB,
+  // written out when full: the whole table (5.5 MB for the paper's run) is never in memory. A row
+  // is at most 43 numbers of 32 characters and their separators; write_g10 needs 32 characters of
+  // room at the last one.
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  constexpr std::size_t kRow = 43 * 33 + 32;
+  std::vector<char> block(kBlock + kRow);
+  char* const begin = block.data();
+  char* p = begin;
   const TimeSeries::Signal* cols[] = {&ts.Xd, &ts.X, &ts.X_hat, &ts.q, &ts.tau, &ts.s, &ts.u1};
   for (std::size_t r = 0; r < ts.t.size(); ++r) {
-    append_number(block, ts.t[r]);
-    for (const auto* c : cols)
+    p = write_g10(p, ts.t[r]);
+    for (const auto* c : cols) {
+      const double* row = (*c)[r].data();
       for (int i = 0; i < 6; ++i) {
-        block += ',';
-        append_number(block, (*c)[r][i]);
+        *p++ = ',';
+        p = write_g10(p, row[i]);
       }
-    block += '\n';
-    if (block.size() >= kBlock) {
-      out.write(block.data(), static_cast<std::streamsize>(block.size()));
-      block.clear();
+    }
+    *p++ = '\n';
+    if (static_cast<std::size_t>(p - begin) >= kBlock) {
+      out.write(begin, p - begin);
+      p = begin;
     }
   }
-  out.write(block.data(), static_cast<std::streamsize>(block.size()));
+  out.write(begin, p - begin);
 }
 
 std::string timeseries_csv(const TimeSeries& ts) {

@@ -21,7 +21,8 @@ SimulationResult run_controller(const ClosedLoop& loop, const std::string& name,
   const std::string controller = name.empty() ? s.controller : name;
   std::string why = kernel_refusal(loop, controller, opt);
   if (why.empty()) {
-    const LockstepLoop kernel(loop, controller, opt.duration);
+    // one run: its reference computed as it goes, not 14.4 MB of it first
+    const LockstepLoop kernel(loop, controller, opt.duration, LockstepLoop::Reference::in_blocks);
     LaneParameters p;
     if (kernel.parameters(s.controllers.at(controller), {}, nullptr, p)) {
       if (path) *path = "one-lane kernel";

@@ -30,8 +30,17 @@ SimulationFailure check_state(const PlantState& x, const PoseKinematics& k,
 }  // namespace
 
 void TimeSeries::reserve(std::size_t n) {
+  Signal* signals[] = {&Xd, &X, &X_hat, &q, &tau, &s, &u1};
+  bool empty = t.empty();
+  for (const Signal* v : signals) empty = empty && v->empty();
+  if (empty) {                     // the allocators move with the (empty) vectors assigned
+    const std::size_t align = 64;  // room for each signal's alignment
+    auto arena = std::make_shared<Arena>(n * (sizeof(double) + 7 * sizeof(Vec6)) + 8 * align);
+    t = decltype(t)(ArenaAllocator<double>(arena));
+    for (Signal* v : signals) *v = Signal(ArenaAllocator<Vec6>(arena));
+  }
   t.reserve(n);
-  for (auto* v : {&Xd, &X, &X_hat, &q, &tau, &s, &u1}) v->reserve(n);
+  for (Signal* v : signals) v->reserve(n);
 }
 
 ClosedLoop::ClosedLoop(const LoopScenario& s)

@@ -12,16 +12,18 @@
 #include "core/sim/metrics.hpp"
 #include "core/sim/plant_engine.hpp"
 #include "core/sim/scenario.hpp"
-#include "core/util/large_pages.hpp"
+#include "core/util/arena.hpp"
 
 namespace ismc {
 
 // Logged time series, one row per kept control sample.
 struct TimeSeries {
-  // on huge pages when large (core/util/large_pages.hpp): logging 10 s fills 3.8 MB
-  using Signal = std::vector<Vec6, LargePageAllocator<Vec6>>;
-  std::vector<double, LargePageAllocator<double>> t;
+  // after reserve, the eight share one arena on huge pages (core/util/arena.hpp): logging 10 s
+  // fills 3.8 MB
+  using Signal = std::vector<Vec6, ArenaAllocator<Vec6>>;
+  std::vector<double, ArenaAllocator<double>> t;
   Signal Xd, X, X_hat, q, tau, s, u1;
+  // room for n rows; on an empty series, in one arena
   void reserve(std::size_t n);
 };
 

@@ -25,13 +25,26 @@ inline constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
 // a * 10^k for k in -15..15 with a single rounding (the power is exact).
 inline double scaled(double a, int k) { return k >= 0 ? a * kPow10[k] : a / kPow10[-k]; }
 
+// The five decimal digits of x < 100000 at out.
+inline void put5(char* out, std::uint32_t x) {
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
+  out[0] = static_cast<char>('0' + x / 10000);
+  const std::uint32_t r = x % 10000;
+  std::memcpy(out + 1, kPairs + 2 * (r / 100), 2);
+  std::memcpy(out + 3, kPairs + 2 * (r % 100), 2);
+}
+
 inline char* exact(char* out, char* end, double v) {
   return std::to_chars(out, end, v, std::chars_format::general, 10).ptr;
 }
 
 }  // namespace g10_detail
 
-// Writes "%.10g" of v at out (at most 32 characters) and returns the end.
+// Writes "%.10g" of v at out and returns the end. out must have room for 32 characters: the
+// number is at most 32 long, and the bytes between its end and out + 32 may be overwritten.
 inline char* write_g10(char* out, double v) {
   using namespace g10_detail;
   char* const end = out + 32;
@@ -59,34 +72,33 @@ inline char* write_g10(char* out, double v) {
     d = 1000000000ULL;
     ++X;
   }
-  // the ten digits, then the trailing zeros dropped
-  char digits[10];
-  for (int i = 9; i >= 0; --i) {
-    digits[i] = static_cast<char>('0' + d % 10);
-    d /= 10;
-  }
-  int n = 10;
+  // the ten digits, as two halves of five, by pairs from a table
+  char digits[32] = {};
+  put5(digits, static_cast<std::uint32_t>(d / 100000));
+  put5(digits + 5, static_cast<std::uint32_t>(d % 100000));
+  int n = 10;  // then the trailing zeros dropped
   while (n > 1 && digits[n - 1] == '0') --n;
   if (v < 0) *out++ = '-';
-  if (X >= -4 && X < 10) {  // fixed notation
-    if (X < 0) {
-      *out++ = '0';
-      *out++ = '.';
-      for (int i = 0; i < -X - 1; ++i) *out++ = '0';
-      for (int i = 0; i < n; ++i) *out++ = digits[i];
-    } else {
-      for (int i = 0; i <= X; ++i) *out++ = digits[i];
-      if (n > X + 1) {
-        *out++ = '.';
-        for (int i = X + 1; i < n; ++i) *out++ = digits[i];
-      }
-    }
-    return out;
+  // Below, a copy of digits is a store of 16 bytes and the end is moved by the true count: out has
+  // room for 32 characters, and nothing writes past out + 28.
+  if (X >= 0 && X < 10) {  // fixed notation, d...d[.d...d]
+    std::memcpy(out, digits, 16);
+    if (n <= X + 1) return out + X + 1;
+    out[X + 1] = '.';
+    std::memcpy(out + X + 2, digits + X + 1, 16);
+    return out + n + 1;
+  }
+  if (X >= -4 && X < 0) {  // fixed notation, 0.0...0d...d
+    std::memcpy(out, "0.000", 5);
+    out += 1 - X;
+    std::memcpy(out, digits, 16);
+    return out + n;
   }
   *out++ = digits[0];  // scientific: d.ddde+XX, at least two exponent digits
   if (n > 1) {
     *out++ = '.';
-    for (int i = 1; i < n; ++i) *out++ = digits[i];
+    std::memcpy(out, digits + 1, 16);
+    out += n - 1;
   }
   *out++ = 'e';
   *out++ = X < 0 ? '-' : '+';

@@ -11,23 +11,15 @@
 // penalised point gets large finite residuals (designers::bounded_residuals). When the budget or
 // the wall time runs out, ctx.evaluate throws BudgetExhausted: the cost function catches it and
 // returns false, and an iteration callback aborts the solve, so Ceres stops cleanly; termination is
-// then "budget" (or "wall_time"). The solver's BriefReport() is kept in details.ceres_report. Only
-// the headers of the API used here: none of them pulls in Eigen, so this translation unit (built
-// with the project's -march=native) shares no Eigen code with libceres.
-#include <ceres/cost_function.h>
-#include <ceres/iteration_callback.h>
-#include <ceres/problem.h>
-#include <ceres/solver.h>
-#include <ceres/types.h>
-#include <glog/logging.h>
-
+// then "budget" (or "wall_time"). The solver's BriefReport() is kept in details.ceres_report.
+// Ceres itself is in a module loaded on the first solve (ceres_bridge.hpp).
 #include <algorithm>
-
 #include <cmath>
 #include <exception>
 #include <map>
 
 #include "core/design/designer_registry.hpp"
+#include "designers/ceres/ceres_bridge.hpp"
 #include "designers/common/budget_stop.hpp"
 #include "designers/common/finite_differences.hpp"
 #include "designers/common/objective_values.hpp"
@@ -84,22 +76,20 @@ struct SolveState {
   }
 };
 
-class FiniteDifferenceResiduals : public ceres::CostFunction {
+// The problem the Ceres module solves: residuals and their finite-difference Jacobian through
+// ctx, and the iteration count; every exception is kept in the state, none crosses the module.
+class FiniteDifferenceResiduals : public ceres_bridge::Problem {
  public:
-  explicit FiniteDifferenceResiduals(SolveState& s) : s_(s) {
-    set_num_residuals(s.m);
-    mutable_parameter_block_sizes()->push_back(s.ctx->dimension());
-  }
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
+  explicit FiniteDifferenceResiduals(SolveState& s) : s_(s) {}
+  bool evaluate(const double* parameters, double* residuals, double* jacobian) override {
     if (s_.stopped || s_.error) return false;
     DesignContext& ctx = *s_.ctx;
     const int n = ctx.dimension();
     const Point x =
-        designers::clip_to_box(Point(parameters[0], parameters[0] + n), ctx.lower(), ctx.upper());
+        designers::clip_to_box(Point(parameters, parameters + n), ctx.lower(), ctx.upper());
     try {
       const Evaluation* at_x = s_.cached(x);
-      if (jacobians != nullptr && jacobians[0] != nullptr) {
+      if (jacobian != nullptr) {
         if (at_x == nullptr || x != s_.jacobian_x) {
           const fd::Derivatives d = fd::jacobian(
               ctx, x, at_x, s_.fd, s_.m,
@@ -110,7 +100,7 @@ class FiniteDifferenceResiduals : public ceres::CostFunction {
           s_.jacobian = d.jacobian;
           ++s_.jacobians;
         }
-        std::copy(s_.jacobian.begin(), s_.jacobian.end(), jacobians[0]);  // row-major m x n
+        std::copy(s_.jacobian.begin(), s_.jacobian.end(), jacobian);  // row-major m x n
       } else if (at_x == nullptr) {
         at_x = &s_.cache.emplace(x, ctx.evaluate_one(x, s_.iteration)).first->second;
       }
@@ -125,47 +115,19 @@ class FiniteDifferenceResiduals : public ceres::CostFunction {
     }
     return false;
   }
-
- private:
-  SolveState& s_;
-};
-
-class StopWhenSpent : public ceres::IterationCallback {
- public:
-  explicit StopWhenSpent(SolveState& s) : s_(s) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    s_.iteration = summary.iteration + 1;
-    s_.ctx->end_iteration(summary.iteration);
-    return s_.stopped || s_.error ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  bool iteration(int iteration) override {
+    s_.iteration = iteration + 1;
+    try {
+      s_.ctx->end_iteration(iteration);
+    } catch (...) {
+      s_.error = std::current_exception();
+    }
+    return !(s_.stopped || s_.error);
   }
 
  private:
   SolveState& s_;
 };
-
-struct QuietGlog {
-  QuietGlog() : saved(FLAGS_minloglevel) { FLAGS_minloglevel = google::GLOG_FATAL; }
-  ~QuietGlog() { FLAGS_minloglevel = saved; }
-  QuietGlog(const QuietGlog&) = delete;
-  QuietGlog& operator=(const QuietGlog&) = delete;
-  int saved;
-};
-
-std::string termination_name(ceres::TerminationType t) {
-  switch (t) {
-    case ceres::CONVERGENCE:
-      return "CONVERGENCE";
-    case ceres::NO_CONVERGENCE:
-      return "NO_CONVERGENCE";
-    case ceres::FAILURE:
-      return "FAILURE";
-    case ceres::USER_SUCCESS:
-      return "USER_SUCCESS";
-    case ceres::USER_FAILURE:
-      return "USER_FAILURE";
-  }
-  return "UNKNOWN";
-}
 
 class CeresDesigner : public Designer {
  public:
@@ -196,52 +158,28 @@ class CeresDesigner : public Designer {
     state.fd.step = o_.fd_step;
     state.m = ctx.objective().residual_count();
 
-    ceres::Problem problem;
-    problem.AddResidualBlock(new FiniteDifferenceResiduals(state), nullptr, x.data());
-    for (int i = 0; i < n; ++i) {
-      problem.SetParameterLowerBound(x.data(), i, ctx.lower()[i]);
-      problem.SetParameterUpperBound(x.data(), i, ctx.upper()[i]);
-    }
-    StopWhenSpent callback(state);
-    ceres::Solver::Options options;
-    options.minimizer_type = ceres::TRUST_REGION;
-    options.trust_region_strategy_type =
-        o_.trust_region == "dogleg" ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
-    options.dogleg_type =
-        o_.dogleg_type == "subspace" ? ceres::SUBSPACE_DOGLEG : ceres::TRADITIONAL_DOGLEG;
-    options.linear_solver_type = ceres::DENSE_QR;
-    // On a bounded problem Ceres follows each trust-region step with a projected Armijo line
-    // search; with its default cubic interpolation every trial step needs the gradient, i.e. a
-    // whole finite-difference Jacobian. Quadratic interpolation uses values only: one evaluation
-    // per trial step.
-    options.line_search_interpolation_type = ceres::QUADRATIC;
-    options.num_threads = 1;  // parallelism comes from the batch of finite differences
-    options.max_num_iterations = o_.max_iterations;
-    options.function_tolerance = o_.function_tolerance;
-    options.gradient_tolerance = o_.gradient_tolerance;
-    options.parameter_tolerance = o_.parameter_tolerance;
-    options.initial_trust_region_radius = o_.initial_trust_region_radius;
-    options.max_solver_time_in_seconds = 1e9;  // the wrapper enforces the wall-time budget
-    options.logging_type = ceres::SILENT;
-    options.minimizer_progress_to_stdout = false;
-    options.callbacks.push_back(&callback);
-
-    ceres::Solver::Summary summary;
-    {
-      // Ceres logs "Terminating: Residual and Jacobian evaluation failed" through glog when the
-      // cost function returns false, which is how the budget ends a solve; the message and
-      // details say it already, so glog stays quiet below FATAL during the solve.
-      const QuietGlog quiet;
-      ceres::Solve(options, &problem, &summary);
-    }
+    ceres_bridge::Settings settings;
+    settings.dimension = n;
+    settings.residuals = state.m;
+    settings.lower = ctx.lower().data();
+    settings.upper = ctx.upper().data();
+    settings.dogleg = o_.trust_region == "dogleg";
+    settings.subspace_dogleg = o_.dogleg_type == "subspace";
+    settings.max_iterations = o_.max_iterations;
+    settings.function_tolerance = o_.function_tolerance;
+    settings.gradient_tolerance = o_.gradient_tolerance;
+    settings.parameter_tolerance = o_.parameter_tolerance;
+    settings.initial_trust_region_radius = o_.initial_trust_region_radius;
+    FiniteDifferenceResiduals problem(state);
+    const ceres_bridge::Outcome summary = ceres_bridge::solve(settings, x.data(), problem);
     if (state.error) std::rethrow_exception(state.error);
 
-    const std::string tname = termination_name(summary.termination_type);
+    const std::string& tname = summary.termination;
     DesignReport r;
-    r.details["ceres_report"] = summary.BriefReport();
+    r.details["ceres_report"] = summary.brief_report;
     r.details["ceres_termination"] = tname;
     r.details["ceres_message"] = summary.message;
-    r.details["ceres_iterations"] = summary.iterations.size();
+    r.details["ceres_iterations"] = summary.iterations;
     r.details["jacobian_evaluations"] = state.jacobians;
     r.details["trust_region"] = o_.trust_region;
     r.details["fd_scheme"] = o_.fd_scheme;
@@ -250,11 +188,11 @@ class CeresDesigner : public Designer {
     if (state.stopped) {
       r.termination = state.why;
     } else {
-      switch (summary.termination_type) {
-        case ceres::CONVERGENCE:
+      switch (summary.end) {
+        case ceres_bridge::End::convergence:
           r.termination = Termination::converged;
           break;
-        case ceres::NO_CONVERGENCE:
+        case ceres_bridge::End::no_convergence:
           r.termination = Termination::max_iterations;
           break;
         default:

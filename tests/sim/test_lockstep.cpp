@@ -211,5 +211,39 @@ TEST(Lockstep, IsmcSimdNarrowsTheInstructionSetAndABadValueNamesTheVariable) {
   ::unsetenv("ISMC_SIMD");
 }
 
+// A single run computes its reference in blocks of 1024 samples (LockstepLoop::Reference::
+// in_blocks, what run_controller and so `ismc simulate` use); an evaluator computes it whole, once.
+// The runs are the same bit for bit, metrics and logged series, on 10 s of the quick scenario
+// (3,334 samples: four blocks, the last part-filled), with control held over 3 steps and hold
+// compensation, for both ISM laws, on the one lane and on the widest pack.
+TEST(LockstepReference, ARunsBlocksGiveTheWholeReferencesRunBitForBit) {
+  if (simd_set() == SimdSet::none) GTEST_SKIP() << "this build has no lock-step evaluator";
+  Scenario s = load_scenario("experiments/scenarios/quick.yaml");
+  s.simulation.control_every = 3;
+  s.simulation.hold_compensation = true;
+  const ClosedLoop loop(s);
+  for (const char* law : {"task-ismc", "hybrid-ismc"}) {
+    const LockstepLoop whole(loop, law, 10.0, LockstepLoop::Reference::whole);
+    const LockstepLoop blocks(loop, law, 10.0, LockstepLoop::Reference::in_blocks);
+    LaneParameters p;
+    ASSERT_TRUE(whole.parameters(s.controllers.at(law), {}, nullptr, p)) << law;
+    const SimulationResult a = whole.run_one(p, 1), b = blocks.run_one(p, 1);
+    ASSERT_TRUE(a.ok()) << law << ": " << a.reason();
+    EXPECT_EQ(a.metrics.samples, 3334) << law;
+    EXPECT_EQ(to_json(b.metrics).dump(), to_json(a.metrics).dump()) << law;
+    EXPECT_EQ(b.t_end, a.t_end);
+    ASSERT_EQ(b.series.t.size(), a.series.t.size());
+    EXPECT_TRUE(b.series.t == a.series.t);
+    EXPECT_TRUE(b.series.Xd == a.series.Xd) << law << ": the reference differs";
+    EXPECT_TRUE(b.series.X == a.series.X && b.series.tau == a.series.tau) << law;
+    const std::vector<LaneParameters> three(3, p);
+    const std::vector<SimulationResult> pa = whole.run(three, simd_set()),
+                                        pb = blocks.run(three, simd_set());
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(to_json(pb[i].metrics).dump(), to_json(a.metrics).dump()) << law << " lane " << i;
+    EXPECT_EQ(to_json(pa[2].metrics).dump(), to_json(a.metrics).dump()) << law;
+  }
+}
+
 }  // namespace
 }  // namespace ismc

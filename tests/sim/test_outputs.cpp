@@ -1,5 +1,5 @@
 // What ismc simulate writes: the time series CSV (streamed in blocks) and the buffers it is kept in
-// (core/util/large_pages.hpp).
+// (core/util/large_pages.hpp, core/util/arena.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +14,7 @@
 
 #include "core/sim/outputs.hpp"
 #include "core/sim/simulation.hpp"
+#include "core/util/arena.hpp"
 #include "core/util/g10.hpp"
 #include "core/util/large_pages.hpp"
 
@@ -200,6 +201,68 @@ TEST(LargePageAllocator, ASmallBufferIsAnOrdinaryAllocation) {
   EXPECT_EQ(v[999], 2.5);
   EXPECT_EQ(v[19999], 3.5);
   EXPECT_LT(v.size() * sizeof(double), LargePageAllocator<double>::kThreshold);
+}
+
+// An arena hands out aligned, disjoint pieces in order and refuses what does not fit.
+TEST(Arena, PiecesAreAlignedDisjointAndRefusedWhenFull) {
+  Arena a(1000);
+  auto* p = static_cast<char*>(a.take(10, 1));
+  auto* q = static_cast<char*>(a.take(100, 64));
+  ASSERT_NE(p, nullptr);
+  ASSERT_NE(q, nullptr);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(q) % 64, 0u);
+  EXPECT_GE(q, p + 10);
+  EXPECT_TRUE(a.owns(p) && a.owns(q + 99));
+  int outside = 0;
+  EXPECT_FALSE(a.owns(&outside));
+  EXPECT_EQ(a.take(1000, 1), nullptr);  // more than is left
+  EXPECT_NE(a.take(800, 8), nullptr);   // what is left
+  EXPECT_EQ(a.take(200, 8), nullptr);
+}
+
+// A reserved series puts its eight signals in one arena: the rows of each signal lie in it, the
+// signals do not overlap, a move keeps the memory, a copy and growth past the reserve allocate
+// elsewhere, and every value survives.
+TEST(TimeSeries, AReservedSeriesKeepsItsSignalsInOneArena) {
+  const std::size_t rows = 10001;  // the paper run's log
+  TimeSeries ts;
+  ts.reserve(rows);
+  const std::shared_ptr<Arena> arena = ts.t.get_allocator().arena();
+  ASSERT_NE(arena, nullptr);
+  TimeSeries::Signal* signals[] = {&ts.Xd, &ts.X, &ts.X_hat, &ts.q, &ts.tau, &ts.s, &ts.u1};
+  for (std::size_t r = 0; r < rows; ++r) {
+    ts.t.push_back(static_cast<double>(r));
+    for (int c = 0; c < 7; ++c) signals[c]->push_back(Vec6::Constant(r * 10.0 + c));
+  }
+  std::vector<std::pair<const char*, const char*>> spans;
+  spans.emplace_back(reinterpret_cast<const char*>(ts.t.data()),
+                     reinterpret_cast<const char*>(ts.t.data() + rows));
+  for (const auto* v : signals) {
+    EXPECT_EQ(v->get_allocator().arena(), arena);
+    spans.emplace_back(reinterpret_cast<const char*>(v->data()),
+                       reinterpret_cast<const char*>(v->data() + rows));
+  }
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    EXPECT_TRUE(arena->owns(spans[i].first) && arena->owns(spans[i].second - 1)) << i;
+    for (std::size_t j = i + 1; j < spans.size(); ++j)
+      EXPECT_TRUE(spans[i].second <= spans[j].first || spans[j].second <= spans[i].first)
+          << i << " and " << j << " overlap";
+  }
+  const Vec6* x = ts.X.data();
+  TimeSeries moved;
+  moved = std::move(ts);
+  EXPECT_EQ(moved.X.data(), x);  // the memory moved with the allocator
+  const TimeSeries copy = moved;
+  EXPECT_EQ(copy.X.get_allocator().arena(), nullptr);
+  EXPECT_FALSE(arena->owns(copy.X.data()));
+  moved.X.push_back(Vec6::Constant(-1.0));  // past the reserve: the arena is full
+  EXPECT_FALSE(arena->owns(moved.X.data()));
+  for (std::size_t r = 0; r < rows; r += 997) {
+    EXPECT_EQ(moved.t[r], static_cast<double>(r));
+    EXPECT_EQ(moved.X[r][5], r * 10.0 + 1);
+    EXPECT_EQ(copy.u1[r][0], r * 10.0 + 6);
+  }
+  EXPECT_EQ(moved.X.back()[0], -1.0);
 }
 
 }  // namespace

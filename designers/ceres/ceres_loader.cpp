@@ -1,0 +1,34 @@
+// solve of ceres_bridge.hpp: loads the Ceres module on the first solve and calls it. The module is
+// looked for at $ISMC_CERES_MODULE, then where this build put it, then in lib/ismc/ beside the
+// running program's bin/, then where the build installs it (designers/common/module_loader.hpp).
+#include <string>
+
+#include "designers/ceres/ceres_bridge.hpp"
+#include "designers/common/module_loader.hpp"
+
+namespace ismc::ceres_bridge {
+namespace {
+
+bool accept(const void* entry, std::string& why) {
+  const auto* e = static_cast<const ModuleEntry*>(entry);
+  if (e->abi == kModuleAbi && e->settings_size == sizeof(Settings)) return true;
+  why = "built from another version of ismc (rebuild it)";
+  return false;
+}
+
+const ModuleEntry& module() {
+  static const auto* const entry = static_cast<const ModuleEntry*>(designers::load_module(
+      "ceres",
+      {"libismc_ceres_module.so", "ISMC_CERES_MODULE", ISMC_CERES_MODULE_BUILD,
+       ISMC_CERES_MODULE_FROM_BIN, ISMC_CERES_MODULE_INSTALL},
+      kModuleEntrySymbol, &accept));
+  return *entry;
+}
+
+}  // namespace
+
+Outcome solve(const Settings& settings, double* x, Problem& problem) {
+  return module().solve(settings, x, problem);
+}
+
+}  // namespace ismc::ceres_bridge
