@@ -5,7 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <charconv>
-#include <sstream>
+#include <ostream>
+#include <streambuf>
 #include <vector>
 
 #include "core/io/scenario.hpp"
@@ -60,12 +61,31 @@ void BM_NumbersWriteG10(benchmark::State& st) {
 }
 BENCHMARK(BM_NumbersWriteG10)->Unit(benchmark::kMillisecond);
 
+// A stream that keeps only the count of what it is given: the writer's own cost, without the
+// growth of a string (an ostringstream's reallocations and page faults are most of its time and
+// vary with the heap's state; simulate writes to a file).
+class CountingBuffer : public std::streambuf {
+ public:
+  std::streamsize count = 0;
+
+ protected:
+  std::streamsize xsputn(const char*, std::streamsize n) override {
+    count += n;
+    return n;
+  }
+  int_type overflow(int_type c) override {
+    ++count;
+    return c;
+  }
+};
+
 void BM_TimeSeriesCsv(benchmark::State& st) {
   const TimeSeries& ts = logged_run().series;
   for (auto _ : st) {
-    std::ostringstream out;
+    CountingBuffer buffer;
+    std::ostream out(&buffer);
     write_timeseries_csv(out, ts);
-    benchmark::DoNotOptimize(out.tellp());
+    benchmark::DoNotOptimize(buffer.count);
   }
   st.SetItemsProcessed(st.iterations() * static_cast<long>(ts.t.size()));
 }
