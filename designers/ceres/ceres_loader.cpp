@@ -9,20 +9,12 @@
 namespace ismc::ceres_bridge {
 namespace {
 
-bool accept(const void* entry, std::string& why) {
-  const auto* e = static_cast<const ModuleEntry*>(entry);
-  if (e->abi == kModuleAbi && e->settings_size == sizeof(Settings)) return true;
-  why = "built from another version of ismc (rebuild it)";
-  return false;
-}
-
 const ModuleEntry& module() {
-  static const auto* const entry = static_cast<const ModuleEntry*>(designers::load_module(
+  return designers::module_entry<ModuleEntry>(
       "ceres",
       {"libismc_ceres_module.so", "ISMC_CERES_MODULE", ISMC_CERES_MODULE_BUILD,
        ISMC_CERES_MODULE_FROM_BIN, ISMC_CERES_MODULE_INSTALL},
-      kModuleEntrySymbol, &accept));
-  return *entry;
+      kModuleEntrySymbol);
 }
 
 }  // namespace

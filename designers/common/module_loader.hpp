@@ -25,4 +25,19 @@ using ModuleCheck = bool (*)(const void* entry, std::string& why);
 const void* load_module(const std::string& family, const ModulePlaces& places,
                         const char* entry_symbol, ModuleCheck accept);
 
+// The family's module entry (Entry, what `entry_symbol` returns), loaded on the first call and
+// kept; a module whose entry's compatible() is false (its ABI or the sizes of the structs that
+// cross differ) is refused as built from another version.
+template <class Entry>
+const Entry& module_entry(const std::string& family, const ModulePlaces& places,
+                          const char* entry_symbol) {
+  static const auto* const entry = static_cast<const Entry*>(
+      load_module(family, places, entry_symbol, [](const void* e, std::string& why) {
+        if (static_cast<const Entry*>(e)->compatible()) return true;
+        why = "built from another version of ismc (rebuild it)";
+        return false;
+      }));
+  return *entry;
+}
+
 }  // namespace ismc::designers

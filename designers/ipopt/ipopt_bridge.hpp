@@ -45,12 +45,13 @@ struct Outcome {
 Outcome solve(const Settings& settings, Problem& problem);
 
 // What the module hands the loader. The size catches a module built from other headers.
+constexpr int kModuleAbi = 1;
+constexpr const char* kModuleEntrySymbol = "ismc_ipopt_module_entry";
 struct ModuleEntry {
   int abi;
   unsigned long settings_size;
   Outcome (*solve)(const Settings&, Problem&);
+  bool compatible() const { return abi == kModuleAbi && settings_size == sizeof(Settings); }
 };
-constexpr int kModuleAbi = 1;
-constexpr const char* kModuleEntrySymbol = "ismc_ipopt_module_entry";
 
 }  // namespace ismc::ipopt_bridge

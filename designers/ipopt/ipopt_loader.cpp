@@ -9,20 +9,12 @@
 namespace ismc::ipopt_bridge {
 namespace {
 
-bool accept(const void* entry, std::string& why) {
-  const auto* e = static_cast<const ModuleEntry*>(entry);
-  if (e->abi == kModuleAbi && e->settings_size == sizeof(Settings)) return true;
-  why = "built from another version of ismc (rebuild it)";
-  return false;
-}
-
 const ModuleEntry& module() {
-  static const auto* const entry = static_cast<const ModuleEntry*>(designers::load_module(
+  return designers::module_entry<ModuleEntry>(
       "ipopt",
       {"libismc_ipopt_module.so", "ISMC_IPOPT_MODULE", ISMC_IPOPT_MODULE_BUILD,
        ISMC_IPOPT_MODULE_FROM_BIN, ISMC_IPOPT_MODULE_INSTALL},
-      kModuleEntrySymbol, &accept));
-  return *entry;
+      kModuleEntrySymbol);
 }
 
 }  // namespace

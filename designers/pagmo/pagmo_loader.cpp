@@ -10,22 +10,12 @@
 namespace ismc::pagmo_bridge {
 namespace {
 
-bool accept(const void* entry, std::string& why) {
-  const auto* e = static_cast<const ModuleEntry*>(entry);
-  if (e->abi == kModuleAbi && e->settings_size == sizeof(Settings) &&
-      e->mo_settings_size == sizeof(MoSettings))
-    return true;
-  why = "built from another version of ismc (rebuild it)";
-  return false;
-}
-
 const ModuleEntry& module() {
-  static const auto* const entry = static_cast<const ModuleEntry*>(designers::load_module(
+  return designers::module_entry<ModuleEntry>(
       "pagmo",
       {"libismc_pagmo_module.so", "ISMC_PAGMO_MODULE", ISMC_PAGMO_MODULE_BUILD,
        ISMC_PAGMO_MODULE_FROM_BIN, ISMC_PAGMO_MODULE_INSTALL},
-      kModuleEntrySymbol, &accept));
-  return *entry;
+      kModuleEntrySymbol);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 namespace ismc::pagmo_bridge {
 
 // What the module hands the loader. The sizes catch a module built from other headers.
+constexpr int kModuleAbi = 1;
+constexpr const char* kModuleEntrySymbol = "ismc_pagmo_module_entry";
 struct ModuleEntry {
   int abi;
   unsigned long settings_size, mo_settings_size;
@@ -16,9 +18,11 @@ struct ModuleEntry {
   bool (*run_mo_pass)(const MoSettings&, unsigned population, unsigned population_seed,
                       const std::vector<double>& lo, const std::vector<double>& hi,
                       unsigned objectives, VectorOracle&);
+  bool compatible() const {
+    return abi == kModuleAbi && settings_size == sizeof(Settings) &&
+           mo_settings_size == sizeof(MoSettings);
+  }
 };
-constexpr int kModuleAbi = 1;
-constexpr const char* kModuleEntrySymbol = "ismc_pagmo_module_entry";
 
 // The module's implementations of run_pass and run_mo_pass.
 PassResult module_run_pass(const Settings& settings, unsigned population, unsigned population_seed,
