@@ -35,15 +35,12 @@ if(ISMC_HAVE_LOCKSTEP)
     sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp sim/lockstep_one_lane_fma.cpp)
   set_source_files_properties(sim/lockstep_sse2.cpp sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
   set_source_files_properties(sim/lockstep_one_lane_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma;-ffp-contract=off")
-  # How the packs are compiled, measured side by side (results/scaling/README.md): GCC's loop
-  # vectoriser only reshuffles loops of whole batches (-fno-tree-loop-vectorize: 3 % faster on
-  # AVX-512, 2 % on AVX2), and AVX2's 16 registers do better with the model functions inlined
-  # into the loop (2 % more). Neither changes an operation: without -ffast-math GCC reorders no
-  # floating-point arithmetic, so the bits are the one lane's (tests/sim/test_lockstep*.cpp).
-  set(ismc_avx2_inlining --param=max-inline-insns-single=4000 --param=large-function-growth=1000
-      --param=inline-unit-growth=400 --param=max-inline-insns-auto=200)
+  # The packs are compiled without GCC's loop vectoriser, which only reshuffles loops of whole
+  # batches (measured side by side, results/scaling/README.md: 3 % faster on AVX-512, 2 % on
+  # AVX2). It changes no operation: without -ffast-math GCC reorders no floating-point
+  # arithmetic, so the bits stay the one lane's (tests/sim/test_lockstep*.cpp).
   set_source_files_properties(sim/lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS
-    "-mavx2;-mfma;-ffp-contract=off;-fno-tree-loop-vectorize;${ismc_avx2_inlining}")
+    "-mavx2;-mfma;-ffp-contract=off;-fno-tree-loop-vectorize")
   set_source_files_properties(sim/lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS
     "-mavx512f;-mfma;-ffp-contract=off;-fno-tree-loop-vectorize;-Wno-uninitialized")
   target_compile_definitions(ismc_sim PRIVATE ISMC_HAVE_LOCKSTEP)

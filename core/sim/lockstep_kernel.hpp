@@ -938,6 +938,10 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
   B X_hat[6], Xd_hat[6];
   for (int i = 0; i < 6; ++i) X_hat[i] = B(ref0[i]);
   bool warm_ready = false;
+  // the estimator's LU of k_hat.JX: kept from one sample's rate estimate to the next sample's
+  // first Newton step, which factors the same k_hat.JX (the same bits, one LU fewer per sample)
+  Lu lu_hat;
+  bool lu_hat_current = false;
 
   Surface surface;                 // the ISM controllers' integrals
   B integral[6], prev_e[6];        // pid's
@@ -1002,15 +1006,17 @@ inline void run(const Setup& S, const Gains* gains, void* const* noise, int lane
           if (!any(going)) break;
           B rhs[6], dX[6];
           for (int i = 0; i < 6; ++i) rhs[i] = q_m[i] - k_hat.q[i];
-          lu_factor(k_hat.JX, false, lu);
-          lu_solve(lu, rhs, dX);
+          if (!lu_hat_current) lu_factor(k_hat.JX, false, lu_hat);
+          lu_solve(lu_hat, rhs, dX);
           going = going & all_finite(dX);
           for (int i = 0; i < 6; ++i) X_hat[i] = select(going, X_hat[i] + dX[i], X_hat[i]);
           kinematics(S.plant, X_hat, k_hat);
+          lu_hat_current = false;
           residual = select(going, max_abs_diff(k_hat.q, q_m), residual);
         }
-        lu_factor(k_hat.JX, false, lu);
-        lu_solve(lu, qd_meas, Xd_hat);
+        if (!lu_hat_current) lu_factor(k_hat.JX, false, lu_hat);
+        lu_hat_current = true;
+        lu_solve(lu_hat, qd_meas, Xd_hat);
         const Mask fk_bad = live & ((residual > B(S.fk_failure_residual)) | !all_finite(X_hat));
         if (any(fk_bad)) fail(fk_bad, Status::fk_failed, residual, t, 0);
       }
