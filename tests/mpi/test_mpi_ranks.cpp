@@ -181,7 +181,7 @@ designers: [ga, random, compass]
 problems:
   - {name: quick, scenario: )" +
                            test::repo_file("experiments/scenarios/quick.yaml") + R"(,
-     set: ["design.ga.population=4"]}
+     set: ["design.ga.population=4", "trajectory.duration=4"]}
 )";
 
 using test::count_results;
@@ -218,7 +218,8 @@ TEST(MpiSuite, KilledAndResumedOnThreeRanksGivesTheTablesOfAnUninterruptedProces
   EXPECT_EQ(count_results(part + "/runs"), 3);
   const pid_t pid = spawn(mpirun(3) + " " + args + part);
   // killed at the first run it stores: the later 7 runs take long enough that a loaded machine (3
-  // ranks on 2 cores) cannot finish them between two looks (at 5 runs and 5 ms a look it once did)
+  // ranks on 2 cores) cannot finish them between two looks (at 5 runs and 5 ms a look it once did;
+  // at 1 s of trajectory a run, once the kernel got faster, they all finished before the kill)
   for (int i = 0; i < 30000 && count_results(part + "/runs") < 4; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   kill(-pid, SIGKILL);  // mpirun and every rank, at once
