@@ -270,16 +270,18 @@ struct ReferenceSource {
   }
 };
 
-// One run's block of reference rows (lockstep::Setup::reference_row), refilled as it goes.
+// One run's block of reference rows (lockstep::Setup::reference_row), refilled as it goes; its
+// buffer is taken at the first row asked for (a run on the whole reference never asks).
 struct ReferenceBlocks {
   static constexpr long kRows = 1024;  // 144 KB: stays in the cache beside the kernel's state
   const ReferenceSource* source = nullptr;
   long first = -1;
-  std::vector<double> rows = std::vector<double>(18 * kRows);
+  std::vector<double> rows;
 
   static const double* row(void* context, long k) {
     auto& b = *static_cast<ReferenceBlocks*>(context);
     if (b.first < 0 || k < b.first || k >= b.first + kRows) {
+      if (b.rows.empty()) b.rows.resize(18 * kRows);
       b.first = k - k % kRows;
       b.source->rows(b.first, kRows, b.rows.data());
     }
