@@ -12,7 +12,7 @@ job="${1:-run}"
 packages=(cmake make g++ pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev coinor-libipopt-dev
           libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
           libpagmo-dev libxsimd-dev libopenmpi-dev openmpi-bin libmujoco-dev python3 python3-matplotlib python3-yaml
-          python3-numpy python3-scipy python3-optuna python3-cmaes python3-dev pybind11-dev clang-format
+          python3-numpy python3-scipy python3-optuna python3-cmaes python3-dev pybind11-dev clang clang-format
           clang-tidy)
 missing=()
 for p in "${packages[@]}"; do

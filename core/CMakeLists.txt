@@ -31,18 +31,20 @@ ismc_add_layer(sim SOURCES sim/scenario.cpp sim/failure.cpp sim/metrics.cpp sim/
 # runs is chosen at run time (core/sim/lockstep.cpp). No floating-point contraction: a lane's
 # result must not depend on the instruction set.
 if(ISMC_HAVE_LOCKSTEP)
-  target_sources(ismc_sim PRIVATE sim/lockstep_sse2.cpp sim/lockstep_avx2.cpp sim/lockstep_avx512.cpp
-    sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp sim/lockstep_one_lane_fma.cpp)
-  set_source_files_properties(sim/lockstep_sse2.cpp sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-  set_source_files_properties(sim/lockstep_one_lane_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma;-ffp-contract=off")
-  # The packs are compiled without GCC's loop vectoriser, which only reshuffles loops of whole
+  # The plain one lane (no FMA instructions, the C library's fma) and the counted lane are built
+  # by the main compiler; the fast units by the kernel's compiler (cmake/IsmcKernelCompiler.cmake),
+  # so the bit-identity tests compare the two compilers' code on every run.
+  target_sources(ismc_sim PRIVATE sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp)
+  set_source_files_properties(sim/lockstep_counted.cpp sim/lockstep_one_lane.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off")
+  ismc_kernel_unit(ismc_sim sim/lockstep_one_lane_fma.cpp "-mfma" FALSE)
+  ismc_kernel_unit(ismc_sim sim/lockstep_sse2.cpp "" TRUE)
+  # The packs are compiled without the loop vectoriser, which only reshuffles loops of whole
   # batches (measured side by side, results/scaling/README.md: 3 % faster on AVX-512, 2 % on
-  # AVX2). It changes no operation: without -ffast-math GCC reorders no floating-point
-  # arithmetic, so the bits stay the one lane's (tests/sim/test_lockstep*.cpp).
-  set_source_files_properties(sim/lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS
-    "-mavx2;-mfma;-ffp-contract=off;-fno-tree-loop-vectorize")
-  set_source_files_properties(sim/lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS
-    "-mavx512f;-mfma;-ffp-contract=off;-fno-tree-loop-vectorize;-Wno-uninitialized")
+  # AVX2). It changes no operation: without -ffast-math no floating-point arithmetic is
+  # reordered, so the bits stay the one lane's (tests/sim/test_lockstep*.cpp).
+  ismc_kernel_unit(ismc_sim sim/lockstep_avx2.cpp "-mavx2;-mfma" TRUE)
+  ismc_kernel_unit(ismc_sim sim/lockstep_avx512.cpp "-mavx512f;-mfma" TRUE)
   target_compile_definitions(ismc_sim PRIVATE ISMC_HAVE_LOCKSTEP)
   target_include_directories(ismc_sim PRIVATE ${ISMC_XSIMD_INCLUDE})
 endif()

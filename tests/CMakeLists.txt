@@ -194,6 +194,20 @@ foreach(entry "pagmo|libpagmo|pagmo:ALG|pagmo:de" "ipopt|libipopt|ipopt|ipopt" "
   endif()
 endforeach()
 
+# The kernel units are built by the compiler cmake/IsmcKernelCompiler.cmake chose (Clang where
+# it is installed, for a GCC Release build), the plain one lane by the main compiler: `ismc
+# --version` reports what each unit's own predefined macros say, so a unit built by the wrong
+# compiler fails this. The bits of the two compilers' lanes are compared by
+# LockstepLaws.TheCountedOneLaneKernelGivesEverySimdLanesBitsForEveryLaw.
+if(ISMC_HAVE_LOCKSTEP)
+  string(REPLACE "." "\\." kernel_name "${ISMC_KERNEL_COMPILER_NAME}")
+  string(REPLACE "." "\\." main_name "${ISMC_MAIN_COMPILER_NAME}")
+  add_test(NAME cli.version_names_the_kernels_compilers COMMAND ismc --version)
+  set_tests_properties(cli.version_names_the_kernels_compilers PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION
+    "lock-step kernel: (sse2|avx2|avx512) by ${kernel_name}, one lane with FMA by ${kernel_name}, plain one lane by ${main_name}")
+endif()
+
 # One typed configuration (docs/architecture.md): no struct or class in core/ holds YAML after a
 # scenario is loaded, and the checker's self-test (YAML members in a synthetic tree are reported).
 add_test(NAME typed_config.no_yaml_member_in_core

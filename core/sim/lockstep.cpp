@@ -203,6 +203,30 @@ std::string to_string(SimdSet s) {
   return "?";
 }
 
+std::string kernel_compilers() {
+#ifdef ISMC_HAVE_LOCKSTEP
+  const SimdSet s = simd_set();
+  std::string out = "lock-step kernel: ";
+  switch (s) {
+    case SimdSet::none:
+      break;
+    case SimdSet::sse2:
+      out += std::string("sse2 by ") + lockstep::compiler_sse2() + ", ";
+      break;
+    case SimdSet::avx2:
+      out += std::string("avx2 by ") + lockstep::compiler_avx2() + ", ";
+      break;
+    case SimdSet::avx512:
+      out += std::string("avx512 by ") + lockstep::compiler_avx512() + ", ";
+      break;
+  }
+  return out + "one lane with FMA by " + lockstep::compiler_one_lane_fma() +
+         ", plain one lane by " + lockstep::compiler_one_lane_generic();
+#else
+  return "lock-step kernel: not in this build";
+#endif
+}
+
 int lanes_of(SimdSet s) {
   switch (s) {
     case SimdSet::none:

@@ -26,6 +26,10 @@ int lanes_of(SimdSet s);
 // ISMC_SIMD (none | sse2 | avx2 | avx512) narrows it; a set the machine lacks is refused.
 SimdSet simd_set();
 
+// Which compiler built the kernel units this machine runs: the widest set's, the one lane's with
+// FMA and the plain one lane's (cmake/IsmcKernelCompiler.cmake), for `ismc --version`.
+std::string kernel_compilers();
+
 // Why the lock-step path cannot run this scenario's loop for `controller`; empty if it can.
 std::string lockstep_unsupported(const LoopScenario& s, const std::string& controller);
 

@@ -108,6 +108,13 @@ void math_one_lane(const double* x, int n, double* sin, double* cos, double* tan
 void math_one_lane_generic(const double* x, int n, double* sin, double* cos, double* tanh);
 void math_one_lane_fma(const double* x, int n, double* sin, double* cos, double* tanh);
 
+// The compiler of each kernel unit (cmake/IsmcKernelCompiler.cmake), e.g. "Clang 14.0.6".
+const char* compiler_sse2();
+const char* compiler_avx2();
+const char* compiler_avx512();
+const char* compiler_one_lane_generic();
+const char* compiler_one_lane_fma();
+
 // One kernel per instruction set: `lanes` candidates (at most the kernel's width) in lock-step;
 // noise[i] is lane i's noise engine (used only with sensor noise).
 using Kernel = void (*)(const Setup& setup, const Gains* gains, void* const* noise, int lanes,

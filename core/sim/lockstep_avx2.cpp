@@ -15,6 +15,8 @@ void probe_avx2(const BodyModel& model, double h, const ProbeState* in, int lane
   isa_avx2::probe(model, h, in, lanes, out);
 }
 
+const char* compiler_avx2() { return ISMC_LOCKSTEP_COMPILER; }
+
 void math_avx2(const double* x, int n, double* sin, double* cos, double* tanh) {
   isa_avx2::probe_math(x, n, sin, cos, tanh);
 }

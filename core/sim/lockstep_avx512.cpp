@@ -15,6 +15,8 @@ void probe_avx512(const BodyModel& model, double h, const ProbeState* in, int la
   isa_avx512::probe(model, h, in, lanes, out);
 }
 
+const char* compiler_avx512() { return ISMC_LOCKSTEP_COMPILER; }
+
 void math_avx512(const double* x, int n, double* sin, double* cos, double* tanh) {
   isa_avx512::probe_math(x, n, sin, cos, tanh);
 }

@@ -25,6 +25,22 @@
 #include <xsimd/xsimd.hpp>
 
 #include "core/sim/lane_math.hpp"
+
+// The compiler of the unit that includes this header: the kernel's units may be built by another
+// compiler than the rest of ismc (cmake/IsmcKernelCompiler.cmake); `ismc --version` names it.
+#define ISMC_LOCKSTEP_STR2(x) #x
+#define ISMC_LOCKSTEP_STR(x) ISMC_LOCKSTEP_STR2(x)
+#if defined(__clang__)
+#define ISMC_LOCKSTEP_COMPILER                                       \
+  "Clang " ISMC_LOCKSTEP_STR(__clang_major__) "." ISMC_LOCKSTEP_STR( \
+      __clang_minor__) "." ISMC_LOCKSTEP_STR(__clang_patchlevel__)
+#elif defined(__GNUC__)
+#define ISMC_LOCKSTEP_COMPILER                                                                    \
+  "GCC " ISMC_LOCKSTEP_STR(__GNUC__) "." ISMC_LOCKSTEP_STR(__GNUC_MINOR__) "." ISMC_LOCKSTEP_STR( \
+      __GNUC_PATCHLEVEL__)
+#else
+#define ISMC_LOCKSTEP_COMPILER "an unknown compiler"
+#endif
 #include "core/sim/lockstep_abi.hpp"
 
 namespace ismc::lockstep::ISMC_LOCKSTEP_NS {

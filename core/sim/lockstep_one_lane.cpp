@@ -17,6 +17,8 @@ void run_one_lane_generic(const Setup& setup, const Gains& gains, void* noise, L
   one_lane_kernel::run(setup, &gains, engines, 1, &out, observer);
 }
 
+const char* compiler_one_lane_generic() { return ISMC_LOCKSTEP_COMPILER; }
+
 void math_one_lane_generic(const double* x, int n, double* sin, double* cos, double* tanh) {
   one_lane_kernel::probe_math(x, n, sin, cos, tanh);
 }

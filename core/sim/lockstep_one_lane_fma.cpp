@@ -15,6 +15,8 @@ void run_one_lane_fma(const Setup& setup, const Gains& gains, void* noise, LaneR
   one_lane_fma_kernel::run(setup, &gains, engines, 1, &out, observer);
 }
 
+const char* compiler_one_lane_fma() { return ISMC_LOCKSTEP_COMPILER; }
+
 void math_one_lane_fma(const double* x, int n, double* sin, double* cos, double* tanh) {
   one_lane_fma_kernel::probe_math(x, n, sin, cos, tanh);
 }

@@ -15,6 +15,8 @@ void probe_sse2(const BodyModel& model, double h, const ProbeState* in, int lane
   isa_sse2::probe(model, h, in, lanes, out);
 }
 
+const char* compiler_sse2() { return ISMC_LOCKSTEP_COMPILER; }
+
 void math_sse2(const double* x, int n, double* sin, double* cos, double* tanh) {
   isa_sse2::probe_math(x, n, sin, cos, tanh);
 }

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <map>
 
+#include "core/sim/lockstep.hpp"
 #include "core/util/errors.hpp"
 #include "core/util/version.hpp"
 #include "experiments/cli/commands.hpp"
@@ -33,8 +34,10 @@ int main(int argc, char** argv) {
   }
   CLI::App app{"ismc: integral sliding surface design on a Stewart platform"};
   app.option_defaults()->always_capture_default();  // --help shows every default
-  app.set_version_flag("--version",
-                       std::string(ismc::kVersion) + "\n" + ismc::cli::parallel_note());
+  app.set_version_flag("--version", [] {
+    return std::string(ismc::kVersion) + "\n" + ismc::cli::parallel_note() + "\n" +
+           ismc::kernel_compilers();
+  });
   app.require_subcommand(1);
   std::map<CLI::App*, ismc::cli::Runner> runners;
   auto add = [&](ismc::cli::Runner (*f)(CLI::App&)) {
