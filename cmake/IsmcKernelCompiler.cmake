@@ -1,9 +1,9 @@
 # The compiler of the lock-step kernel's translation units (core/sim/lockstep_*.cpp).
 #
 # The kernel is one header compiled once per lane type; its operations are fixed by the source
-# (fused multiply-adds written out, no contraction, no fast-math), so any conforming compiler gives
-# the same bits, and only the speed differs. On the AVX-512 machine of results/scaling/, Clang 14
-# schedules the kernel's long straight-line blocks about 6 % faster than GCC 12
+# (fused multiply-adds written out, no contraction, no fast-math), so a compiler that keeps IEEE
+# semantics gives the same bits, and only the speed differs. On the AVX-512 machine of
+# results/scaling/, Clang 14 builds the kernel 4 % to 8 % faster than GCC 12
 # (docs/performance.md, "The kernel's compiler"). So a GCC Release build compiles the SIMD kernels
 # with Clang where it is installed; the plain one lane (lockstep_one_lane.cpp) stays with the main
 # compiler, and tests/sim/test_lockstep_laws.cpp compares it with every SIMD lane bit for bit, so
