@@ -69,22 +69,26 @@ bool runs_here(SimdSet s) {
   return false;
 }
 
-// One instruction set's entry points (the closed loop and the model probe); nulls if this build
-// has no kernel for it.
+// One instruction set's entry points (the closed loop, the model probe, the math probe and the
+// unit's compiler); nulls if this build has no kernel for it.
 struct Entries {
   lockstep::Kernel run = nullptr;
   lockstep::Probe probe = nullptr;
   lockstep::MathProbe math = nullptr;
+  const char* (*compiler)() = nullptr;
 };
 Entries entries(SimdSet s) {
 #ifdef ISMC_HAVE_LOCKSTEP
   switch (s) {
     case SimdSet::sse2:
-      return {&lockstep::run_sse2, &lockstep::probe_sse2, &lockstep::math_sse2};
+      return {&lockstep::run_sse2, &lockstep::probe_sse2, &lockstep::math_sse2,
+              &lockstep::compiler_sse2};
     case SimdSet::avx2:
-      return {&lockstep::run_avx2, &lockstep::probe_avx2, &lockstep::math_avx2};
+      return {&lockstep::run_avx2, &lockstep::probe_avx2, &lockstep::math_avx2,
+              &lockstep::compiler_avx2};
     case SimdSet::avx512:
-      return {&lockstep::run_avx512, &lockstep::probe_avx512, &lockstep::math_avx512};
+      return {&lockstep::run_avx512, &lockstep::probe_avx512, &lockstep::math_avx512,
+              &lockstep::compiler_avx512};
     case SimdSet::none:  // the plain one lane's math only (its run is LockstepLoop::run_one)
       return {nullptr, nullptr, &lockstep::math_one_lane};
   }
@@ -207,19 +211,7 @@ std::string kernel_compilers() {
 #ifdef ISMC_HAVE_LOCKSTEP
   const SimdSet s = simd_set();
   std::string out = "lock-step kernel: ";
-  switch (s) {
-    case SimdSet::none:
-      break;
-    case SimdSet::sse2:
-      out += std::string("sse2 by ") + lockstep::compiler_sse2() + ", ";
-      break;
-    case SimdSet::avx2:
-      out += std::string("avx2 by ") + lockstep::compiler_avx2() + ", ";
-      break;
-    case SimdSet::avx512:
-      out += std::string("avx512 by ") + lockstep::compiler_avx512() + ", ";
-      break;
-  }
+  if (const auto compiler = entries(s).compiler) out += to_string(s) + " by " + compiler() + ", ";
   return out + "one lane with FMA by " + lockstep::compiler_one_lane_fma() +
          ", plain one lane by " + lockstep::compiler_one_lane_generic();
 #else
